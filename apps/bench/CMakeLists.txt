@@ -1,0 +1,11 @@
+find_package(benchmark REQUIRED CONFIG)
+add_executable(bench_robot_model bench_robot_model.cpp)
+target_link_libraries(bench_robot_model PRIVATE emma_kernel emma_warnings benchmark::benchmark)
+target_compile_definitions(bench_robot_model PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+find_package(orocos_kdl CONFIG QUIET)
+if(orocos_kdl_FOUND)
+  # KDL is a benchmark-only reference (liborocos-kdl-dev): the ratio is what the numbers mean.
+  target_compile_definitions(bench_robot_model PRIVATE EMMA_WITH_KDL=1)
+  target_include_directories(bench_robot_model SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(bench_robot_model PRIVATE ${orocos_kdl_LIBRARIES})
+endif()

@@ -1,0 +1,48 @@
+// A residual term e_s of the path problem, Eq. (1): the solver minimises sum_i e_s(x_i)^T Omega_s e_s(x_i).
+// Contract of a least-squares cost function (as Ceres's CostFunction): a fixed residual size, the stencil of
+// waypoints it reads (offsets relative to i), residuals and, when asked, analytic Jacobian blocks with
+// respect to each stencil waypoint's 9-D tangent (emma/path.hpp). Omega_s is not the cost's business: the
+// manifest gives each cost instance a `weight`, applied by the kernel's problem assembly.
+#pragma once
+
+#include "emma/distance_field.hpp"
+#include "emma/path.hpp"
+#include "emma/plugin.hpp"
+
+namespace emma {
+
+struct CostShape {
+  int residual_size = 0;
+  int stencil_first = 0;  // e.g. -1 for a term reading x_{i-1}
+  int stencil_last = 0;   // e.g. +1 for a term reading x_{i+1}
+  int stencil_size() const { return stencil_last - stencil_first + 1; }
+};
+
+struct CostInput {
+  const Waypoint* const* stencil = nullptr;  // stencil[k] is x_{i + stencil_first + k}
+  int index = 0;                             // i
+  int path_size = 0;                         // N
+  double dt = 0.0;                           // time between waypoints, s (Eq. 9)
+  const DistanceField* field = nullptr;      // the world's ESDF, nullptr when the problem has none
+};
+
+class EMMA_INTERFACE Cost : public Plugin {
+ public:
+  static constexpr PluginKind kKind = PluginKind::kCost;
+  PluginKind kind() const noexcept final { return kKind; }
+  virtual CostShape shape() const noexcept = 0;
+  // Scratch for one problem of `path_size` waypoints (e.g. the per-waypoint multipliers of Eq. 15).
+  virtual std::unique_ptr<Workspace> make_workspace(int path_size) const = 0;
+  // Called before every outer iteration with the current path (active-set updates such as Eq. 15).
+  virtual void prepare(const PathView& /*path*/, Workspace& /*workspace*/) const noexcept {}
+  // Whether the term is evaluated at waypoint i (the kernel already checks that the stencil fits the path).
+  virtual bool applies(const PathView& /*path*/, int /*i*/, const Workspace& /*workspace*/) const noexcept {
+    return true;
+  }
+  // residuals: residual_size values. jacobians: nullptr, or stencil_size pointers (each may be nullptr) to
+  // row-major residual_size x 9 blocks.
+  virtual Status evaluate(const CostInput& input, double* residuals, double* const* jacobians,
+                          Workspace& workspace) const noexcept = 0;
+};
+
+}  // namespace emma

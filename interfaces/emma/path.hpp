@@ -1,0 +1,44 @@
+// The coordinated path of the paper: waypoints x_i = [EE pose in SE(3) | base pose in SE(2)] (Sec. III-A),
+// with the joint configuration derived for each, not optimised.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "emma/types.hpp"
+
+namespace emma {
+
+// Tangent of one waypoint, the 9 optimisation variables per waypoint of Eq. (1):
+//   [0..2] EE position increment (world), [3..5] EE rotation increment (world frame, R <- Exp(d) R),
+//   [6..8] base x, y, yaw increments.
+inline constexpr int kWaypointTangentDim = 9;
+
+enum WaypointFlags : std::uint8_t {
+  kWaypointFixed = 1u << 0,     // EE vertex held fixed, Eq. (13)
+  kWaypointMarked = 1u << 1,    // marked by Algorithm 1 for obstacle terms
+  kWaypointInserted = 1u << 2,  // inserted by Algorithm 2
+};
+
+struct Waypoint {
+  Eigen::Isometry3d ee = Eigen::Isometry3d::Identity();  // world_T_ee
+  Pose2 base;                                            // chassis pose in the plane
+  JointVector q;                                         // arm joints at this waypoint
+  double t = 0.0;                                        // time stamp, s
+  std::uint8_t flags = 0;
+};
+
+using Path = std::vector<Waypoint>;
+
+// Read-only view of a path, for interfaces that must not own or resize it.
+struct PathView {
+  const Waypoint* data = nullptr;
+  int size = 0;
+  const Waypoint& operator[](int i) const { return data[i]; }
+};
+
+inline PathView view(const Path& p) {
+  return PathView{p.data(), static_cast<int>(p.size())};
+}
+
+}  // namespace emma

@@ -1,0 +1,56 @@
+// Nonlinear least-squares backends for the path problem. The kernel implements LeastSquaresProblem over the
+// path (block k = waypoint k, block_dim = 9); a Solver only sees this interface, so backends are swappable.
+#pragma once
+
+#include <cstdint>
+
+#include "emma/plugin.hpp"
+#include "emma/types.hpp"
+
+namespace emma {
+
+struct ResidualBlockShape {
+  int rows = 0;
+  int first_block = 0;  // first waypoint the residual reads
+  int block_span = 1;   // consecutive waypoints it reads: the problem is block-banded
+};
+
+class EMMA_INTERFACE LeastSquaresProblem {
+ public:
+  virtual ~LeastSquaresProblem() = default;
+  virtual int block_count() const = 0;
+  virtual int block_dim() const = 0;
+  // 1 where a tangent component is free, 0 where held fixed (Eq. 13); length block_count() * block_dim().
+  virtual const std::uint8_t* free_mask() const = 0;
+  virtual int residual_block_count() const = 0;
+  virtual ResidualBlockShape residual_block(int r) const = 0;
+  // Outer-iteration hook (Eq. 15 multiplier update) at the current state.
+  virtual void prepare_iteration() = 0;
+  // Residuals of block r, already weighted by sqrt(Omega); jacobian: nullptr or row-major rows x (span *
+  // dim).
+  virtual Status evaluate(int r, double* residuals, double* jacobian) = 0;
+  // x <- x (+) delta over all blocks (components that are not free are ignored).
+  virtual void retract(const double* delta) = 0;
+  virtual void save_state() = 0;
+  virtual void restore_state() = 0;
+};
+
+struct SolverReport {
+  Status status = Status::kOk;
+  int iterations = 0;
+  double initial_cost = 0.0;
+  double final_cost = 0.0;
+  double seconds = 0.0;
+  const char* stop_reason = "";  // static text: "gradient tolerance", "max iterations", ...
+};
+
+class EMMA_INTERFACE Solver : public Plugin {
+ public:
+  static constexpr PluginKind kKind = PluginKind::kSolver;
+  PluginKind kind() const noexcept final { return kKind; }
+  // Buffers sized for this problem's structure, reused across solves of the same structure (replanning).
+  virtual std::unique_ptr<Workspace> make_workspace(const LeastSquaresProblem& problem) const = 0;
+  virtual SolverReport solve(LeastSquaresProblem& problem, Workspace& workspace) const noexcept = 0;
+};
+
+}  // namespace emma

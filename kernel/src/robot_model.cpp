@@ -1,0 +1,455 @@
+#include "emma/kernel/robot_model.hpp"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "emma/kernel/errors.hpp"
+#include "emma/kernel/sincos.hpp"
+
+namespace emma {
+namespace {
+
+// urdfdom reports its errors through console_bridge's global output handler; collect them while parsing so
+// the message reaches the user inside our exception instead of being printed.
+class CollectingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages += (messages.empty() ? "" : "; ") + text;
+  }
+  std::string messages;
+};
+
+urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, std::string& diagnostics) {
+  static std::mutex mutex;  // the handler is process-global
+  std::lock_guard<std::mutex> lock(mutex);
+  CollectingHandler handler;
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    handler.messages += (handler.messages.empty() ? "" : "; ") + std::string(e.what());
+  }
+  console_bridge::restorePreviousOutputHandler();
+  diagnostics = handler.messages;
+  return model;
+}
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return t;
+}
+
+// Motion of a joint about/along its axis by `value` (rad or m).
+Eigen::Isometry3d joint_motion(const JointInfo& j, double value) {
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  if (j.type == JointType::kPrismatic) {
+    m.translation() = j.axis * value;
+  } else if (j.type != JointType::kFixed) {
+    m.linear() = Eigen::AngleAxisd(value, j.axis).toRotationMatrix();
+  }
+  return m;
+}
+
+int classify_axis(const Eigen::Vector3d& a) {
+  constexpr double kTol = 1e-12;
+  for (int k = 0; k < 3; ++k) {
+    if ((a - Eigen::Vector3d::Unit(k)).norm() < kTol) return k;
+    if ((a + Eigen::Vector3d::Unit(k)).norm() < kTol) return 3 + k;
+  }
+  return 6;
+}
+
+// r <- r * Rot(axis_k, angle) for a coordinate axis: only two columns change.
+inline void rotate_columns(Eigen::Matrix3d& r, int a, int b, double c, double s) {
+  const Eigen::Vector3d ca = r.col(a);
+  const Eigen::Vector3d cb = r.col(b);
+  r.col(a) = c * ca + s * cb;
+  r.col(b) = c * cb - s * ca;
+}
+
+}  // namespace
+
+RobotModel RobotModel::from_urdf_file(const std::string& path, const std::string& chassis_link,
+                                      const std::string& arm_base_link, const std::string& ee_link) {
+  std::ifstream in(path);
+  if (!in) throw ModelError("urdf", "cannot open URDF file '" + path + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return from_urdf_string(buffer.str(), chassis_link, arm_base_link, ee_link);
+}
+
+RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& chassis_link,
+                                        const std::string& arm_base_link, const std::string& ee_link) {
+  std::string diagnostics;
+  const urdf::ModelInterfaceSharedPtr urdf = parse_urdf(xml, diagnostics);
+  if (!urdf) {
+    throw ModelError("urdf", "the URDF does not parse" + (diagnostics.empty() ? "" : ": " + diagnostics));
+  }
+  RobotModel m;
+  m.name_ = urdf->getName();
+
+  // Links in depth-first order from the root, so parents precede children.
+  std::map<std::string, int> index;
+  std::vector<urdf::LinkConstSharedPtr> stack{urdf->getRoot()};
+  while (!stack.empty()) {
+    const urdf::LinkConstSharedPtr link = stack.back();
+    stack.pop_back();
+    LinkInfo info;
+    info.name = link->name;
+    if (link->inertial) info.mass = link->inertial->mass;
+    for (const auto& c : link->collision_array) {
+      if (!c || !c->geometry) continue;
+      CollisionShape s;
+      s.origin = to_isometry(c->origin);
+      switch (c->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& b = static_cast<const urdf::Box&>(*c->geometry);
+          s.type = CollisionShape::Type::kBox;
+          s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
+          s.type = CollisionShape::Type::kCylinder;
+          s.size = Eigen::Vector3d(cy.radius, cy.length, 0.0);
+          break;
+        }
+        case urdf::Geometry::SPHERE: {
+          s.type = CollisionShape::Type::kSphere;
+          s.size = Eigen::Vector3d(static_cast<const urdf::Sphere&>(*c->geometry).radius, 0.0, 0.0);
+          break;
+        }
+        case urdf::Geometry::MESH: {
+          s.type = CollisionShape::Type::kMesh;
+          s.mesh = static_cast<const urdf::Mesh&>(*c->geometry).filename;
+          break;
+        }
+      }
+      info.collisions.push_back(s);
+    }
+    if (const urdf::JointConstSharedPtr pj = link->parent_joint) {
+      JointInfo j;
+      j.name = pj->name;
+      j.parent_link = pj->parent_link_name;
+      j.child_link = pj->child_link_name;
+      j.origin = to_isometry(pj->parent_to_joint_origin_transform);
+      j.axis = Eigen::Vector3d(pj->axis.x, pj->axis.y, pj->axis.z);
+      switch (pj->type) {
+        case urdf::Joint::REVOLUTE:
+          j.type = JointType::kRevolute;
+          break;
+        case urdf::Joint::CONTINUOUS:
+          j.type = JointType::kContinuous;
+          break;
+        case urdf::Joint::PRISMATIC:
+          j.type = JointType::kPrismatic;
+          break;
+        default:
+          j.type = JointType::kFixed;
+          break;  // fixed; floating/planar are held at identity
+      }
+      if (j.type != JointType::kFixed) {
+        if (j.axis.norm() < 1e-12) throw ModelError("urdf", "joint '" + j.name + "' has a zero axis");
+        j.axis.normalize();
+      }
+      if (j.type == JointType::kContinuous) {
+        j.lower = -std::numeric_limits<double>::infinity();
+        j.upper = std::numeric_limits<double>::infinity();
+      }
+      if (pj->limits) {
+        if (j.type != JointType::kContinuous) {
+          j.lower = pj->limits->lower;
+          j.upper = pj->limits->upper;
+        }
+        j.velocity = pj->limits->velocity;
+        j.effort = pj->limits->effort;
+      }
+      info.parent_joint = static_cast<int>(m.tree_joints_.size());
+      info.parent_link = index.at(j.parent_link);
+      m.tree_joints_.push_back(j);
+    }
+    index[info.name] = static_cast<int>(m.links_.size());
+    m.links_.push_back(std::move(info));
+    for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it) stack.push_back(*it);
+  }
+
+  const auto find_link = [&](const std::string& name, const char* field) {
+    const auto it = index.find(name);
+    if (it == index.end()) {
+      std::string known;
+      for (const auto& l : m.links_) known += (known.empty() ? "" : ", ") + l.name;
+      throw ModelError(field, "link '" + name + "' is not in the URDF (links: " + known + ")");
+    }
+    return it->second;
+  };
+  m.chassis_link_ = find_link(chassis_link, "chassis_link");
+  m.arm_base_link_ = find_link(arm_base_link, "arm_base_link");
+  m.ee_link_ = find_link(ee_link, "ee_link");
+
+  // Links from `from` up to (not including) ancestor `to`, tip first; empty optional if `to` is not above.
+  const auto path_up = [&](int from, int to, std::vector<int>& out) {
+    out.clear();
+    for (int l = from; l != to; l = m.links_[l].parent_link) {
+      if (l < 0) return false;
+      out.push_back(l);
+    }
+    return true;
+  };
+
+  std::vector<int> path;
+  if (m.arm_base_link_ == m.ee_link_ || !path_up(m.ee_link_, m.arm_base_link_, path)) {
+    throw ModelError("ee_link", "no serial chain from '" + arm_base_link + "' to '" + ee_link + "': '" +
+                                    ee_link + "' is not a descendant of '" + arm_base_link +
+                                    "' in the URDF tree");
+  }
+  Eigen::Isometry3d accumulated = Eigen::Isometry3d::Identity();
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    LinkInfo& link = m.links_[*it];
+    const JointInfo& j = m.tree_joints_[link.parent_joint];
+    const urdf::JointConstSharedPtr uj = urdf->getJoint(j.name);
+    if (uj->type == urdf::Joint::FLOATING || uj->type == urdf::Joint::PLANAR) {
+      throw ModelError("ee_link", "joint '" + j.name +
+                                      "' in the arm chain is floating/planar; the chain must be "
+                                      "made of revolute, continuous, prismatic and fixed joints");
+    }
+    if (uj->mimic)
+      throw ModelError("ee_link", "joint '" + j.name + "' in the arm chain mimics another joint");
+    accumulated = accumulated * j.origin;
+    if (j.type == JointType::kFixed) continue;
+    Segment s;
+    s.pre_rotation = accumulated.linear();
+    s.pre_translation = accumulated.translation();
+    s.axis = j.axis;
+    s.axis_kind = classify_axis(j.axis);
+    s.prismatic = j.type == JointType::kPrismatic;
+    link.chain_joint = static_cast<int>(m.chain_.size());
+    m.segments_.push_back(s);
+    m.chain_.push_back(j);
+    accumulated.setIdentity();
+  }
+  if (m.chain_.empty())
+    throw ModelError("ee_link", "the chain from '" + arm_base_link + "' has no movable joint");
+  if (m.dof() > kMaxDof) {
+    throw ModelError("ee_link", "the chain has " + std::to_string(m.dof()) + " joints; at most " +
+                                    std::to_string(kMaxDof) + " are supported");
+  }
+  m.tip_rotation_ = accumulated.linear();
+  m.tip_translation_ = accumulated.translation();
+
+  // The arm must sit rigidly on the chassis: only fixed joints between them.
+  if (m.arm_base_link_ != m.chassis_link_) {
+    if (!path_up(m.arm_base_link_, m.chassis_link_, path)) {
+      throw ModelError("arm_base_link", "'" + arm_base_link + "' is not mounted below the chassis link '" +
+                                            chassis_link + "'");
+    }
+    for (auto it = path.rbegin(); it != path.rend(); ++it) {
+      const JointInfo& j = m.tree_joints_[m.links_[*it].parent_joint];
+      if (j.type != JointType::kFixed) {
+        throw ModelError("arm_base_link", "joint '" + j.name +
+                                              "' between the chassis and the arm base moves; "
+                                              "the mount must be fixed");
+      }
+      m.chassis_T_arm_base_ = m.chassis_T_arm_base_ * j.origin;
+    }
+  }
+  // root_T_chassis (joints on the way held at zero), so poses can be re-expressed relative to the chassis.
+  if (path_up(m.chassis_link_, -1, path)) {
+    for (auto it = path.rbegin(); it != path.rend(); ++it) {
+      const LinkInfo& link = m.links_[*it];
+      if (link.parent_joint >= 0)
+        m.root_T_chassis_ = m.root_T_chassis_ * m.tree_joints_[link.parent_joint].origin;
+    }
+  }
+
+  const int n = m.dof();
+  m.lower_.resize(n);
+  m.upper_.resize(n);
+  m.velocity_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    m.lower_[i] = m.chain_[i].lower;
+    m.upper_[i] = m.chain_[i].upper;
+    m.velocity_[i] =
+        m.chain_[i].velocity > 0.0 ? m.chain_[i].velocity : std::numeric_limits<double>::infinity();
+  }
+  return m;
+}
+
+int RobotModel::link_index(const std::string& name) const noexcept {
+  for (int i = 0; i < link_count(); ++i) {
+    if (links_[i].name == name) return i;
+  }
+  return -1;
+}
+
+double RobotModel::total_mass() const noexcept {
+  double sum = 0.0;
+  for (const auto& l : links_) sum += l.mass;
+  return sum;
+}
+
+int RobotModel::first_limit_violation(const JointVector& q) const noexcept {
+  for (int i = 0; i < dof(); ++i) {
+    if (!(q[i] >= lower_[i] && q[i] <= upper_[i])) return i;
+  }
+  return -1;
+}
+
+template <bool kWithJacobian>
+void RobotModel::chain_fk(const JointVector& q, Eigen::Matrix3d& r_out, Eigen::Vector3d& p_out,
+                          Jacobian* jacobian) const noexcept {
+  const int n = dof();
+  // Locals, not the output references: the compiler may then keep them in registers (an output could alias
+  // the segment data as far as it knows).
+  Eigen::Matrix3d r;
+  Eigen::Vector3d p;
+  Eigen::Matrix<double, 3, kMaxDof> axes;
+  Eigen::Matrix<double, 3, kMaxDof> origins;
+  // All trig first, in a loop of its own that the compiler can vectorise.
+  double sines[kMaxDof];
+  double cosines[kMaxDof];
+  for (int k = 0; k < n; ++k) {
+    const int kind = segments_[k].axis_kind;
+    sin_cos(kind >= 3 && kind < 6 ? -q[k] : q[k], sines[k], cosines[k]);
+  }
+  r.setIdentity();
+  p.setZero();
+  for (int k = 0; k < n; ++k) {
+    const Segment& s = segments_[k];
+    p += r * s.pre_translation;
+    // r = r * pre_rotation, written out: Eigen's generic 3x3 product costs about twice the instructions here.
+    const Eigen::Matrix3d& m = s.pre_rotation;
+    const Eigen::Vector3d c0 = r.col(0), c1 = r.col(1), c2 = r.col(2);
+    r.col(0) = c0 * m(0, 0) + c1 * m(1, 0) + c2 * m(2, 0);
+    r.col(1) = c0 * m(0, 1) + c1 * m(1, 1) + c2 * m(2, 1);
+    r.col(2) = c0 * m(0, 2) + c1 * m(1, 2) + c2 * m(2, 2);
+    if constexpr (kWithJacobian) {
+      axes.col(k).noalias() = r * s.axis;
+      origins.col(k) = p;
+    }
+    if (s.prismatic) {
+      p.noalias() += r * (s.axis * q[k]);
+      continue;
+    }
+    const double c = cosines[k];
+    const double sn = sines[k];
+    switch (s.axis_kind % 3 + (s.axis_kind == 6 ? 3 : 0)) {
+      case 0:
+        rotate_columns(r, 1, 2, c, sn);
+        break;  // about x
+      case 1:
+        rotate_columns(r, 2, 0, c, sn);
+        break;  // about y
+      case 2:
+        rotate_columns(r, 0, 1, c, sn);
+        break;  // about z
+      default:
+        r = r * Eigen::AngleAxisd(q[k], s.axis).toRotationMatrix();
+        break;
+    }
+  }
+  p.noalias() += r * tip_translation_;
+  r = r * tip_rotation_;
+  r_out = r;
+  p_out = p;
+  if constexpr (kWithJacobian) {
+    jacobian->resize(6, n);
+    for (int k = 0; k < n; ++k) {
+      if (segments_[k].prismatic) {
+        jacobian->col(k) << axes.col(k), Eigen::Vector3d::Zero();
+      } else {
+        jacobian->col(k) << axes.col(k).cross(p - origins.col(k)), axes.col(k);
+      }
+    }
+  }
+}
+
+Eigen::Isometry3d RobotModel::fk(const JointVector& q) const noexcept {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d r;
+  Eigen::Vector3d p;
+  chain_fk<false>(q, r, p, nullptr);
+  t.linear() = r;
+  t.translation() = p;
+  return t;
+}
+
+void RobotModel::fk_jacobian(const JointVector& q, Eigen::Isometry3d& ee, Jacobian& jacobian,
+                             JacobianFrame frame) const noexcept {
+  Eigen::Matrix3d r;
+  Eigen::Vector3d p;
+  chain_fk<true>(q, r, p, &jacobian);
+  ee.setIdentity();
+  ee.linear() = r;
+  ee.translation() = p;
+  if (frame == JacobianFrame::kChassis) {
+    const Eigen::Matrix3d& m = chassis_T_arm_base_.linear();
+    jacobian.topRows<3>() = m * jacobian.topRows<3>();
+    jacobian.bottomRows<3>() = m * jacobian.bottomRows<3>();
+  }
+}
+
+Jacobian RobotModel::jacobian(const JointVector& q, JacobianFrame frame) const noexcept {
+  Eigen::Isometry3d ee;
+  Jacobian j;
+  fk_jacobian(q, ee, j, frame);
+  return j;
+}
+
+Jacobian RobotModel::jacobian_world(const Eigen::Isometry3d& world_T_chassis,
+                                    const JointVector& q) const noexcept {
+  Jacobian j = jacobian(q, JacobianFrame::kArmBase);
+  const Eigen::Matrix3d r = world_T_chassis.linear() * chassis_T_arm_base_.linear();
+  j.topRows<3>() = r * j.topRows<3>();
+  j.bottomRows<3>() = r * j.bottomRows<3>();
+  return j;
+}
+
+Eigen::Isometry3d RobotModel::ee_pose_world(const Eigen::Isometry3d& world_T_chassis,
+                                            const JointVector& q) const noexcept {
+  return world_T_chassis * chassis_T_arm_base_ * fk(q);
+}
+
+RobotData RobotModel::make_data() const {
+  RobotData d;
+  d.link_poses.assign(links_.size(), Eigen::Isometry3d::Identity());
+  return d;
+}
+
+void RobotModel::link_poses(const Eigen::Isometry3d& world_T_chassis, const JointVector& q,
+                            RobotData& data) const noexcept {
+  const Eigen::Isometry3d world_T_root = world_T_chassis * root_T_chassis_.inverse();
+  for (int l = 0; l < link_count(); ++l) {  // parents precede children
+    const LinkInfo& link = links_[l];
+    if (link.parent_link < 0) {
+      data.link_poses[l] = world_T_root;
+      continue;
+    }
+    const JointInfo& j = tree_joints_[link.parent_joint];
+    const double value = link.chain_joint >= 0 ? q[link.chain_joint] : 0.0;
+    data.link_poses[l] = data.link_poses[link.parent_link] * j.origin * joint_motion(j, value);
+  }
+}
+
+Eigen::Isometry3d RobotModel::link_pose(int link, const JointVector& q) const noexcept {
+  Eigen::Isometry3d root_T_link = Eigen::Isometry3d::Identity();
+  for (int l = link; l >= 0 && links_[l].parent_link >= 0; l = links_[l].parent_link) {
+    const JointInfo& j = tree_joints_[links_[l].parent_joint];
+    const double value = links_[l].chain_joint >= 0 ? q[links_[l].chain_joint] : 0.0;
+    root_T_link = j.origin * joint_motion(j, value) * root_T_link;
+  }
+  return root_T_chassis_.inverse() * root_T_link;
+}
+
+}  // namespace emma

@@ -1,0 +1,78 @@
+# Raigor tracked chassis + UR5e: the default robot.
+# Format: see README.md, "Writing a manifest". Paths are relative to this file.
+description: Raigor-class 150 kg tracked rescue robot with a UR5e (paper Sec. V), Table I parameters.
+
+robot:
+  name: raigor_ur5e
+  urdf: raigor_ur5e.urdf
+  chassis_link: base_link      # the chassis frame the planar base pose x_b = [x, y, yaw] refers to
+  arm_base_link: arm_base_link # start of the arm chain (DH frame 0)
+  ee_link: tool0               # end of the arm chain: the EE pose x_e refers to this frame
+  clearances:                  # Table I: eps_ed / eps_bd / eps_ad, m
+    end_effector: 0.05
+    base: 0.2
+    arm: 0.1
+
+# Plugins are created in this order; a plugin may use instances listed above it.
+# Entries with `enabled: false` are listed (and shown by `emma info`) but not loaded: their libraries are
+# added by the open issues named beside them, which switch them on. Values are the paper's Table I.
+plugins:
+  - name: ik                    # issue 3: closed-form IK, all eight branches
+    plugin: ur_ik
+    kind: ik_solver
+    enabled: false
+    params: {preset: ur5e}
+  - name: manipulability        # issue 5: Eq. (7)-(8), Omega_m = 50
+    plugin: manipulability
+    library: emma_costs
+    kind: cost
+    weight: 50
+    enabled: false
+  - name: ee_acceleration       # Eq. (9), Omega_ea = 1e2
+    plugin: ee_acceleration
+    library: emma_costs
+    kind: cost
+    weight: 100
+    enabled: false
+  - name: ee_curvature          # Eq. (10), Omega_ek = 1e2
+    plugin: ee_curvature
+    library: emma_costs
+    kind: cost
+    weight: 100
+    enabled: false
+  - name: base_heading          # Eq. (11), Omega_bk = 1e2
+    plugin: base_heading
+    library: emma_costs
+    kind: cost
+    weight: 100
+    enabled: false
+  - name: workspace             # Eq. (14)-(15), Omega_ew = 1e3, eps_ew = 0.85 m
+    plugin: workspace
+    library: emma_costs
+    kind: cost
+    weight: 1000
+    enabled: false
+    params: {epsilon_ew: 0.85}
+  - name: obstacle_distance     # Eq. (16), Omega_op = 1e2
+    plugin: obstacle_distance
+    library: emma_costs
+    kind: cost
+    weight: 100
+    enabled: false
+  - name: obstacle_velocity     # Eq. (17), Omega_ov = 1e2
+    plugin: obstacle_velocity
+    library: emma_costs
+    kind: cost
+    weight: 100
+    enabled: false
+  - name: interpolator          # issue 5: Algorithm 2, delta_J = 3.0, n = 7
+    plugin: nullspace_interpolator
+    kind: interpolator
+    enabled: false
+    params: {delta_j: 3.0, steps: 7}
+  - name: f3b                   # issue 6: Eq. (22)-(26), Kp 3.0, Kd 0.1, N0 -0.3
+    plugin: f3b
+    library: f3b_controller
+    kind: controller
+    enabled: false
+    params: {kp: 3.0, kd: 0.1, n0: -0.3}

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# One-step set-up for a fresh Debian 12 machine: installs the missing packages, builds, and runs a job.
+#
+#   ./setup.sh          install + build (Release, build/) + run the main job on the default robot
+#   ./setup.sh test     install + build with warnings as errors + run the whole test suite (ctest)
+#   ./setup.sh asan     install + build under AddressSanitizer/UBSan (build-asan/) + run the test suite
+#
+# Needs root or sudo for apt-get only when a package is missing. JOBS (default: nproc) sets the parallelism.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+mode="${1:-demo}"
+jobs="${JOBS:-$(nproc)}"
+
+# Every Debian package the build, the tests and the benchmarks use (see third_party_notes.md).
+packages=(
+  cmake g++ make pkg-config
+  libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
+  liburdfdom-dev liburdfdom-headers-dev libconsole-bridge-dev
+  libcli11-dev nlohmann-json3-dev
+  libgtest-dev googletest libbenchmark-dev
+  liborocos-kdl-dev
+)
+
+install_missing() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "setup: installing ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {  # build <dir> <cmake options...>
+  local dir="$1"
+  shift
+  cmake -S . -B "$dir" "$@"
+  cmake --build "$dir" -j "$jobs"
+}
+
+install_missing
+case "$mode" in
+  demo)
+    build build -DCMAKE_BUILD_TYPE=Release
+    ./build/bin/emma info robots/raigor_ur5e/manifest.yaml
+    ;;
+  test)
+    build build -DCMAKE_BUILD_TYPE=Release -DEMMA_WARNINGS_AS_ERRORS=ON
+    ctest --test-dir build --output-on-failure -j "$jobs"
+    ;;
+  asan)
+    build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEMMA_SANITIZE=ON -DEMMA_WARNINGS_AS_ERRORS=ON \
+      -DEMMA_BUILD_BENCHMARKS=OFF
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --test-dir build-asan --output-on-failure -j "$jobs"
+    ;;
+  *)
+    echo "usage: $0 [demo|test|asan]" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,123 @@
+// The `emma` command line end to end: outputs checked against the kernel, errors against their messages.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "emma/kernel/robot.hpp"
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+Result run(const std::string& args) {
+  const std::string err_file = ::testing::TempDir() + "emma_cli_stderr.txt";
+  const std::string command = std::string(EMMA_BINARY) + " " + args + " 2>" + err_file;
+  Result r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (FILE* f = fopen(err_file.c_str(), "r")) {
+    while ((n = fread(buffer.data(), 1, buffer.size(), f)) > 0) r.err.append(buffer.data(), n);
+    fclose(f);
+  }
+  return r;
+}
+
+const std::string kSource = EMMA_SOURCE_DIR;
+const std::string kUr5e = kSource + "/robots/raigor_ur5e/manifest.yaml";
+const std::string kUr10e = kSource + "/robots/raigor_ur10e/manifest.yaml";
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const char* args : {"--help", "info --help", "fk --help"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.exit_code, 0) << args;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << ": " << r.out;
+  }
+}
+
+TEST(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(run("").exit_code, 2);
+  EXPECT_EQ(run("frobnicate").exit_code, 2);
+  EXPECT_EQ(run("fk " + kUr5e).exit_code, 2);  // --q is required
+}
+
+TEST(Cli, InfoPrintsTheChainAndTheMountForBothRobots) {
+  for (const std::string& manifest : {kUr5e, kUr10e}) {
+    const Result r = run("info " + manifest);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const char* expected : {"shoulder_pan_joint", "wrist_3_joint", "chassis_T_arm_base",
+                                 "arm_base_link -> tool0", "plugin search path"}) {
+      EXPECT_NE(r.out.find(expected), std::string::npos) << expected << "\n" << r.out;
+    }
+  }
+}
+
+TEST(Cli, InfoJsonDescribesTheSwappedArm) {
+  const Result r = run("info --json " + kUr10e);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["robot"], "raigor_ur10e");
+  EXPECT_EQ(j["dof"], 6);
+  EXPECT_EQ(j["chain"].size(), 6u);
+  EXPECT_NEAR(j["chain"][0]["velocity_limit"].get<double>(), 2.0944, 1e-4);  // UR10e base joints: 120 deg/s
+  EXPECT_EQ(j["plugins"].size(), 10u);
+}
+
+TEST(Cli, FkJsonEqualsTheKernelModel) {
+  const auto robot = emma::Robot::load(kUr5e);
+  emma::JointVector q(6);
+  q << 0.3, -1.2, 1.4, -0.5, 1.1, 0.2;
+  const emma::Pose2 base{1.0, -2.0, 0.7};
+  const Eigen::Isometry3d expected = robot->model().ee_pose_world(emma::to_isometry(base), q);
+  const Result r = run("fk " + kUr5e + " --q 0.3 -1.2 1.4 -0.5 1.1 0.2 --base 1 -2 0.7");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(j["position"][k].get<double>(), expected.translation()[k], 1e-12);
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) {
+      EXPECT_NEAR(j["matrix"][row][col].get<double>(), expected.linear()(row, col), 1e-12);
+    }
+  }
+  const Eigen::Vector3d rpy = emma::rotation_to_rpy(expected.linear());
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(j["rpy"][k].get<double>(), rpy[k], 1e-12);
+  EXPECT_EQ(j["link"], "tool0");
+}
+
+TEST(Cli, FkOfAnotherLinkAndErrors) {
+  const Result sensor = run("fk " + kUr5e + " --q 0 0 0 0 0 0 --link sensor_marker");
+  ASSERT_EQ(sensor.exit_code, 0) << sensor.err;
+  const auto j = nlohmann::json::parse(sensor.out);
+  EXPECT_NEAR(j["position"][0].get<double>(), -0.42, 1e-12);  // rear sensor frame, marker plate on top
+  EXPECT_NEAR(j["position"][2].get<double>(), 0.79, 1e-12);
+
+  const Result few = run("fk " + kUr5e + " --q 0 0 0");
+  EXPECT_EQ(few.exit_code, 1);
+  EXPECT_NE(few.err.find("needs 6 joint values"), std::string::npos) << few.err;
+  EXPECT_TRUE(few.out.empty());
+
+  const Result limit = run("fk " + kUr5e + " --q 0 0 0 0 0 7");
+  EXPECT_EQ(limit.exit_code, 1);
+  EXPECT_NE(limit.err.find("wrist_3_joint"), std::string::npos) << limit.err;
+
+  const Result link = run("fk " + kUr5e + " --q 0 0 0 0 0 0 --link nope");
+  EXPECT_EQ(link.exit_code, 1);
+  EXPECT_NE(link.err.find("'nope' is not a link"), std::string::npos) << link.err;
+
+  const Result bad = run("info " + kSource + "/tests/data/bad/manifest_unknown_key.yaml");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("manifest_unknown_key.yaml:5:3: field 'robot.chasis_link'"), std::string::npos)
+      << bad.err;
+}
+
+}  // namespace

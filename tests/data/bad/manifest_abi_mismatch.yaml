@@ -1,0 +1,11 @@
+# expect: line=10 field=plugins[0].library message=ABI mismatch
+robot:
+  name: bad
+  urdf: ../../../robots/raigor_ur5e/raigor_ur5e.urdf
+  chassis_link: base_link
+  arm_base_link: arm_base_link
+  ee_link: tool0
+plugins:
+  - plugin: anything
+    library: fixture_abi_mismatch
+    kind: cost

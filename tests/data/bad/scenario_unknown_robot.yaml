@@ -1,0 +1,3 @@
+# expect: line=3 field=robot message=robot manifest
+name: lost
+robot: ../nowhere/manifest.yaml

@@ -1,0 +1,14 @@
+# Kernel unit tests. EMMA_FIXTURE_DIR holds the test-only plugin libraries (tests/fixtures).
+add_executable(test_kernel
+  test_robot_model.cpp
+  test_plugin_loader.cpp
+  test_config_errors.cpp
+  test_parameters.cpp
+  test_sincos.cpp)
+target_link_libraries(test_kernel PRIVATE emma_kernel emma_warnings GTest::gtest_main)
+target_compile_definitions(test_kernel PRIVATE
+  EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  EMMA_FIXTURE_DIR="${EMMA_FIXTURE_DIR}")
+add_dependencies(test_kernel fixture_good fixture_duplicate fixture_no_symbol fixture_abi_mismatch
+                 fixture_size_mismatch fixture_create_fails fixture_bad_default)
+gtest_discover_tests(test_kernel DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,106 @@
+// Every malformed manifest/scenario in tests/data/bad must fail with a ConfigError naming the file itself,
+// the line and the field its first line announces:  # expect: line=N field=F message=substring
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "emma/kernel/errors.hpp"
+#include "emma/kernel/robot.hpp"
+#include "emma/kernel/scenario.hpp"
+
+namespace emma {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Expectation {
+  int line = 0;
+  std::string field;
+  std::string message;
+};
+
+Expectation read_expectation(const fs::path& file) {
+  std::ifstream in(file);
+  std::string first;
+  std::getline(in, first);
+  static const std::regex pattern(R"(^# expect: line=(\d+) field=(\S*) message=(.*)$)");
+  std::smatch m;
+  if (!std::regex_match(first, m, pattern)) return {};
+  return {std::stoi(m[1]), m[2], m[3]};
+}
+
+std::vector<fs::path> bad_files() {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(fs::path(EMMA_SOURCE_DIR) / "tests/data/bad")) {
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+class BadConfig : public ::testing::TestWithParam<fs::path> {
+ protected:
+  void SetUp() override { ::setenv("EMMA_PLUGIN_PATH", EMMA_FIXTURE_DIR, 1); }
+  void TearDown() override { ::unsetenv("EMMA_PLUGIN_PATH"); }
+};
+
+TEST_P(BadConfig, FailsWithFileLineAndField) {
+  const fs::path file = GetParam();
+  const Expectation expected = read_expectation(file);
+  ASSERT_GT(expected.line, 0) << file << " lacks a '# expect:' first line";
+  try {
+    if (file.filename().string().rfind("scenario_", 0) == 0) {
+      load_robot(load_scenario(file.string()));
+    } else {
+      Robot::load(file.string());
+    }
+    ADD_FAILURE() << file << " loaded without error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(fs::path(e.where().file).lexically_normal(), file.lexically_normal()) << e.what();
+    EXPECT_EQ(e.where().line, expected.line) << e.what();
+    EXPECT_EQ(e.field(), expected.field) << e.what();
+    EXPECT_NE(e.message().find(expected.message), std::string::npos) << e.what();
+    // The one-line text a user sees carries all of it.
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file.filename().string() + ":" + std::to_string(expected.line)), std::string::npos)
+        << what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadConfig, ::testing::ValuesIn(bad_files()), [](const auto& info) {
+  std::string name = info.param.stem().string();
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+});
+
+TEST(BadConfigCorpus, HasAtLeastTwelveCases) {
+  EXPECT_GE(bad_files().size(), 12u);
+}
+
+TEST(Scenario, OverridesReachThePluginAndTheSeedIsRead) {
+  ::setenv("EMMA_PLUGIN_PATH", EMMA_FIXTURE_DIR, 1);
+  const Scenario s = load_scenario(std::string(EMMA_SOURCE_DIR) + "/tests/data/good/scenario_fixture.yaml");
+  const auto robot = load_robot(s);
+  ::unsetenv("EMMA_PLUGIN_PATH");
+  EXPECT_EQ(s.seed, 42u);
+  EXPECT_EQ(s.name, "fixture scenario");
+  EXPECT_DOUBLE_EQ(robot->plugins()[0].parameters.get_double("tolerance"), 1e-3);  // manifest said 1e-6
+  EXPECT_EQ(robot->plugins()[0].parameters.get_string("mode"), "exact");           // untouched
+}
+
+TEST(Manifest, ShippedRobotsParse) {
+  for (const char* robot : {"raigor_ur5e", "raigor_ur10e"}) {
+    const Manifest m = load_manifest(std::string(EMMA_SOURCE_DIR) + "/robots/" + robot + "/manifest.yaml");
+    EXPECT_EQ(m.robot_name, robot);
+    EXPECT_DOUBLE_EQ(m.clearances.end_effector, 0.05);  // Table I
+    EXPECT_DOUBLE_EQ(m.clearances.base, 0.2);
+    EXPECT_DOUBLE_EQ(m.clearances.arm, 0.1);
+  }
+}
+
+}  // namespace
+}  // namespace emma
