@@ -3,6 +3,7 @@ include(GoogleTest)
 add_subdirectory(fixtures)
 add_subdirectory(kernel)
 add_subdirectory(apps)
+add_subdirectory(plugins)
 
 # find_package(emma) from an installed copy, with a user's own app and plugin (not under sanitizers: the
 # consumer project is built with plain flags).

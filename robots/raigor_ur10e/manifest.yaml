@@ -17,10 +17,9 @@ robot:
 # Entries with `enabled: false` are listed (and shown by `emma info`) but not loaded: their libraries are
 # added by the open issues named beside them, which switch them on. Values are the paper's Table I.
 plugins:
-  - name: ik                    # issue 3: closed-form IK, all eight branches
+  - name: ik                    # closed-form IK, all eight branches, checked against this URDF
     plugin: ur_ik
     kind: ik_solver
-    enabled: false
     params: {preset: ur10e}
   - name: manipulability        # issue 5: Eq. (7)-(8), Omega_m = 50
     plugin: manipulability

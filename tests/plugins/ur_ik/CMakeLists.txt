@@ -1,0 +1,5 @@
+add_executable(test_ur_ik test_ur_ik.cpp)
+target_link_libraries(test_ur_ik PRIVATE emma_kernel emma_warnings GTest::gtest_main)
+target_compile_definitions(test_ur_ik PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_ur_ik ur_ik)
+gtest_discover_tests(test_ur_ik DISCOVERY_TIMEOUT 60)
