@@ -1,3 +1,4 @@
 # One folder per plugin library; each folder's CMakeLists.txt calls emma_add_plugin() and emma_install_plugin().
 # The plugins of the later issues (ur_ik, dls_ik, tube_envelope, esdf, emma_costs, ...) are added here.
 add_subdirectory(ur_ik)
+add_subdirectory(dls_ik)

@@ -80,6 +80,25 @@ void BM_UrIkSeeded(benchmark::State& state) {
 }
 BENCHMARK(BM_UrIkSeeded);
 
+void BM_DlsIkNearSeed(benchmark::State& state) {
+  const auto* ik = robot().find<emma::IkSolver>("iterative_ik");
+  auto ws = ik->make_workspace();
+  emma::IkSolutions out;
+  std::size_t k = 0;
+  int ok = 0, calls = 0;
+  for (auto _ : state) {
+    const Case& c = cases()[k++ & 255];
+    emma::IkRequest request;
+    request.target = c.target;
+    request.seed = &c.seed;
+    ok += ik->solve(request, out, *ws) == emma::Status::kOk ? 1 : 0;
+    ++calls;
+    benchmark::DoNotOptimize(out.items[0].q.data());
+  }
+  state.counters["success_rate"] = static_cast<double>(ok) / calls;
+}
+BENCHMARK(BM_DlsIkNearSeed);
+
 #ifdef EMMA_WITH_KDL
 KDL::Chain kdl_chain() {
   const emma::RobotModel& m = robot().model();

@@ -21,6 +21,10 @@ plugins:
     plugin: ur_ik
     kind: ik_solver
     params: {preset: ur5e}
+  - name: iterative_ik          # seeded IK for the F3B controller (Sec. III-D) and any chain
+    plugin: dls_ik
+    kind: ik_solver
+    params: {position_tolerance: 1.0e-9, orientation_tolerance: 1.0e-9, max_iterations: 500}  # near wrist singularities LM needs the budget
   - name: manipulability        # issue 5: Eq. (7)-(8), Omega_m = 50
     plugin: manipulability
     library: emma_costs

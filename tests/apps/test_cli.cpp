@@ -71,7 +71,8 @@ TEST(Cli, InfoJsonDescribesTheSwappedArm) {
   EXPECT_EQ(j["dof"], 6);
   EXPECT_EQ(j["chain"].size(), 6u);
   EXPECT_NEAR(j["chain"][0]["velocity_limit"].get<double>(), 2.0944, 1e-4);  // UR10e base joints: 120 deg/s
-  EXPECT_EQ(j["plugins"].size(), 10u);
+  EXPECT_EQ(j["plugins"].size(), emma::load_manifest(kUr10e).plugins.size());  // every entry, disabled ones too
+  EXPECT_EQ(j["plugins"][0]["parameters"][0]["value"], "ur10e");                  // the UR10e DH preset
 }
 
 TEST(Cli, FkJsonEqualsTheKernelModel) {

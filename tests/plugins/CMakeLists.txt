@@ -1,2 +1,4 @@
 # Per-plugin unit tests, and the conformance suites every plugin of a kind must pass.
 add_subdirectory(ur_ik)
+add_subdirectory(dls_ik)
+add_subdirectory(ik_conformance)

@@ -1,0 +1,5 @@
+add_executable(test_dls_ik test_dls_ik.cpp)
+target_link_libraries(test_dls_ik PRIVATE emma_kernel emma_warnings GTest::gtest_main)
+target_compile_definitions(test_dls_ik PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_dls_ik dls_ik)
+gtest_discover_tests(test_dls_ik DISCOVERY_TIMEOUT 60)
