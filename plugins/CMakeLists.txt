@@ -2,3 +2,4 @@
 # The plugins of the later issues (ur_ik, dls_ik, tube_envelope, esdf, emma_costs, ...) are added here.
 add_subdirectory(ur_ik)
 add_subdirectory(dls_ik)
+add_subdirectory(tube_envelope)

@@ -16,4 +16,4 @@ endfunction()
 
 emma_add_benchmark(bench_robot_model bench_robot_model.cpp)
 emma_add_benchmark(bench_ik bench_ik.cpp)
-add_dependencies(bench_ik ur_ik)
+add_dependencies(bench_ik ur_ik dls_ik tube_envelope)

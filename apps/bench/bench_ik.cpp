@@ -1,9 +1,11 @@
 // IK per call, through the plugin interface as a planner calls it: ur_ik (all branches, checks included),
-// dls_ik from a nearby seed, and KDL's LMA and NR_JL solvers on the same chain for the ratio.
+// dls_ik from a nearby seed, and KDL's LMA and NR_JL solvers on the same chain for the ratio; and the
+// collision envelope's sampling per configuration.
 #include <benchmark/benchmark.h>
 
 #include <random>
 
+#include "emma/collision_envelope.hpp"
 #include "emma/ik_solver.hpp"
 #include "emma/kernel/robot.hpp"
 
@@ -98,6 +100,21 @@ void BM_DlsIkNearSeed(benchmark::State& state) {
   state.counters["success_rate"] = static_cast<double>(ok) / calls;
 }
 BENCHMARK(BM_DlsIkNearSeed);
+
+void BM_TubeEnvelopeSample(benchmark::State& state) {
+  const auto* envelope = robot().find<emma::CollisionEnvelope>("envelope");
+  auto ws = envelope->make_workspace();
+  std::vector<emma::EnvelopePoint> points(envelope->point_capacity());
+  emma::EnvelopeSample sample{points.data(), 0, {}, {}};
+  const Eigen::Isometry3d base = emma::to_isometry(emma::Pose2{1.0, 2.0, 0.3});
+  std::size_t k = 0;
+  for (auto _ : state) {
+    envelope->sample(base, cases()[k++ & 255].q, sample, *ws);
+    benchmark::DoNotOptimize(points.data());
+  }
+  state.counters["points"] = sample.count;
+}
+BENCHMARK(BM_TubeEnvelopeSample);
 
 #ifdef EMMA_WITH_KDL
 KDL::Chain kdl_chain() {

@@ -17,12 +17,15 @@ int main(int argc, char** argv) {
   app.parse_complete_callback([&] { emma::set_log_level(log_level); });
   emma::cli::add_info_command(app);
   emma::cli::add_fk_command(app);
+  emma::cli::add_ik_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a subcommand's own exit code (emma ik: 4 = no solution)
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;  // usage error

@@ -20,8 +20,10 @@ struct EnvelopePoint {
 struct EnvelopeSample {
   EnvelopePoint* points = nullptr;  // caller-owned, capacity = point_capacity()
   int count = 0;
-  Eigen::Vector3d elbow_midline =
-      Eigen::Vector3d::Zero();  // n_k: from the base-EE midpoint towards the elbow
+  // Fig. 4: n_k, the unit vector from the midpoint of the base-EE line towards the elbow, and that midpoint
+  // (where Algorithm 1 reads the ESDF gradient n_o).
+  Eigen::Vector3d midline_origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d elbow_midline = Eigen::Vector3d::Zero();
 };
 
 class EMMA_INTERFACE CollisionEnvelope : public Plugin {

@@ -10,7 +10,8 @@
 
 namespace emma {
 
-using ParamValue = std::variant<bool, long long, double, std::string, std::vector<double>>;
+using ParamValue =
+    std::variant<bool, long long, double, std::string, std::vector<double>, std::vector<std::string>>;
 
 class ParameterSet {
  public:
@@ -30,6 +31,9 @@ class ParameterSet {
   const std::string& get_string(const std::string& name) const { return get<std::string>(name); }
   const std::vector<double>& get_vector(const std::string& name) const {
     return get<std::vector<double>>(name);
+  }
+  const std::vector<std::string>& get_strings(const std::string& name) const {
+    return get<std::vector<std::string>>(name);
   }
 
  private:

@@ -82,7 +82,8 @@ enum class ParamType : std::uint32_t {
   kInt = 2,
   kDouble = 3,
   kString = 4,
-  kVector = 5,  // list of doubles
+  kVector = 5,      // list of doubles
+  kStringList = 6,  // list of strings (choices, when given, apply to each)
 };
 
 // One entry of a plugin's parameter schema. Plain data, so a library can define its schema as a static array.
@@ -93,7 +94,7 @@ struct ParamSpec {
       default_value;  // YAML text ("0.05", "true", "[1, 2, 3]", "ur5e"); nullptr: the value is required
   double min;         // inclusive range for int/double and for each vector element (use -HUGE_VAL /
   double max;         //   HUGE_VAL for unbounded)
-  std::uint32_t vector_size;   // required length of a vector, 0 = any length
+  std::uint32_t vector_size;   // required length of a vector or string list, 0 = any length
   const char* const* choices;  // allowed strings (nullptr-terminated), nullptr = any string
   const char* unit;            // "m", "rad/s", "" for none
   const char* doc;             // one line

@@ -35,6 +35,21 @@ void check_range(const ParamSpec& spec, double v, const yaml::Field& field) {
   }
 }
 
+// A string, checked against the spec's choices.
+std::string checked_string(const ParamSpec& spec, const yaml::Field& field) {
+  std::string v = field.as_string();
+  if (spec.choices == nullptr) return v;
+  std::vector<std::string> options;
+  for (const char* const* c = spec.choices; *c != nullptr; ++c) options.emplace_back(*c);
+  if (std::find(options.begin(), options.end(), v) != options.end()) return v;
+  std::string list;
+  for (const auto& o : options) list += (list.empty() ? "" : ", ") + o;
+  std::string message = "'" + v + "' is not one of: " + list;
+  const std::string hint = yaml::closest_match(v, options);
+  if (!hint.empty()) message += " (did you mean '" + hint + "'?)";
+  field.fail(message);
+}
+
 // Converts one YAML value to the spec's type, checking range, length and choices.
 ParamValue convert(const ParamSpec& spec, const yaml::Field& field) {
   switch (spec.type) {
@@ -50,19 +65,15 @@ ParamValue convert(const ParamSpec& spec, const yaml::Field& field) {
       check_range(spec, v, field);
       return v;
     }
-    case ParamType::kString: {
-      std::string v = field.as_string();
-      if (spec.choices != nullptr) {
-        std::vector<std::string> options;
-        for (const char* const* c = spec.choices; *c != nullptr; ++c) options.emplace_back(*c);
-        if (std::find(options.begin(), options.end(), v) == options.end()) {
-          std::string list;
-          for (const auto& o : options) list += (list.empty() ? "" : ", ") + o;
-          std::string message = "'" + v + "' is not one of: " + list;
-          const std::string hint = yaml::closest_match(v, options);
-          if (!hint.empty()) message += " (did you mean '" + hint + "'?)";
-          field.fail(message);
-        }
+    case ParamType::kString:
+      return checked_string(spec, field);
+    case ParamType::kStringList: {
+      field.expect_sequence();
+      std::vector<std::string> v;
+      for (std::size_t i = 0; i < field.node.size(); ++i) v.push_back(checked_string(spec, field.element(i)));
+      if (spec.vector_size != 0 && v.size() != spec.vector_size) {
+        field.fail("expected " + std::to_string(spec.vector_size) + " names, found " +
+                   std::to_string(v.size()));
       }
       return v;
     }
@@ -115,6 +126,8 @@ const char* param_type_name(ParamType type) {
       return "string";
     case ParamType::kVector:
       return "vector";
+    case ParamType::kStringList:
+      return "string_list";
   }
   return "unknown";
 }
@@ -128,6 +141,11 @@ std::string format_value(const ParamValue& value) {
     std::string operator()(const std::vector<double>& v) const {
       std::string out = "[";
       for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + format_number(v[i]);
+      return out + "]";
+    }
+    std::string operator()(const std::vector<std::string>& v) const {
+      std::string out = "[";
+      for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
       return out + "]";
     }
   };

@@ -25,6 +25,19 @@ plugins:
     plugin: dls_ik
     kind: ik_solver
     params: {position_tolerance: 1.0e-9, orientation_tolerance: 1.0e-9, max_iterations: 500}  # near wrist singularities LM needs the budget
+  - name: envelope              # sample points for Algorithm 1 (Fig. 4): m = 12 along the arm
+    plugin: tube_envelope
+    kind: collision_envelope
+    params:
+      centre_line: [arm_base_link, upper_arm_link, forearm_link, wrist_1_link, tool0]
+      elbow_link: forearm_link
+      points: 12
+      radii: [0.09, 0.07, 0.06, 0.05]   # m, per segment: base-shoulder, upper arm, forearm, wrist
+      ee_radius: 0.05
+      footprint: [1.1, 0.88]            # m, tracks' outer length and width
+      footprint_height: 0.15
+      footprint_points_per_side: 4
+      footprint_radius: 0.15
   - name: manipulability        # issue 5: Eq. (7)-(8), Omega_m = 50
     plugin: manipulability
     library: emma_costs

@@ -4,6 +4,8 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "emma/kernel/robot.hpp"
@@ -39,7 +41,7 @@ const std::string kUr5e = kSource + "/robots/raigor_ur5e/manifest.yaml";
 const std::string kUr10e = kSource + "/robots/raigor_ur10e/manifest.yaml";
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* args : {"--help", "info --help", "fk --help"}) {
+  for (const char* args : {"--help", "info --help", "fk --help", "ik --help"}) {
     const Result r = run(args);
     EXPECT_EQ(r.exit_code, 0) << args;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << ": " << r.out;
@@ -71,8 +73,9 @@ TEST(Cli, InfoJsonDescribesTheSwappedArm) {
   EXPECT_EQ(j["dof"], 6);
   EXPECT_EQ(j["chain"].size(), 6u);
   EXPECT_NEAR(j["chain"][0]["velocity_limit"].get<double>(), 2.0944, 1e-4);  // UR10e base joints: 120 deg/s
-  EXPECT_EQ(j["plugins"].size(), emma::load_manifest(kUr10e).plugins.size());  // every entry, disabled ones too
-  EXPECT_EQ(j["plugins"][0]["parameters"][0]["value"], "ur10e");                  // the UR10e DH preset
+  EXPECT_EQ(j["plugins"].size(),
+            emma::load_manifest(kUr10e).plugins.size());          // every entry, disabled ones too
+  EXPECT_EQ(j["plugins"][0]["parameters"][0]["value"], "ur10e");  // the UR10e DH preset
 }
 
 TEST(Cli, FkJsonEqualsTheKernelModel) {
@@ -119,6 +122,79 @@ TEST(Cli, FkOfAnotherLinkAndErrors) {
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.err.find("manifest_unknown_key.yaml:5:3: field 'robot.chasis_link'"), std::string::npos)
       << bad.err;
+}
+
+TEST(Cli, IkSolutionsReachTheWorldPose) {
+  const auto robot = emma::Robot::load(kUr5e);
+  const Result r = run("ik " + kUr5e + " --pose 1.3 0.4 0.9 0.3 1.2 -0.4 --base 0.5 0.2 0.3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "ok");
+  ASSERT_GE(j["solutions"].size(), 1u);
+  const Eigen::Isometry3d target = emma::make_pose({1.3, 0.4, 0.9}, {0.3, 1.2, -0.4});
+  const Eigen::Isometry3d base = emma::to_isometry(emma::Pose2{0.5, 0.2, 0.3});
+  for (const auto& s : j["solutions"]) {
+    emma::JointVector q(6);
+    for (int i = 0; i < 6; ++i) q[i] = s["q"][i].get<double>();
+    const Eigen::Isometry3d fk = robot->model().ee_pose_world(base, q);
+    EXPECT_LE((fk.translation() - target.translation()).norm(), 1e-9);
+    EXPECT_LE(Eigen::AngleAxisd(fk.linear().transpose() * target.linear()).angle(), 1e-9);
+    EXPECT_TRUE(s["elbow"] == "up" || s["elbow"] == "down");
+  }
+}
+
+TEST(Cli, IkOutOfReachSaysSoWithExitCodeFour) {
+  const Result r = run("ik " + kUr5e + " --pose 3 0 0.7 0 0 0");
+  EXPECT_EQ(r.exit_code, 4);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "unreachable");
+  EXPECT_TRUE(j["solutions"].empty());
+}
+
+TEST(Cli, IkBatchWritesOneRowPerSolution) {
+  const std::string dir = ::testing::TempDir();
+  const std::string in = dir + "emma_poses.csv", out = dir + "emma_solutions.csv";
+  {
+    std::ofstream f(in);
+    f << "x,y,z,roll,pitch,yaw,base_x,base_y,base_yaw\n";
+    f << "0.9,0.1,0.9,3.0,0.1,0.2,0,0,0\n";
+    f << "5.0,0,0.5,0,0,0,0,0,0\n";  // out of reach
+    f << "1.3,0.4,0.9,0.3,1.2,-0.4,0.5,0.2,0.3\n";
+  }
+  std::remove(out.c_str());
+  const Result r = run("ik " + kUr5e + " --poses " + in + " -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream f(out);
+  std::string line;
+  std::getline(f, line);
+  EXPECT_EQ(line.rfind("row,status,solution,shoulder,elbow,wrist,q1,", 0), 0u) << line;
+  std::map<int, int> rows;
+  std::string unreachable_status;
+  while (std::getline(f, line)) {
+    const int row = std::stoi(line.substr(0, line.find(',')));
+    ++rows[row];
+    if (row == 1) unreachable_status = line.substr(2, line.find(',', 2) - 2);
+  }
+  EXPECT_GE(rows[0], 1);
+  EXPECT_EQ(rows[1], 1);
+  EXPECT_EQ(unreachable_status, "unreachable");
+  EXPECT_GE(rows[2], 1);
+  EXPECT_FALSE(std::ifstream(out + ".partial").good());
+}
+
+TEST(Cli, IkBatchWithABadCellNamesLineAndColumnAndWritesNothing) {
+  const std::string dir = ::testing::TempDir();
+  const std::string in = dir + "emma_bad_poses.csv", out = dir + "emma_bad_solutions.csv";
+  {
+    std::ofstream f(in);
+    f << "x,y,z,roll,pitch,yaw\n0.9,0.1,0.9,3.0,0.1,0.2\n0.9,0.1,zero,3.0,0.1,0.2\n";
+  }
+  std::remove(out.c_str());
+  const Result r = run("ik " + kUr5e + " --poses " + in + " -o " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("emma_bad_poses.csv:3:3: field 'z': not a finite number: 'zero'"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::ifstream(out).good());
 }
 
 }  // namespace

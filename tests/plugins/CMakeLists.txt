@@ -2,3 +2,4 @@
 add_subdirectory(ur_ik)
 add_subdirectory(dls_ik)
 add_subdirectory(ik_conformance)
+add_subdirectory(tube_envelope)

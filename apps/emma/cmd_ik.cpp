@@ -1,0 +1,225 @@
+// emma ik MANIFEST --pose x y z roll pitch yaw [--base x y yaw]: every IK solution, labelled, as JSON.
+// emma ik MANIFEST --poses FILE.csv -o OUT.csv: the same for a batch, one CSV row per solution.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "emma/ik_solver.hpp"
+#include "emma/kernel/errors.hpp"
+#include "emma/kernel/robot.hpp"
+#include "json_output.hpp"
+
+namespace emma::cli {
+namespace {
+
+struct IkOptions {
+  std::string manifest;
+  std::vector<double> pose;
+  std::vector<double> base{0.0, 0.0, 0.0};
+  std::vector<double> seed;
+  std::string solver;
+  std::string poses_file;
+  std::string output;
+};
+
+// Exit code when no solution exists for --pose (the JSON still says why).
+constexpr int kExitNoSolution = 4;
+
+struct Branch {
+  const char* shoulder;
+  const char* elbow;
+  const char* wrist;
+};
+
+Branch branch_text(std::uint32_t bits) {
+  if (bits & kBranchUnknown) return {"unknown", "unknown", "unknown"};
+  return {(bits & kBranchShoulderLeft) ? "left" : "right", (bits & kBranchElbowUp) ? "up" : "down",
+          (bits & kBranchWristFlip) ? "flipped" : "not_flipped"};
+}
+
+const IkSolver& pick_solver(const Robot& robot, const std::string& name) {
+  if (!name.empty()) {
+    if (const auto* ik = robot.find<IkSolver>(name)) return *ik;
+    throw Error("--solver '" + name + "' is not an enabled ik_solver instance of " + robot.manifest().file);
+  }
+  const std::vector<Plugin*> all = robot.all(PluginKind::kIkSolver);
+  if (all.empty()) throw Error(robot.manifest().file + " has no enabled ik_solver plugin");
+  return *static_cast<const IkSolver*>(all.front());
+}
+
+// arm_base_T_ee for a world EE pose and a planar chassis pose.
+Eigen::Isometry3d arm_base_target(const RobotModel& m, const double* pose, const Pose2& base) {
+  const Eigen::Isometry3d world_T_ee = make_pose({pose[0], pose[1], pose[2]}, {pose[3], pose[4], pose[5]});
+  return (to_isometry(base) * m.chassis_T_arm_base()).inverse() * world_T_ee;
+}
+
+class Solver {
+ public:
+  Solver(const Robot& robot, const IkOptions& o) : robot_(robot), ik_(pick_solver(robot, o.solver)) {
+    workspace_ = ik_.make_workspace();
+    if (!o.seed.empty()) {
+      if (static_cast<int>(o.seed.size()) != robot.model().dof()) {
+        throw Error("--seed needs " + std::to_string(robot.model().dof()) + " joint values (rad)");
+      }
+      seed_.resize(robot.model().dof());
+      for (int i = 0; i < seed_.size(); ++i) seed_[i] = o.seed[i];
+    }
+  }
+  ~Solver() { workspace_.reset(); }
+  Status solve(const double* pose, const Pose2& base, IkSolutions& out) {
+    IkRequest request;
+    request.target = arm_base_target(robot_.model(), pose, base);
+    request.seed = seed_.size() > 0 ? &seed_ : nullptr;
+    return ik_.solve(request, out, *workspace_);
+  }
+
+ private:
+  const Robot& robot_;
+  const IkSolver& ik_;
+  std::unique_ptr<Workspace> workspace_;
+  JointVector seed_;
+};
+
+int run_single(const Robot& robot, const IkOptions& o) {
+  Solver solver(robot, o);
+  const Pose2 base{o.base[0], o.base[1], o.base[2]};
+  IkSolutions out;
+  const Status status = solver.solve(o.pose.data(), base, out);
+  Json solutions = Json::array();
+  for (int s = 0; s < out.count; ++s) {
+    const IkSolution& sol = out.items[s];
+    const Branch b = branch_text(sol.branch);
+    solutions.push_back({{"q", std::vector<double>(sol.q.data(), sol.q.data() + sol.q.size())},
+                         {"shoulder", b.shoulder},
+                         {"elbow", b.elbow},
+                         {"wrist", b.wrist},
+                         {"position_error_m", sol.position_error},
+                         {"orientation_error_rad", sol.orientation_error}});
+  }
+  Json result = {{"robot", robot.manifest().robot_name},
+                 {"status", to_string(status)},
+                 {"target_world",
+                  pose_json(make_pose({o.pose[0], o.pose[1], o.pose[2]}, {o.pose[3], o.pose[4], o.pose[5]}))},
+                 {"base", {{"x", base.x}, {"y", base.y}, {"yaw", base.yaw}}},
+                 {"solutions", solutions}};
+  print_json(result);
+  return out.count > 0 ? 0 : kExitNoSolution;
+}
+
+// Reads "x,y,z,roll,pitch,yaw[,base_x,base_y,base_yaw]" rows after a header line.
+std::vector<std::array<double, 9>> read_poses(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError({path, 0, 0}, "", "cannot open the poses file");
+  std::vector<std::array<double, 9>> rows;
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty() || line[0] == '#') continue;
+    if (line_number == 1 && line.find_first_of("xyzXYZ") != std::string::npos) continue;  // header
+    std::array<double, 9> row{};
+    std::stringstream cells(line);
+    std::string cell;
+    int column = 0;
+    while (std::getline(cells, cell, ',')) {
+      if (column >= 9) throw ConfigError({path, line_number, 0}, "", "more than 9 columns");
+      std::size_t used = 0;
+      try {
+        row[column] = std::stod(cell, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      const bool blank_tail = cell.find_first_not_of(" \t\r", used) == std::string::npos;
+      if (used == 0 || !blank_tail || !std::isfinite(row[column])) {
+        static const char* const kNames[] = {"x",   "y",      "z",      "roll",    "pitch",
+                                             "yaw", "base_x", "base_y", "base_yaw"};
+        throw ConfigError({path, line_number, column + 1}, kNames[column],
+                          "not a finite number: '" + cell + "'");
+      }
+      ++column;
+    }
+    if (column != 6 && column != 9) {
+      throw ConfigError({path, line_number, 0}, "",
+                        "expected 6 (x,y,z,roll,pitch,yaw) or 9 (+ base_x,base_y,base_yaw) columns, found " +
+                            std::to_string(column));
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+int run_batch(const Robot& robot, const IkOptions& o) {
+  if (o.output.empty()) throw Error("--poses needs -o OUT.csv");
+  const auto rows = read_poses(o.poses_file);
+  Solver solver(robot, o);
+  const std::string partial = o.output + ".partial";
+  {
+    std::ofstream csv(partial);
+    if (!csv) throw Error("cannot write " + partial);
+    csv.precision(17);
+    csv << "row,status,solution,shoulder,elbow,wrist";
+    for (int i = 1; i <= robot.model().dof(); ++i) csv << ",q" << i;
+    csv << ",position_error_m,orientation_error_rad\n";
+    IkSolutions out;
+    int solved = 0;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const Status status = solver.solve(rows[r].data(), Pose2{rows[r][6], rows[r][7], rows[r][8]}, out);
+      solved += out.count > 0 ? 1 : 0;
+      if (out.count == 0) {
+        csv << r << ',' << to_string(status) << ",,,,";
+        for (int i = 0; i < robot.model().dof(); ++i) csv << ',';
+        csv << ",\n";
+      }
+      for (int s = 0; s < out.count; ++s) {
+        const Branch b = branch_text(out.items[s].branch);
+        csv << r << ',' << to_string(status) << ',' << s << ',' << b.shoulder << ',' << b.elbow << ','
+            << b.wrist;
+        for (int i = 0; i < out.items[s].q.size(); ++i) csv << ',' << out.items[s].q[i];
+        csv << ',' << out.items[s].position_error << ',' << out.items[s].orientation_error << '\n';
+      }
+      if (rows.size() >= 1000 && (r + 1) % (rows.size() / 10) == 0) {
+        std::cerr << "emma ik: " << (r + 1) << " / " << rows.size() << " poses\n";
+      }
+    }
+    if (!csv) throw Error("writing " + partial + " failed");
+    std::cerr << "emma ik: " << solved << " of " << rows.size() << " poses solved, written to " << o.output
+              << "\n";
+  }
+  std::filesystem::rename(partial, o.output);  // the output appears complete or not at all
+  return 0;
+}
+
+}  // namespace
+
+void add_ik_command(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "ik", "Inverse kinematics: every solution with its branch labels (JSON), or a batch from CSV to CSV");
+  auto o = std::make_shared<IkOptions>();
+  cmd->add_option("MANIFEST", o->manifest, "robot manifest (YAML)")->required()->check(CLI::ExistingFile);
+  auto* pose =
+      cmd->add_option("--pose", o->pose, "EE pose in the world: x y z (m) roll pitch yaw (rad, URDF rpy)")
+          ->expected(6);
+  auto* poses =
+      cmd->add_option("--poses", o->poses_file,
+                      "CSV of poses: x,y,z,roll,pitch,yaw[,base_x,base_y,base_yaw], one per row, header "
+                      "optional")
+          ->check(CLI::ExistingFile);
+  pose->excludes(poses);
+  cmd->add_option("--base", o->base, "planar chassis pose x y yaw (m, m, rad) for --pose; default 0 0 0")
+      ->expected(3);
+  cmd->add_option("--seed", o->seed, "joint values (rad) to sort solutions by / start iterative solvers from")
+      ->expected(1, kMaxDof);
+  cmd->add_option("--solver", o->solver, "ik_solver instance of the manifest (default: the first one)");
+  cmd->add_option("-o,--output", o->output, "CSV written for --poses (complete or not at all)");
+  cmd->callback([o, pose, poses] {
+    if (pose->count() == 0 && poses->count() == 0) throw CLI::RequiredError("--pose or --poses");
+    const std::unique_ptr<Robot> robot = Robot::load(o->manifest);
+    const int code = o->poses_file.empty() ? run_single(*robot, *o) : run_batch(*robot, *o);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace emma::cli

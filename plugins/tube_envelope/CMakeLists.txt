@@ -1,0 +1,2 @@
+emma_add_plugin(tube_envelope SOURCES tube_envelope.cpp)
+emma_install_plugin(tube_envelope)

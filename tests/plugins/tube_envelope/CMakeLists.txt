@@ -1,0 +1,5 @@
+add_executable(test_tube_envelope test_tube_envelope.cpp)
+target_link_libraries(test_tube_envelope PRIVATE emma_kernel emma_warnings GTest::gtest_main)
+target_compile_definitions(test_tube_envelope PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_tube_envelope tube_envelope)
+gtest_discover_tests(test_tube_envelope DISCOVERY_TIMEOUT 60)
