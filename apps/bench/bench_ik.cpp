@@ -49,55 +49,38 @@ const std::vector<Case>& cases() {
   return c;
 }
 
-void BM_UrIkAllSolutions(benchmark::State& state) {
-  const auto* ik = robot().find<emma::IkSolver>("ik");
+// One IK instance of the manifest, solving the case ring; `seeded` passes each case's nearby seed (ur_ik then
+// also sorts by it and shifts to the nearest 2 pi representative; dls_ik needs it).
+void solve_cases(benchmark::State& state, const char* instance, bool seeded) {
+  const auto* ik = robot().find<emma::IkSolver>(instance);
   auto ws = ik->make_workspace();
   emma::IkSolutions out;
   std::size_t k = 0;
-  int solutions = 0;
-  for (auto _ : state) {
-    emma::IkRequest request;
-    request.target = cases()[k++ & 255].target;
-    ik->solve(request, out, *ws);
-    solutions += out.count;
-    benchmark::DoNotOptimize(out.items[0].q.data());
-  }
-  state.counters["solutions_per_call"] = benchmark::Counter(solutions, benchmark::Counter::kAvgIterations);
-}
-BENCHMARK(BM_UrIkAllSolutions);
-
-void BM_UrIkSeeded(benchmark::State& state) {
-  const auto* ik = robot().find<emma::IkSolver>("ik");
-  auto ws = ik->make_workspace();
-  emma::IkSolutions out;
-  std::size_t k = 0;
+  int solutions = 0, ok = 0, calls = 0;
   for (auto _ : state) {
     const Case& c = cases()[k++ & 255];
     emma::IkRequest request;
     request.target = c.target;
-    request.seed = &c.seed;
-    ik->solve(request, out, *ws);
-    benchmark::DoNotOptimize(out.items[0].q.data());
-  }
-}
-BENCHMARK(BM_UrIkSeeded);
-
-void BM_DlsIkNearSeed(benchmark::State& state) {
-  const auto* ik = robot().find<emma::IkSolver>("iterative_ik");
-  auto ws = ik->make_workspace();
-  emma::IkSolutions out;
-  std::size_t k = 0;
-  int ok = 0, calls = 0;
-  for (auto _ : state) {
-    const Case& c = cases()[k++ & 255];
-    emma::IkRequest request;
-    request.target = c.target;
-    request.seed = &c.seed;
+    request.seed = seeded ? &c.seed : nullptr;
     ok += ik->solve(request, out, *ws) == emma::Status::kOk ? 1 : 0;
+    solutions += out.count;
     ++calls;
     benchmark::DoNotOptimize(out.items[0].q.data());
   }
+  state.counters["solutions_per_call"] = static_cast<double>(solutions) / calls;
   state.counters["success_rate"] = static_cast<double>(ok) / calls;
+}
+
+void BM_UrIkAllSolutions(benchmark::State& state) {
+  solve_cases(state, "ik", false);
+}
+BENCHMARK(BM_UrIkAllSolutions);
+void BM_UrIkSeeded(benchmark::State& state) {
+  solve_cases(state, "ik", true);
+}
+BENCHMARK(BM_UrIkSeeded);
+void BM_DlsIkNearSeed(benchmark::State& state) {
+  solve_cases(state, "iterative_ik", true);
 }
 BENCHMARK(BM_DlsIkNearSeed);
 

@@ -1,6 +1,7 @@
 // The `emma` command line end to end: outputs checked against the kernel, errors against their messages.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -19,7 +20,10 @@ struct Result {
 };
 
 Result run(const std::string& args) {
-  const std::string err_file = ::testing::TempDir() + "emma_cli_stderr.txt";
+  // One file per process and call: ctest runs these tests in parallel processes.
+  static int calls = 0;
+  const std::string err_file = ::testing::TempDir() + "emma_cli_stderr_" + std::to_string(getpid()) + "_" +
+                               std::to_string(calls++) + ".txt";
   const std::string command = std::string(EMMA_BINARY) + " " + args + " 2>" + err_file;
   Result r;
   FILE* pipe = popen(command.c_str(), "r");
@@ -33,6 +37,7 @@ Result run(const std::string& args) {
     while ((n = fread(buffer.data(), 1, buffer.size(), f)) > 0) r.err.append(buffer.data(), n);
     fclose(f);
   }
+  std::remove(err_file.c_str());
   return r;
 }
 
