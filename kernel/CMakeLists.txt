@@ -7,13 +7,14 @@ add_library(emma_kernel SHARED
   src/robot.cpp
   src/robot_model.cpp
   src/scenario.cpp
+  src/world.cpp
   src/yaml_reader.cpp)
 add_library(emma::kernel ALIAS emma_kernel)
 target_include_directories(emma_kernel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(emma_kernel
   PUBLIC emma_interfaces spdlog::spdlog
-  PRIVATE emma_warnings yaml-cpp urdfdom::urdfdom_model ${CMAKE_DL_LIBS})
+  PRIVATE emma_warnings yaml-cpp urdfdom::urdfdom_model octomap ${CMAKE_DL_LIBS})
 set_target_properties(emma_kernel PROPERTIES OUTPUT_NAME emma_kernel EXPORT_NAME kernel
                                              VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 install(TARGETS emma_kernel EXPORT emmaTargets

@@ -3,3 +3,4 @@
 add_subdirectory(ur_ik)
 add_subdirectory(dls_ik)
 add_subdirectory(tube_envelope)
+add_subdirectory(esdf)

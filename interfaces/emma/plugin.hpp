@@ -15,8 +15,9 @@
 
 namespace emma {
 
-class RobotModel;  // kernel type (emma/kernel/robot_model.hpp); plugins may include the kernel's public
-                   // headers
+// Kernel types (emma/kernel/robot_model.hpp, emma/kernel/world.hpp); plugins may include the kernel headers.
+class RobotModel;
+struct World;
 
 // Mutable scratch owned by the caller, made by the instance it will be used with. Instances are immutable
 // after creation, so one instance can serve several threads, each with its own workspace. A workspace must be
@@ -42,6 +43,8 @@ class EMMA_INTERFACE PluginContext {
   virtual const ParameterSet& parameters() const noexcept = 0;
   // The robot of the manifest, or nullptr when the plugin is created without one (unit tests).
   virtual const RobotModel* robot() const noexcept = 0;
+  // The scenario's world, or nullptr when the robot is loaded without a scenario (`emma info`).
+  virtual const World* world() const noexcept = 0;
   // Another instance of the given kind, by instance name, created earlier in the manifest; nullptr if absent.
   // This is how a plugin uses another plugin without naming a concrete library (e.g. F3B asks for an
   // IkSolver).

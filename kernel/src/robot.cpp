@@ -15,6 +15,7 @@ class Context final : public PluginContext {
   const std::string& instance_name() const noexcept override { return instance_; }
   const ParameterSet& parameters() const noexcept override { return params_; }
   const RobotModel* robot() const noexcept override { return &robot_.model(); }
+  const World* world() const noexcept override { return robot_.world(); }
   Plugin* find_instance(PluginKind kind, std::string_view name) const noexcept override {
     return robot_.find(kind, name);
   }
@@ -49,8 +50,8 @@ RobotModel build_model(const Manifest& m) {
 
 }  // namespace
 
-Robot::Robot(Manifest manifest, RobotModel model, PluginLoader loader)
-    : manifest_(std::move(manifest)), model_(std::move(model)), loader_(std::move(loader)) {}
+Robot::Robot(Manifest manifest, RobotModel model, PluginLoader loader, const World* world)
+    : manifest_(std::move(manifest)), model_(std::move(model)), loader_(std::move(loader)), world_(world) {}
 
 Robot::~Robot() {
   while (!plugins_.empty()) plugins_.pop_back();  // reverse creation order
@@ -63,7 +64,7 @@ std::unique_ptr<Robot> Robot::load(const std::string& manifest_path, const Robot
   folders.insert(folders.end(), manifest.plugin_paths.begin(), manifest.plugin_paths.end());
   folders.push_back(manifest.directory);
   std::unique_ptr<Robot> robot(
-      new Robot(std::move(manifest), std::move(model), PluginLoader(std::move(folders))));
+      new Robot(std::move(manifest), std::move(model), PluginLoader(std::move(folders)), options.world));
 
   for (const auto& [instance, raw] : options.overrides) {
     bool known = false;

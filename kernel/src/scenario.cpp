@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "emma/kernel/log.hpp"
+#include "world_parser.hpp"
 #include "yaml_reader.hpp"
 
 namespace emma {
@@ -39,7 +40,8 @@ Scenario load_scenario(const std::string& path) {
       }
     }
   }
-  for (const char* section : {"world", "task", "execution"}) {
+  if (root.has("world")) s.world = parse_world(root.child("world"), s.directory);
+  for (const char* section : {"task", "execution"}) {
     if (root.has(section)) {
       root.child(section).expect_map();
       s.sections_present.emplace_back(section);
@@ -50,7 +52,9 @@ Scenario load_scenario(const std::string& path) {
 
 std::unique_ptr<Robot> load_robot(const Scenario& scenario) {
   try {
-    return Robot::load(scenario.robot_manifest, scenario.robot_options);
+    RobotLoadOptions options = scenario.robot_options;
+    options.world = scenario.world.get();
+    return Robot::load(scenario.robot_manifest, options);
   } catch (const ConfigError& e) {
     // Errors inside the manifest already name it; say which scenario led there.
     if (e.where().file == scenario.file) throw;

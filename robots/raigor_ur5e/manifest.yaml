@@ -38,6 +38,10 @@ plugins:
       footprint_height: 0.15
       footprint_points_per_side: 4
       footprint_radius: 0.15
+  - name: field                 # the scenario world's signed distance field (Sec. III-B)
+    plugin: esdf
+    kind: distance_field
+    params: {unknown_space: occupied, outside_distance: 0.0}
   - name: manipulability        # issue 5: Eq. (7)-(8), Omega_m = 50
     plugin: manipulability
     library: emma_costs

@@ -69,12 +69,13 @@ TEST(Parameters, SchemaChecks) {
 TEST(Parameters, StringListsCheckEachChoice) {
   const char* const links[] = {"a", "b", nullptr};
   const ParamSpec specs[] = {{"chain", ParamType::kStringList, "[a, b]", 0, 0, 0, links, "", "links"}};
-  const ParameterSet p =
-      validate_parameters(descriptor(specs, 1), {{"chain", "[b, a, b]", "p.chain", {"m.yaml", 2, 3}}}, {}, "p");
+  const ParameterSet p = validate_parameters(descriptor(specs, 1),
+                                             {{"chain", "[b, a, b]", "p.chain", {"m.yaml", 2, 3}}}, {}, "p");
   EXPECT_EQ(p.get_strings("chain"), (std::vector<std::string>{"b", "a", "b"}));
   EXPECT_EQ(format_value(p.values().at("chain")), "[b, a, b]");
-  EXPECT_THROW(validate_parameters(descriptor(specs, 1), {{"chain", "[a, c]", "p.chain", {"m.yaml", 2, 3}}}, {}, "p"),
-               ConfigError);
+  EXPECT_THROW(
+      validate_parameters(descriptor(specs, 1), {{"chain", "[a, c]", "p.chain", {"m.yaml", 2, 3}}}, {}, "p"),
+      ConfigError);
 }
 
 TEST(Parameters, FormatValueRoundTrips) {

@@ -24,6 +24,7 @@ class TestContext final : public PluginContext {
   const std::string& instance_name() const noexcept override { return name_; }
   const ParameterSet& parameters() const noexcept override { return params_; }
   const RobotModel* robot() const noexcept override { return nullptr; }
+  const World* world() const noexcept override { return nullptr; }
   Plugin* find_instance(PluginKind, std::string_view) const noexcept override { return nullptr; }
   std::string resolve_path(std::string_view p) const override { return std::string(p); }
 

@@ -27,6 +27,7 @@ struct RobotLoadOptions {
   std::vector<std::pair<std::string, RawParameter>> overrides;
   SourceLocation overrides_where;                 // where the overrides come from, for unknown instance names
   std::vector<std::string> extra_plugin_folders;  // searched first
+  const World* world = nullptr;  // handed to plugins (PluginContext::world); must outlive the Robot
 };
 
 class EMMA_API Robot {
@@ -40,6 +41,7 @@ class EMMA_API Robot {
   const Manifest& manifest() const noexcept { return manifest_; }
   const RobotModel& model() const noexcept { return model_; }
   const PluginLoader& loader() const noexcept { return loader_; }
+  const World* world() const noexcept { return world_; }
   const std::vector<LoadedPlugin>& plugins() const noexcept { return plugins_; }
 
   // The enabled instance of that name and kind, or nullptr.
@@ -52,10 +54,11 @@ class EMMA_API Robot {
   std::vector<Plugin*> all(PluginKind kind) const;
 
  private:
-  Robot(Manifest manifest, RobotModel model, PluginLoader loader);
+  Robot(Manifest manifest, RobotModel model, PluginLoader loader, const World* world);
   Manifest manifest_;
   RobotModel model_;
   PluginLoader loader_;
+  const World* world_;
   std::vector<LoadedPlugin> plugins_;  // destroyed (in reverse) before loader_ releases the libraries
 };
 

@@ -8,6 +8,7 @@
 
 #include "emma/kernel/export.hpp"
 #include "emma/kernel/robot.hpp"
+#include "emma/kernel/world.hpp"
 
 namespace emma {
 
@@ -20,7 +21,8 @@ struct Scenario {
   SourceLocation robot_where;
   std::uint64_t seed = 0;
   RobotLoadOptions robot_options;             // the plugins: overrides
-  std::vector<std::string> sections_present;  // world / task / execution, as written
+  std::shared_ptr<const World> world;         // null when the scenario has no world section
+  std::vector<std::string> sections_present;  // task / execution, as written (parsed by the parts using them)
 };
 
 // Parses and validates the structure; throws ConfigError naming file, line and field.

@@ -1,0 +1,83 @@
+// The world of a scenario: primitive obstacles, a terrain heightmap and an optional OctoMap, plus the dense
+// occupancy grid they rasterise to (what the distance field and the octree are built from).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "emma/kernel/errors.hpp"
+#include "emma/kernel/export.hpp"
+#include "emma/types.hpp"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace emma {
+
+struct WorldShape {
+  enum class Type { kBox, kCylinder, kSphere, kPlane };
+  Type type = Type::kBox;
+  std::string name;
+  Eigen::Isometry3d pose =
+      Eigen::Isometry3d::Identity();  // world_T_shape; cylinders along z, planes normal z
+  // box: size x y z; cylinder: radius, length, 0; sphere: radius, 0, 0;
+  // plane: extent x, y and thickness (a slab whose top face is the plane); extent 0 = unbounded half-space
+  // below the plane.
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  SourceLocation where;
+};
+
+// Exact signed distance (m) from p to the shape's surface, negative inside.
+EMMA_API double signed_distance(const WorldShape& shape, const Eigen::Vector3d& p);
+
+// Ground height over the plane; everything below it is solid.
+struct Terrain {
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // world x, y of sample (0, 0)
+  double resolution = 0.0;                           // m between samples; 0 = no terrain
+  int nx = 0, ny = 0;
+  std::vector<double> heights;  // heights[iy * nx + ix], m
+  bool empty() const { return nx == 0 || ny == 0; }
+  // Bilinear height at (x, y), clamped to the map's edge.
+  EMMA_API double height(double x, double y) const;
+};
+
+struct WorldBounds {
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+};
+
+// Parsed from a scenario's `world:` section (emma::load_scenario; see README, "Worlds").
+struct World {
+  std::string file;          // the scenario it came from
+  double resolution = 0.05;  // m per cell of the occupancy grid, field and octree
+  WorldBounds bounds;
+  std::vector<WorldShape> shapes;
+  Terrain terrain;
+  std::shared_ptr<const octomap::OcTree> octomap;  // loaded map, or null
+  std::string octomap_file;
+};
+
+// Dense occupancy over the bounds; cell (ix, iy, iz) has its centre at origin + (i + 0.5) * resolution.
+struct OccupancyGrid {
+  enum : std::uint8_t { kFree = 0, kOccupied = 1, kUnknown = 2 };
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double resolution = 0.0;
+  int nx = 0, ny = 0, nz = 0;
+  std::vector<std::uint8_t> cells;  // index ix + nx * (iy + ny * iz)
+  std::size_t index(int ix, int iy, int iz) const {
+    return static_cast<std::size_t>(ix) +
+           static_cast<std::size_t>(nx) * (iy + static_cast<std::size_t>(ny) * iz);
+  }
+  Eigen::Vector3d centre(int ix, int iy, int iz) const {
+    return origin + resolution * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
+  }
+};
+
+// Rasterises shapes, terrain and octomap into the grid (cells whose centre is inside an obstacle are
+// occupied; octomap cells it has not observed are unknown).
+EMMA_API OccupancyGrid rasterize(const World& world);
+
+}  // namespace emma

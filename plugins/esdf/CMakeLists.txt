@@ -1,0 +1,4 @@
+find_package(Threads REQUIRED)
+emma_add_plugin(esdf SOURCES esdf.cpp edt.cpp LIBRARIES Threads::Threads)
+target_include_directories(esdf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+emma_install_plugin(esdf)

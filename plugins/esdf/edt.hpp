@@ -1,0 +1,16 @@
+// Exact Euclidean distance transforms over a dense 3-D grid, linear in the number of cells: the separable
+// lower-envelope-of-parabolas method of Felzenszwalb and Huttenlocher ("Distance Transforms of Sampled
+// Functions", Theory of Computing 2012), written here from the paper.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace emma::edt {
+
+// Squared distance (in cells) from every cell to the nearest site, a cell where (solid[i] != 0) ==
+// sites_solid, index ix + nx * (iy + ny * iz), into out[nx * ny * nz]. Cells with no site anywhere get kFar.
+inline constexpr float kFar = 1e18f;
+void squared_distance(const std::uint8_t* solid, bool sites_solid, int nx, int ny, int nz, float* out);
+
+}  // namespace emma::edt
