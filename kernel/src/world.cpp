@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -437,6 +438,35 @@ OccupancyGrid rasterize(const World& w) {
         }
   }
   return g;
+}
+
+std::shared_ptr<octomap::OcTree> to_octree(const OccupancyGrid& g) {
+  auto tree = std::make_shared<octomap::OcTree>(g.resolution);
+  for (int iz = 0; iz < g.nz; ++iz)
+    for (int iy = 0; iy < g.ny; ++iy)
+      for (int ix = 0; ix < g.nx; ++ix) {
+        const std::uint8_t cell = g.cells[g.index(ix, iy, iz)];
+        if (cell == OccupancyGrid::kUnknown) continue;
+        const Eigen::Vector3d c = g.centre(ix, iy, iz);
+        tree->updateNode(
+            octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())),
+            cell == OccupancyGrid::kOccupied, true);
+      }
+  tree->updateInnerOccupancy();
+  tree->prune();
+  return tree;
+}
+
+void save_octree(const OccupancyGrid& grid, const std::string& path) {
+  const std::shared_ptr<octomap::OcTree> tree = to_octree(grid);
+  const bool binary = path.size() > 3 && path.compare(path.size() - 3, 3, ".bt") == 0;
+  const std::string partial = path + ".partial";
+  const bool written = binary ? tree->writeBinary(partial) : tree->write(partial);
+  if (!written) {
+    std::filesystem::remove(partial);
+    throw Error("cannot write OctoMap '" + path + "'");
+  }
+  std::filesystem::rename(partial, path);
 }
 
 }  // namespace emma

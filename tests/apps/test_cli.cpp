@@ -9,7 +9,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "emma/distance_field.hpp"
 #include "emma/kernel/robot.hpp"
+#include "emma/kernel/scenario.hpp"
 
 namespace {
 
@@ -46,7 +48,7 @@ const std::string kUr5e = kSource + "/robots/raigor_ur5e/manifest.yaml";
 const std::string kUr10e = kSource + "/robots/raigor_ur10e/manifest.yaml";
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* args : {"--help", "info --help", "fk --help", "ik --help"}) {
+  for (const char* args : {"--help", "info --help", "fk --help", "ik --help", "world --help"}) {
     const Result r = run(args);
     EXPECT_EQ(r.exit_code, 0) << args;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << ": " << r.out;
@@ -200,6 +202,47 @@ TEST(Cli, IkBatchWithABadCellNamesLineAndColumnAndWritesNothing) {
   EXPECT_NE(r.err.find("emma_bad_poses.csv:3:3: field 'z': not a finite number: 'zero'"), std::string::npos)
       << r.err;
   EXPECT_FALSE(std::ifstream(out).good());
+}
+
+TEST(Cli, WorldWritesAnOctomapAndSlicesThatMatchTheField) {
+  const std::string dir = ::testing::TempDir();
+  const std::string scenario = kSource + "/tests/data/worlds/primitives.yaml";
+  const std::string bt = dir + "emma_cli_map.bt", png = dir + "emma_cli_slice.png",
+                    csv = dir + "emma_cli_slice.csv";
+  for (const std::string& f : {bt, png, csv}) std::remove(f.c_str());
+  const Result r = run("world " + scenario + " --save " + bt + " --slice z=0.8 -o " + png);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("80 x 80 x 40"), std::string::npos) << r.out;
+  std::ifstream image(png, std::ios::binary);
+  char signature[8] = {};
+  image.read(signature, 8);
+  EXPECT_EQ(std::string(signature + 1, 3), "PNG");
+  char header[16] = {};
+  image.read(header, 16);                                  // IHDR length, type, width, height
+  EXPECT_EQ(static_cast<unsigned char>(header[11]), 80u);  // width 80 (low byte)
+  EXPECT_TRUE(std::ifstream(bt).good());
+
+  const Result c = run("world " + scenario + " --slice z=0.8 -o " + csv);
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  emma::Scenario s = emma::load_scenario(scenario);
+  const auto robot = emma::load_robot(s);
+  const auto* field = robot->find<emma::DistanceField>("field");
+  std::ifstream rows(csv);
+  std::string line;
+  std::getline(rows, line);
+  EXPECT_EQ(line, "x,y,distance_m");
+  int n = 0;
+  while (std::getline(rows, line)) {
+    double x = 0, y = 0, d = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &x, &y, &d), 3) << line;
+    EXPECT_NEAR(d, field->distance({x, y, 0.8}), 1e-4);
+    ++n;
+  }
+  EXPECT_EQ(n, 80 * 80);
+
+  const Result outside = run("world " + scenario + " --slice z=5 -o " + csv);
+  EXPECT_EQ(outside.exit_code, 1);
+  EXPECT_NE(outside.err.find("outside the world's bounds"), std::string::npos) << outside.err;
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 add_executable(test_esdf test_esdf.cpp test_edt.cpp ${PROJECT_SOURCE_DIR}/plugins/esdf/edt.cpp)
 target_include_directories(test_esdf PRIVATE ${PROJECT_SOURCE_DIR}/plugins/esdf)
-target_link_libraries(test_esdf PRIVATE emma_kernel emma_warnings GTest::gtest_main)
+target_link_libraries(test_esdf PRIVATE emma_kernel emma_warnings GTest::gtest_main octomap)
 target_compile_definitions(test_esdf PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_esdf esdf)
 gtest_discover_tests(test_esdf DISCOVERY_TIMEOUT 60)

@@ -1,10 +1,14 @@
 // The esdf plugin against the analytic distance to the scenario's primitives.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "emma/distance_field.hpp"
 #include "emma/kernel/scenario.hpp"
+
+#include <octomap/OcTree.h>
 
 namespace emma {
 namespace {
@@ -102,6 +106,75 @@ TEST(Esdf, WithoutAWorldEveryQueryIsOutside) {
   const auto* field = robot->find<DistanceField>("field");
   ASSERT_NE(field, nullptr);
   EXPECT_EQ(field->distance({0.0, 0.0, 0.5}), 0.0);
+}
+
+// A scenario written at test time (the OctoMap path must be beside it).
+std::string write_scenario(const std::string& dir, const std::string& world,
+                           const std::string& field_params) {
+  std::filesystem::create_directories(dir);
+  std::ofstream f(dir + "scenario.yaml");
+  f << "name: generated\nrobot: " << kSource
+    << "/robots/raigor_ur5e/manifest.yaml\nplugins:\n  field: " << field_params << "\nworld:\n"
+    << world;
+  return dir + "scenario.yaml";
+}
+
+TEST(Esdf, OctomapRoundTripGivesTheSameField) {
+  Loaded primitives;
+  const std::string dir = ::testing::TempDir() + "emma_esdf_round_trip/";
+  std::filesystem::create_directories(dir);
+  save_octree(rasterize(*primitives.scenario.world), dir + "map.bt");
+  const auto voxel_field = [](const std::string& scenario) {
+    Scenario s = load_scenario(scenario);
+    return std::make_pair(s, load_robot(s));
+  };
+  // The voxel fields (exact_band 0: the OctoMap has no analytic shapes) of the primitives and of their map.
+  auto [a_scenario, a] = voxel_field(write_scenario(
+      dir + "a/",
+      "  resolution: 0.05\n  bounds: {min: [-2.0, -2.0, 0.0], max: [2.0, 2.0, 2.0]}\n  obstacles:\n" +
+          std::string(
+              "    - {type: box, position: [-1.0, -1.0, 0.5], rpy: [0.0, 0.0, 0.4], size: [0.6, 0.4, 0.8]}\n"
+              "    - {type: cylinder, position: [1.0, -1.0, 0.8], rpy: [0.3, 0.0, 0.0], radius: 0.2, length: "
+              "1.0}\n"
+              "    - {type: sphere, position: [1.0, 1.0, 1.2], radius: 0.35}\n"
+              "    - {type: plane, position: [-1.0, 1.0, 1.0], rpy: [0.0, 0.2, 0.0], size: [0.8, 0.6], "
+              "thickness: 0.1}\n"),
+      "{exact_band: 0}"));
+  auto [b_scenario, b] = voxel_field(write_scenario(
+      dir,
+      "  resolution: 0.05\n  bounds: {min: [-2.0, -2.0, 0.0], max: [2.0, 2.0, 2.0]}\n  octomap: map.bt\n",
+      "{exact_band: 0}"));
+  const DistanceField* fa = a->find<DistanceField>("field");
+  const DistanceField* fb = b->find<DistanceField>("field");
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> x(-2.0, 2.0), z(0.0, 2.0);
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector3d p(x(rng), x(rng), z(rng));
+    ASSERT_EQ(fa->distance(p), fb->distance(p)) << p.transpose();
+  }
+}
+
+TEST(Esdf, UnknownSpaceCountsAsConfigured) {
+  const std::string dir = ::testing::TempDir() + "emma_esdf_unknown/";
+  std::filesystem::create_directories(dir);
+  octomap::OcTree tree(0.1);
+  tree.updateNode(octomap::point3d(0.05f, 0.05f, 0.05f),
+                  false);  // observed free corners; the middle is unknown
+  tree.updateNode(octomap::point3d(0.95f, 0.95f, 0.95f), false);
+  ASSERT_TRUE(tree.writeBinary(dir + "part.bt"));
+  const std::string world =
+      "  resolution: 0.1\n  bounds: {min: [0, 0, 0], max: [2, 1, 1]}\n  octomap: part.bt\n";
+  for (const char* mode : {"occupied", "free"}) {
+    const Scenario s =
+        load_scenario(write_scenario(dir, world, std::string("{unknown_space: ") + mode + "}"));
+    const auto robot = load_robot(s);
+    const double d = robot->find<DistanceField>("field")->distance({0.55, 0.55, 0.55});
+    if (std::string(mode) == "occupied") {
+      EXPECT_LT(d, 0.0);
+    } else {
+      EXPECT_GT(d, 0.0);
+    }
+  }
 }
 
 }  // namespace

@@ -80,4 +80,10 @@ struct OccupancyGrid {
 // occupied; octomap cells it has not observed are unknown).
 EMMA_API OccupancyGrid rasterize(const World& world);
 
+// The grid as an OctoMap at the grid's resolution (free and occupied cells; unknown ones left out), pruned.
+EMMA_API std::shared_ptr<octomap::OcTree> to_octree(const OccupancyGrid& grid);
+
+// Writes to_octree(grid) as .bt (binary) or .ot (full), complete or not at all; throws emma::Error.
+EMMA_API void save_octree(const OccupancyGrid& grid, const std::string& path);
+
 }  // namespace emma
