@@ -32,6 +32,7 @@ find_package(yaml-cpp REQUIRED CONFIG)
 find_package(spdlog 1.10 REQUIRED CONFIG)
 find_package(urdfdom REQUIRED CONFIG)
 find_package(octomap 1.9 REQUIRED CONFIG)
+find_package(fcl 0.7 REQUIRED CONFIG)
 
 add_library(emma_warnings INTERFACE)
 target_compile_options(emma_warnings INTERFACE -Wall -Wextra -Wpedantic -Wnon-virtual-dtor -Woverloaded-virtual)

@@ -16,6 +16,7 @@ packages=(
   cmake g++ make pkg-config
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   liburdfdom-dev liburdfdom-headers-dev libconsole-bridge-dev
+  liboctomap-dev libfcl-dev libccd-dev libdynamicedt3d-dev
   libcli11-dev nlohmann-json3-dev
   libgtest-dev googletest libbenchmark-dev
   liborocos-kdl-dev

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "emma/distance_field.hpp"
+#include "emma/kernel/collision_validator.hpp"
 #include "emma/kernel/robot.hpp"
 #include "emma/kernel/world.hpp"
 
@@ -108,6 +109,27 @@ void BM_EsdfQueryGradientAlongPath(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EsdfQueryGradientAlongPath);
+
+void BM_FclWholeBodyCheck(benchmark::State& state) {
+  const emma::RobotModel model = emma::RobotModel::from_urdf_file(
+      EMMA_SOURCE_DIR "/robots/raigor_ur5e/raigor_ur5e.urdf", "base_link", "arm_base_link", "tool0");
+  const emma::CollisionValidator validator(model, world(), emma::Clearances{});
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> xy(-9, 9), angle(-M_PI, M_PI);
+  std::vector<std::pair<Eigen::Isometry3d, emma::JointVector>> samples(64);
+  for (auto& [base, q] : samples) {
+    base = emma::to_isometry(emma::Pose2{xy(rng), xy(rng), angle(rng)});
+    q.resize(6);
+    for (int i = 0; i < 6; ++i) q[i] = angle(rng);
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& [base, q] = samples[k++ & 63];
+    benchmark::DoNotOptimize(validator.check(base, q));
+  }
+  state.SetLabel("13 links vs 41 primitives, distances per link");
+}
+BENCHMARK(BM_FclWholeBodyCheck)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

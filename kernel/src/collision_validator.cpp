@@ -1,0 +1,298 @@
+#include "emma/kernel/collision_validator.hpp"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/fcl.h>
+#include <fcl/geometry/octree/octree.h>
+#include <octomap/OcTree.h>
+
+#include <limits>
+
+namespace emma {
+namespace {
+
+using Object = fcl::CollisionObjectd;
+
+// What a world object is, reachable from FCL callbacks through the object's user data.
+struct Obstacle {
+  std::string name;
+};
+
+struct RobotShape {
+  int link;
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  Eigen::Isometry3d link_T_shape;
+};
+
+fcl::Transform3d to_fcl(const Eigen::Isometry3d& t) {
+  fcl::Transform3d out = fcl::Transform3d::Identity();
+  out.linear() = t.linear();
+  out.translation() = t.translation();
+  return out;
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> world_geometry(const WorldShape& s, Eigen::Isometry3d& pose) {
+  pose = s.pose;
+  switch (s.type) {
+    case WorldShape::Type::kBox:
+      return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
+    case WorldShape::Type::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(s.size[0], s.size[1]);
+    case WorldShape::Type::kSphere:
+      return std::make_shared<fcl::Sphered>(s.size[0]);
+    case WorldShape::Type::kPlane:
+      if (s.size[0] == 0.0) {  // half-space below the plane: FCL keeps n . x <= d, in world coordinates
+        const Eigen::Vector3d n = s.pose.linear().col(2);
+        pose = Eigen::Isometry3d::Identity();
+        return std::make_shared<fcl::Halfspaced>(n, n.dot(s.pose.translation()));
+      }
+      pose = s.pose * Eigen::Translation3d(0, 0, -s.size[2] / 2);
+      return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
+  }
+  return nullptr;
+}
+
+// Terrain and OctoMap occupancy as an octree of its surface cells (interior cells cannot be reached first).
+std::shared_ptr<octomap::OcTree> occupancy_octree(const World& world) {
+  if (world.terrain.empty() && !world.octomap) return nullptr;
+  World without_shapes = world;
+  without_shapes.shapes.clear();
+  const OccupancyGrid g = rasterize(without_shapes);
+  auto tree = std::make_shared<octomap::OcTree>(g.resolution);
+  bool any = false;
+  for (int iz = 0; iz < g.nz; ++iz)
+    for (int iy = 0; iy < g.ny; ++iy)
+      for (int ix = 0; ix < g.nx; ++ix) {
+        if (g.cells[g.index(ix, iy, iz)] != OccupancyGrid::kOccupied) continue;
+        const auto solid = [&](int x, int y, int z) {
+          return x < 0 || y < 0 || z < 0 || x >= g.nx || y >= g.ny || z >= g.nz ||
+                 g.cells[g.index(x, y, z)] == OccupancyGrid::kOccupied;
+        };
+        if (solid(ix - 1, iy, iz) && solid(ix + 1, iy, iz) && solid(ix, iy - 1, iz) &&
+            solid(ix, iy + 1, iz) && solid(ix, iy, iz - 1) && solid(ix, iy, iz + 1)) {
+          continue;
+        }
+        const Eigen::Vector3d c = g.centre(ix, iy, iz);
+        tree->updateNode(
+            octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())),
+            true, true);
+        any = true;
+      }
+  if (!any) return nullptr;
+  tree->updateInnerOccupancy();
+  return tree;
+}
+
+const std::string& obstacle_name(const Object* o) {
+  return static_cast<const Obstacle*>(o->getUserData())->name;
+}
+
+}  // namespace
+
+const char* body_part_name(BodyPart part) {
+  switch (part) {
+    case BodyPart::kBase:
+      return "base";
+    case BodyPart::kArm:
+      return "arm";
+    case BodyPart::kEndEffector:
+      return "end_effector";
+  }
+  return "?";
+}
+
+struct CollisionValidator::Impl {
+  const RobotModel& model;
+  Clearances clearances;
+  std::vector<Obstacle> obstacles;  // stable addresses: reserved before objects point at them
+  std::vector<std::unique_ptr<Object>> world_objects;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  std::vector<RobotShape> robot_shapes;
+  std::vector<BodyPart> parts;  // per link
+
+  Impl(const RobotModel& m, const World& world, const Clearances& c) : model(m), clearances(c) {
+    obstacles.reserve(world.shapes.size() + 1);
+    for (std::size_t i = 0; i < world.shapes.size(); ++i) {
+      const WorldShape& s = world.shapes[i];
+      obstacles.push_back({s.name.empty() ? "shape " + std::to_string(i) : s.name});
+      Eigen::Isometry3d pose;
+      auto geometry = world_geometry(s, pose);
+      add_world_object(std::make_unique<Object>(geometry, to_fcl(pose)));
+    }
+    if (const std::shared_ptr<octomap::OcTree> tree = occupancy_octree(world)) {
+      obstacles.push_back({"occupancy"});
+      add_world_object(
+          std::make_unique<Object>(std::make_shared<fcl::OcTreed>(tree), fcl::Transform3d::Identity()));
+    }
+    manager.setup();
+
+    // Body parts: the EE is the child of the last chain joint and everything below it.
+    const int ee_root = [&] {
+      int l = m.ee_link();
+      while (m.links()[l].chain_joint != m.dof() - 1 && m.links()[l].parent_link >= 0)
+        l = m.links()[l].parent_link;
+      return l;
+    }();
+    parts.assign(m.link_count(), BodyPart::kBase);
+    for (int l = 0; l < m.link_count(); ++l) {
+      for (int a = l; a >= 0; a = m.links()[a].parent_link) {
+        if (a == ee_root) {
+          parts[l] = BodyPart::kEndEffector;
+          break;
+        }
+        if (a == m.arm_base_link()) {
+          parts[l] = BodyPart::kArm;
+          break;
+        }
+      }
+    }
+    for (int l = 0; l < m.link_count(); ++l) {
+      for (const CollisionShape& s : m.links()[l].collisions) {
+        std::shared_ptr<fcl::CollisionGeometryd> g;
+        switch (s.type) {
+          case CollisionShape::Type::kBox:
+            g = std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
+            break;
+          case CollisionShape::Type::kCylinder:
+            g = std::make_shared<fcl::Cylinderd>(s.size[0], s.size[1]);
+            break;
+          case CollisionShape::Type::kSphere:
+            g = std::make_shared<fcl::Sphered>(s.size[0]);
+            break;
+          case CollisionShape::Type::kMesh:
+            throw Error("link '" + m.links()[l].name + "' has mesh collision geometry (" + s.mesh +
+                        "); the validator takes boxes, cylinders and spheres");
+        }
+        robot_shapes.push_back({l, g, s.origin});
+      }
+    }
+  }
+
+  void add_world_object(std::unique_ptr<Object> object) {
+    object->setUserData(&obstacles.back());
+    object->computeAABB();
+    manager.registerObject(object.get());
+    world_objects.push_back(std::move(object));
+  }
+};
+
+CollisionValidator::CollisionValidator(const RobotModel& model, const World& world,
+                                       const Clearances& clearances)
+    : impl_(std::make_unique<Impl>(model, world, clearances)) {}
+
+CollisionValidator::~CollisionValidator() = default;
+
+BodyPart CollisionValidator::part_of(int link) const {
+  return impl_->parts[link];
+}
+
+CollisionReport CollisionValidator::check(const Eigen::Isometry3d& world_T_chassis,
+                                          const JointVector& q) const {
+  const Impl& m = *impl_;
+  CollisionReport report;
+  report.part_clearance.fill(std::numeric_limits<double>::infinity());
+  RobotData data = m.model.make_data();
+  m.model.link_poses(world_T_chassis, q, data);
+  std::vector<int> link_row(m.model.link_count(), -1);
+
+  struct DistanceQuery {
+    double best = std::numeric_limits<double>::infinity();
+    const Object* nearest = nullptr;
+  };
+  struct CollisionQuery {
+    const Object* robot = nullptr;
+    std::vector<std::pair<const Object*, double>> hits;
+  };
+  for (const RobotShape& shape : m.robot_shapes) {
+    Object object(shape.geometry, to_fcl(data.link_poses[shape.link] * shape.link_T_shape));
+    object.computeAABB();
+    DistanceQuery dq;
+    const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(m.manager).distance(
+        &object, &dq, [](Object* a, Object* b, void* user, double& dist) {
+          auto* query = static_cast<DistanceQuery*>(user);
+          fcl::DistanceRequestd request;
+          // FCL 0.7's libccd GJK returned 0.346 m for two boxes 0.2 m apart (a track and a wall, test
+          // BoxLinkSeparatedTouchingPenetrating); its own GJK gets them right.
+          request.gjk_solver_type = fcl::GST_INDEP;
+          fcl::DistanceResultd result;
+          fcl::distance(a, b, request, result);
+          const Object* obstacle = a->getUserData() != nullptr ? a : b;
+          const double d = std::max(0.0, result.min_distance);
+          if (d < query->best) {
+            query->best = d;
+            query->nearest = obstacle;
+          }
+          dist = query->best;
+          return query->best <= 0.0;  // stop: nothing is nearer than contact
+        });
+    if (dq.best <= 0.0) {
+      CollisionQuery cq;
+      cq.robot = &object;
+      const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(m.manager).collide(
+          &object, &cq, [](Object* a, Object* b, void* user) {
+            auto* query = static_cast<CollisionQuery*>(user);
+            fcl::CollisionRequestd request(1, true);
+            request.gjk_solver_type = fcl::GST_INDEP;
+            fcl::CollisionResultd result;
+            if (fcl::collide(a, b, request, result) > 0) {
+              const Object* obstacle = a->getUserData() != nullptr ? a : b;
+              query->hits.emplace_back(obstacle, result.getContact(0).penetration_depth);
+            }
+            return false;  // keep going: report every obstacle in contact
+          });
+      for (const auto& [obstacle, depth] : cq.hits) {
+        report.pairs.push_back({m.model.links()[shape.link].name, obstacle_name(obstacle), depth});
+      }
+      report.collision = report.collision || !cq.hits.empty();
+    }
+    int& row = link_row[shape.link];
+    if (row < 0) {
+      row = static_cast<int>(report.links.size());
+      report.links.push_back({m.model.links()[shape.link].name, m.parts[shape.link],
+                              std::numeric_limits<double>::infinity(), ""});
+    }
+    LinkClearance& lc = report.links[row];
+    if (dq.best < lc.distance) {
+      lc.distance = dq.best;
+      lc.nearest_obstacle = dq.nearest != nullptr ? obstacle_name(dq.nearest) : "";
+    }
+    double& part = report.part_clearance[static_cast<int>(m.parts[shape.link])];
+    part = std::min(part, dq.best);
+  }
+  return report;
+}
+
+PathValidation CollisionValidator::validate(const Path& path) const {
+  PathValidation v;
+  v.min_clearance.fill(std::numeric_limits<double>::infinity());
+  v.min_clearance_at.fill(-1);
+  const double required[3] = {impl_->clearances.base, impl_->clearances.arm, impl_->clearances.end_effector};
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const CollisionReport r = check(to_isometry(path[i].base), path[i].q);
+    std::string reason;
+    if (r.collision) {
+      v.collision_free = false;
+      reason = "collision: " + r.pairs.front().link + " with " + r.pairs.front().obstacle;
+    }
+    for (int part = 0; part < 3; ++part) {
+      if (r.part_clearance[part] < v.min_clearance[part]) {
+        v.min_clearance[part] = r.part_clearance[part];
+        v.min_clearance_at[part] = static_cast<int>(i);
+      }
+      if (r.part_clearance[part] < required[part]) {
+        v.clearances_respected = false;
+        if (reason.empty()) {
+          reason = std::string(body_part_name(static_cast<BodyPart>(part))) + " clearance " +
+                   std::to_string(r.part_clearance[part]) + " m below " + std::to_string(required[part]) +
+                   " m";
+        }
+      }
+    }
+    if (!reason.empty() && v.first_violation < 0) {
+      v.first_violation = static_cast<int>(i);
+      v.first_violation_reason = reason;
+    }
+  }
+  return v;
+}
+
+}  // namespace emma
