@@ -246,33 +246,19 @@ Terrain parse_terrain(const yaml::Field& f, const std::string& directory) {
   return t;
 }
 
-// World-frame axis-aligned box around a shape, or false for an unbounded one.
-bool shape_aabb(const WorldShape& s, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
-  Eigen::Vector3d half = Eigen::Vector3d::Zero();
-  switch (s.type) {
-    case WorldShape::Type::kBox:
-      half = s.size / 2;
-      break;
-    case WorldShape::Type::kCylinder:
-      half = {s.size[0], s.size[0], s.size[1] / 2};
-      break;
-    case WorldShape::Type::kSphere:
-      half = Eigen::Vector3d::Constant(s.size[0]);
-      break;
-    case WorldShape::Type::kPlane:
-      if (s.size[0] == 0.0) return false;
-      half = {s.size[0] / 2, s.size[1] / 2, s.size[2] / 2};
-      break;
+// Calls f(ix, iy, iz) for every cell whose centre may lie in [lo, hi] (the index range, clipped to the grid).
+template <class F>
+void for_cells_in_box(const OccupancyGrid& g, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                      const F& f) {
+  int a[3], b[3];
+  const int n[3] = {g.nx, g.ny, g.nz};
+  for (int k = 0; k < 3; ++k) {
+    a[k] = std::max(0, static_cast<int>(std::floor((lo[k] - g.origin[k]) / g.resolution - 0.5)));
+    b[k] = std::min(n[k] - 1, static_cast<int>(std::ceil((hi[k] - g.origin[k]) / g.resolution - 0.5)));
   }
-  const Eigen::Matrix3d& r = s.pose.linear();
-  // Centre of the shape's local box (a slab hangs below its plane).
-  const Eigen::Vector3d centre =
-      s.pose *
-      (s.type == WorldShape::Type::kPlane ? Eigen::Vector3d(0, 0, -s.size[2] / 2) : Eigen::Vector3d::Zero());
-  const Eigen::Vector3d extent = r.cwiseAbs() * half;
-  lo = centre - extent;
-  hi = centre + extent;
-  return true;
+  for (int iz = a[2]; iz <= b[2]; ++iz)
+    for (int iy = a[1]; iy <= b[1]; ++iy)
+      for (int ix = a[0]; ix <= b[0]; ++ix) f(ix, iy, iz);
 }
 
 }  // namespace
@@ -298,6 +284,31 @@ double signed_distance(const WorldShape& s, const Eigen::Vector3d& p) {
       return box_distance(local.cwiseAbs() - s.size / 2);
   }
   return 0.0;
+}
+
+bool shape_box(const WorldShape& s, double margin, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
+  Eigen::Vector3d half = Eigen::Vector3d::Zero(), centre_local = Eigen::Vector3d::Zero();
+  switch (s.type) {
+    case WorldShape::Type::kBox:
+      half = s.size / 2;
+      break;
+    case WorldShape::Type::kCylinder:
+      half = {s.size[0], s.size[0], s.size[1] / 2};
+      break;
+    case WorldShape::Type::kSphere:
+      half = Eigen::Vector3d::Constant(s.size[0]);
+      break;
+    case WorldShape::Type::kPlane:
+      if (s.size[0] == 0.0) return false;
+      half = s.size / 2;
+      centre_local.z() = -s.size[2] / 2;  // a slab hangs below its plane
+      break;
+  }
+  const Eigen::Vector3d centre = s.pose * centre_local;
+  const Eigen::Vector3d extent = s.pose.linear().cwiseAbs() * half + Eigen::Vector3d::Constant(margin);
+  lo = centre - extent;
+  hi = centre + extent;
+  return true;
 }
 
 double Terrain::height(double x, double y) const {
@@ -376,40 +387,24 @@ OccupancyGrid rasterize(const World& w) {
   g.ny = static_cast<int>(std::ceil(extent.y()));
   g.nz = static_cast<int>(std::ceil(extent.z()));
   g.cells.assign(static_cast<std::size_t>(g.nx) * g.ny * g.nz, OccupancyGrid::kFree);
-  const auto cell_range = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int axis, int n, int& a,
-                              int& b) {
-    a = std::max(0, static_cast<int>(std::floor((lo[axis] - g.origin[axis]) / g.resolution - 0.5)));
-    b = std::min(n - 1, static_cast<int>(std::ceil((hi[axis] - g.origin[axis]) / g.resolution - 0.5)));
-  };
   if (w.octomap) {
     // Cells inside the map's extent start unknown; the map's leaves make them free or occupied.
     double x0, y0, z0, x1, y1, z1;
     w.octomap->getMetricMin(x0, y0, z0);
     w.octomap->getMetricMax(x1, y1, z1);
-    int ax, bx, ay, by, az, bz;
-    cell_range({x0, y0, z0}, {x1, y1, z1}, 0, g.nx, ax, bx);
-    cell_range({x0, y0, z0}, {x1, y1, z1}, 1, g.ny, ay, by);
-    cell_range({x0, y0, z0}, {x1, y1, z1}, 2, g.nz, az, bz);
-    for (int iz = az; iz <= bz; ++iz)
-      for (int iy = ay; iy <= by; ++iy)
-        for (int ix = ax; ix <= bx; ++ix) g.cells[g.index(ix, iy, iz)] = OccupancyGrid::kUnknown;
+    for_cells_in_box(g, {x0, y0, z0}, {x1, y1, z1},
+                     [&](int ix, int iy, int iz) { g.cells[g.index(ix, iy, iz)] = OccupancyGrid::kUnknown; });
     for (auto it = w.octomap->begin_leafs(), end = w.octomap->end_leafs(); it != end; ++it) {
       const double half = it.getSize() / 2;
       const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
       const std::uint8_t value =
           w.octomap->isNodeOccupied(*it) ? OccupancyGrid::kOccupied : OccupancyGrid::kFree;
       const Eigen::Vector3d lo = c.array() - half, hi = c.array() + half;
-      int lx, hx, ly, hy, lz, hz;
-      cell_range(lo, hi, 0, g.nx, lx, hx);
-      cell_range(lo, hi, 1, g.ny, ly, hy);
-      cell_range(lo, hi, 2, g.nz, lz, hz);
-      for (int iz = lz; iz <= hz; ++iz)
-        for (int iy = ly; iy <= hy; ++iy)
-          for (int ix = lx; ix <= hx; ++ix) {
-            const Eigen::Vector3d p = g.centre(ix, iy, iz);
-            if (((p - lo).array() >= 0).all() && ((hi - p).array() > 0).all())
-              g.cells[g.index(ix, iy, iz)] = value;
-          }
+      for_cells_in_box(g, lo, hi, [&](int ix, int iy, int iz) {
+        const Eigen::Vector3d p = g.centre(ix, iy, iz);
+        if (((p - lo).array() >= 0).all() && ((hi - p).array() > 0).all())
+          g.cells[g.index(ix, iy, iz)] = value;
+      });
     }
   }
   if (!w.terrain.empty()) {
@@ -425,17 +420,11 @@ OccupancyGrid rasterize(const World& w) {
   }
   for (const WorldShape& s : w.shapes) {
     Eigen::Vector3d lo = w.bounds.min, hi = w.bounds.max;
-    shape_aabb(s, lo, hi);
-    int lx, hx, ly, hy, lz, hz;
-    cell_range(lo, hi, 0, g.nx, lx, hx);
-    cell_range(lo, hi, 1, g.ny, ly, hy);
-    cell_range(lo, hi, 2, g.nz, lz, hz);
-    for (int iz = lz; iz <= hz; ++iz)
-      for (int iy = ly; iy <= hy; ++iy)
-        for (int ix = lx; ix <= hx; ++ix) {
-          if (signed_distance(s, g.centre(ix, iy, iz)) <= 0.0)
-            g.cells[g.index(ix, iy, iz)] = OccupancyGrid::kOccupied;
-        }
+    shape_box(s, 0.0, lo, hi);
+    for_cells_in_box(g, lo, hi, [&](int ix, int iy, int iz) {
+      if (signed_distance(s, g.centre(ix, iy, iz)) <= 0.0)
+        g.cells[g.index(ix, iy, iz)] = OccupancyGrid::kOccupied;
+    });
   }
   return g;
 }

@@ -136,7 +136,11 @@ class Esdf final : public DistanceField {
     std::vector<bool> refined(cells_.size(), false);
     for (const WorldShape& shape : world.shapes) {
       Eigen::Vector3d lo = origin_, hi = origin_ + resolution_ * Eigen::Vector3d(nx_, ny_, nz_);
-      world_box(shape, band, lo, hi);
+      Eigen::Vector3d shape_lo, shape_hi;
+      if (shape_box(shape, band, shape_lo, shape_hi)) {
+        lo = lo.cwiseMax(shape_lo);
+        hi = hi.cwiseMin(shape_hi);
+      }
       int a[3], b[3];
       const int n[3] = {nx_, ny_, nz_};
       for (int k = 0; k < 3; ++k) {
@@ -155,31 +159,6 @@ class Esdf final : public DistanceField {
             refined[i] = true;
           }
     }
-  }
-
-  // The world box of a shape grown by `margin`, clipped to [lo, hi] (left as is for an unbounded plane).
-  static void world_box(const WorldShape& s, double margin, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
-    Eigen::Vector3d half = Eigen::Vector3d::Zero(), centre_local = Eigen::Vector3d::Zero();
-    switch (s.type) {
-      case WorldShape::Type::kBox:
-        half = s.size / 2;
-        break;
-      case WorldShape::Type::kCylinder:
-        half = {s.size[0], s.size[0], s.size[1] / 2};
-        break;
-      case WorldShape::Type::kSphere:
-        half = Eigen::Vector3d::Constant(s.size[0]);
-        break;
-      case WorldShape::Type::kPlane:
-        if (s.size[0] == 0.0) return;
-        half = s.size / 2;
-        centre_local.z() = -s.size[2] / 2;
-        break;
-    }
-    const Eigen::Vector3d centre = s.pose * centre_local;
-    const Eigen::Vector3d extent = s.pose.linear().cwiseAbs() * half + Eigen::Vector3d::Constant(margin);
-    lo = lo.cwiseMax(centre - extent);
-    hi = hi.cwiseMin(centre + extent);
   }
 
   // Central-difference gradient of the stored distances (one-sided on the map's faces).

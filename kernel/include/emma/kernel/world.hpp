@@ -33,6 +33,10 @@ struct WorldShape {
 // Exact signed distance (m) from p to the shape's surface, negative inside.
 EMMA_API double signed_distance(const WorldShape& shape, const Eigen::Vector3d& p);
 
+// The world-frame axis-aligned box around a shape, grown by `margin` (m); false, leaving lo/hi alone, for an
+// unbounded half-space.
+EMMA_API bool shape_box(const WorldShape& shape, double margin, Eigen::Vector3d& lo, Eigen::Vector3d& hi);
+
 // Ground height over the plane; everything below it is solid.
 struct Terrain {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // world x, y of sample (0, 0)
