@@ -264,7 +264,11 @@ void for_cells_in_box(const OccupancyGrid& g, const Eigen::Vector3d& lo, const E
 }  // namespace
 
 double signed_distance(const WorldShape& s, const Eigen::Vector3d& p) {
-  Eigen::Vector3d local = s.pose.inverse() * p;
+  return signed_distance_local(s, s.pose.inverse() * p);
+}
+
+double signed_distance_local(const WorldShape& s, const Eigen::Vector3d& point) {
+  Eigen::Vector3d local = point;
   const auto box_distance = [](const Eigen::Vector3d& q) {
     return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
   };

@@ -39,10 +39,13 @@ const ParamSpec kParams[] = {
      "around primitive obstacles, cells this close hold the exact analytic distance (0: voxel field only)"},
 };
 
-// One cell: distance (m) and the unnormalised gradient, together so a query reads one line per corner pair.
+// One cell, 8 bytes: distance (m) and the gradient's direction in 1/127 steps (0.45 deg), together so a query
+// reads one line per corner pair and the 9.6 M-cell map takes 77 MB.
 struct Cell {
-  float d, gx, gy, gz;
+  float d;
+  std::int8_t gx, gy, gz, unused;
 };
+static_assert(sizeof(Cell) == 8, "one cell is 8 bytes");
 
 // Runs body(z_begin, z_end) over [0, nz) on two threads: the grid passes are independent per z slab.
 template <class Body>
@@ -132,8 +135,8 @@ class Esdf final : public DistanceField {
     if (band <= 0.0 || world.shapes.empty()) return;
     const float tolerance = static_cast<float>(1.5 * resolution_);
     const float skip_above =
-        static_cast<float>(band) + tolerance;  // the voxel field is within a cell of exact
-    std::vector<bool> refined(cells_.size(), false);
+        static_cast<float>(band) + tolerance;             // the voxel field is within a cell of exact
+    std::vector<std::uint8_t> refined(cells_.size(), 0);  // bytes, not bits: two threads write it
     for (const WorldShape& shape : world.shapes) {
       Eigen::Vector3d lo = origin_, hi = origin_ + resolution_ * Eigen::Vector3d(nx_, ny_, nz_);
       Eigen::Vector3d shape_lo, shape_hi;
@@ -147,17 +150,20 @@ class Esdf final : public DistanceField {
         a[k] = std::max(0, static_cast<int>(std::floor((lo[k] - origin_[k]) / resolution_)));
         b[k] = std::min(n[k] - 1, static_cast<int>(std::ceil((hi[k] - origin_[k]) / resolution_)));
       }
-      for (int iz = a[2]; iz <= b[2]; ++iz)
-        for (int iy = a[1]; iy <= b[1]; ++iy)
-          for (int ix = a[0]; ix <= b[0]; ++ix) {
-            const std::size_t i = cell_index(ix, iy, iz);
-            if (voxel[i] > skip_above) continue;
-            const Eigen::Vector3d p = origin_ + resolution_ * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
-            const float d = static_cast<float>(signed_distance(shape, p));
-            if (d > band || d > voxel[i] + tolerance) continue;
-            cells_[i].d = refined[i] ? std::min(cells_[i].d, d) : d;
-            refined[i] = true;
-          }
+      const Eigen::Isometry3d shape_T_world = shape.pose.inverse();
+      for_z_slabs(b[2] - a[2] + 1, [&](int z0, int z1) {
+        for (int iz = a[2] + z0; iz < a[2] + z1; ++iz)
+          for (int iy = a[1]; iy <= b[1]; ++iy)
+            for (int ix = a[0]; ix <= b[0]; ++ix) {
+              const std::size_t i = cell_index(ix, iy, iz);
+              if (voxel[i] > skip_above) continue;
+              const Eigen::Vector3d p = origin_ + resolution_ * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
+              const float d = static_cast<float>(signed_distance_local(shape, shape_T_world * p));
+              if (d > band || d > voxel[i] + tolerance) continue;
+              cells_[i].d = refined[i] ? std::min(cells_[i].d, d) : d;
+              refined[i] = 1;
+            }
+      });
     }
   }
 
@@ -173,9 +179,13 @@ class Esdf final : public DistanceField {
               const std::size_t lo = index > 0 ? i - stride : i, hi = index + 1 < count ? i + stride : i;
               return hi == lo ? 0.0f : (cells_[hi].d - cells_[lo].d) / static_cast<float>((hi - lo) / stride);
             };
-            cells_[i].gx = difference(ix, nx_, 1);
-            cells_[i].gy = difference(iy, ny_, sy);
-            cells_[i].gz = difference(iz, nz_, sz);
+            const Eigen::Vector3f g(difference(ix, nx_, 1), difference(iy, ny_, sy), difference(iz, nz_, sz));
+            const float norm = g.norm();
+            const Eigen::Vector3f unit = norm > 1e-12f ? Eigen::Vector3f(g / norm) : Eigen::Vector3f::Zero();
+            cells_[i].gx = static_cast<std::int8_t>(std::lround(127.0f * unit.x()));
+            cells_[i].gy = static_cast<std::int8_t>(std::lround(127.0f * unit.y()));
+            cells_[i].gz = static_cast<std::int8_t>(std::lround(127.0f * unit.z()));
+            cells_[i].unused = 0;
           }
     });
   }

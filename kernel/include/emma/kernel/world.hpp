@@ -32,6 +32,8 @@ struct WorldShape {
 
 // Exact signed distance (m) from p to the shape's surface, negative inside.
 EMMA_API double signed_distance(const WorldShape& shape, const Eigen::Vector3d& p);
+// The same for a point already in the shape's frame (shape.pose.inverse() * p): for loops over many points.
+EMMA_API double signed_distance_local(const WorldShape& shape, const Eigen::Vector3d& local);
 
 // The world-frame axis-aligned box around a shape, grown by `margin` (m); false, leaving lo/hi alone, for an
 // unbounded half-space.
