@@ -290,6 +290,55 @@ double signed_distance_local(const WorldShape& s, const Eigen::Vector3d& point) 
   return 0.0;
 }
 
+namespace {
+
+// Gradient of a box's signed distance, local frame: towards the nearest face region outside, along the axis
+// of the nearest face inside.
+Eigen::Vector3d box_gradient(const Eigen::Vector3d& local, const Eigen::Vector3d& half) {
+  const Eigen::Vector3d q = local.cwiseAbs() - half;
+  const Eigen::Vector3d sign = local.unaryExpr([](double v) { return v < 0.0 ? -1.0 : 1.0; });
+  if ((q.array() > 0.0).any()) {
+    const Eigen::Vector3d outside = q.cwiseMax(0.0).cwiseProduct(sign);
+    return outside.normalized();
+  }
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  int axis = 0;
+  q.maxCoeff(&axis);
+  g[axis] = sign[axis];
+  return g;
+}
+
+}  // namespace
+
+Eigen::Vector3d signed_distance_gradient_local(const WorldShape& s, const Eigen::Vector3d& local) {
+  switch (s.type) {
+    case WorldShape::Type::kBox:
+      return box_gradient(local, s.size / 2);
+    case WorldShape::Type::kSphere: {
+      const double n = local.norm();
+      return n > 1e-12 ? Eigen::Vector3d(local / n) : Eigen::Vector3d::Zero();
+    }
+    case WorldShape::Type::kCylinder: {
+      const double r = std::hypot(local.x(), local.y());
+      const Eigen::Vector2d radial =
+          r > 1e-12 ? Eigen::Vector2d(local.x() / r, local.y() / r) : Eigen::Vector2d::Zero();
+      const Eigen::Vector2d q(r - s.size[0], std::abs(local.z()) - s.size[1] / 2);
+      const double axial_sign = local.z() < 0.0 ? -1.0 : 1.0;
+      Eigen::Vector2d g2;  // (radial, axial) components
+      if ((q.array() > 0.0).any()) {
+        g2 = q.cwiseMax(0.0).normalized();
+      } else {
+        g2 = q.x() > q.y() ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);
+      }
+      return Eigen::Vector3d(g2.x() * radial.x(), g2.x() * radial.y(), g2.y() * axial_sign);
+    }
+    case WorldShape::Type::kPlane:
+      if (s.size[0] == 0.0) return Eigen::Vector3d::UnitZ();
+      return box_gradient(local + Eigen::Vector3d(0, 0, s.size[2] / 2), s.size / 2);
+  }
+  return Eigen::Vector3d::Zero();
+}
+
 bool shape_box(const WorldShape& s, double margin, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
   Eigen::Vector3d half = Eigen::Vector3d::Zero(), centre_local = Eigen::Vector3d::Zero();
   switch (s.type) {

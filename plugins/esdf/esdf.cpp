@@ -82,8 +82,9 @@ class Esdf final : public DistanceField {
     for_z_slabs(nz_, [&](int z0, int z1) {
       for (std::size_t i = slab_begin(z0); i < slab_begin(z1); ++i) cells_[i].d = voxel[i];
     });
-    refine_near_primitives(*world, c.parameters().get_double("exact_band"), voxel);
-    store_gradient();
+    std::vector<std::uint8_t> exact;
+    refine_near_primitives(*world, c.parameters().get_double("exact_band"), voxel, exact);
+    store_gradient(exact);
     logger().info("esdf '{}': {} x {} x {} cells at {} m in {:.3f} s", c.instance_name(), nx_, ny_, nz_,
                   resolution_,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -131,12 +132,14 @@ class Esdf final : public DistanceField {
   // Exact distances near primitives, where the primitive is (to within the voxel field's error of about one
   // cell) the nearest obstacle; elsewhere something else (terrain, another obstacle) is nearer: keep the
   // field.
-  void refine_near_primitives(const World& world, double band, const HugeBuffer<float>& voxel) {
+  // Marks the cells it sets in `refined` (their gradient is then the primitive's exact one).
+  void refine_near_primitives(const World& world, double band, const HugeBuffer<float>& voxel,
+                              std::vector<std::uint8_t>& refined) {
     if (band <= 0.0 || world.shapes.empty()) return;
     const float tolerance = static_cast<float>(1.5 * resolution_);
     const float skip_above =
-        static_cast<float>(band) + tolerance;             // the voxel field is within a cell of exact
-    std::vector<std::uint8_t> refined(cells_.size(), 0);  // bytes, not bits: two threads write it
+        static_cast<float>(band) + tolerance;  // the voxel field is within a cell of exact
+    refined.assign(cells_.size(), 0);          // bytes, not bits: two threads write it
     for (const WorldShape& shape : world.shapes) {
       Eigen::Vector3d lo = origin_, hi = origin_ + resolution_ * Eigen::Vector3d(nx_, ny_, nz_);
       Eigen::Vector3d shape_lo, shape_hi;
@@ -160,32 +163,40 @@ class Esdf final : public DistanceField {
               const Eigen::Vector3d p = origin_ + resolution_ * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
               const float d = static_cast<float>(signed_distance_local(shape, shape_T_world * p));
               if (d > band || d > voxel[i] + tolerance) continue;
-              cells_[i].d = refined[i] ? std::min(cells_[i].d, d) : d;
+              if (refined[i] && cells_[i].d <= d) continue;  // another primitive is nearer
+              cells_[i].d = d;
+              set_direction(cells_[i],
+                            shape.pose.linear() * signed_distance_gradient_local(shape, shape_T_world * p));
               refined[i] = 1;
             }
       });
     }
   }
 
-  // Central-difference gradient of the stored distances (one-sided on the map's faces).
-  void store_gradient() {
+  static void set_direction(Cell& cell, const Eigen::Vector3d& unit) {
+    cell.gx = static_cast<std::int8_t>(std::lround(127.0 * unit.x()));
+    cell.gy = static_cast<std::int8_t>(std::lround(127.0 * unit.y()));
+    cell.gz = static_cast<std::int8_t>(std::lround(127.0 * unit.z()));
+    cell.unused = 0;
+  }
+
+  // Central-difference gradient of the stored distances (one-sided on the map's faces), except where
+  // `exact` marks a cell whose exact gradient is already set.
+  void store_gradient(const std::vector<std::uint8_t>& exact) {
     const std::size_t sy = static_cast<std::size_t>(nx_), sz = static_cast<std::size_t>(nx_) * ny_;
     for_z_slabs(nz_, [&](int z0, int z1) {
       for (int iz = z0; iz < z1; ++iz)
         for (int iy = 0; iy < ny_; ++iy)
           for (int ix = 0; ix < nx_; ++ix) {
             const std::size_t i = cell_index(ix, iy, iz);
+            if (!exact.empty() && exact[i]) continue;
             const auto difference = [&](int index, int count, std::size_t stride) {
               const std::size_t lo = index > 0 ? i - stride : i, hi = index + 1 < count ? i + stride : i;
               return hi == lo ? 0.0f : (cells_[hi].d - cells_[lo].d) / static_cast<float>((hi - lo) / stride);
             };
-            const Eigen::Vector3f g(difference(ix, nx_, 1), difference(iy, ny_, sy), difference(iz, nz_, sz));
-            const float norm = g.norm();
-            const Eigen::Vector3f unit = norm > 1e-12f ? Eigen::Vector3f(g / norm) : Eigen::Vector3f::Zero();
-            cells_[i].gx = static_cast<std::int8_t>(std::lround(127.0f * unit.x()));
-            cells_[i].gy = static_cast<std::int8_t>(std::lround(127.0f * unit.y()));
-            cells_[i].gz = static_cast<std::int8_t>(std::lround(127.0f * unit.z()));
-            cells_[i].unused = 0;
+            const Eigen::Vector3d g(difference(ix, nx_, 1), difference(iy, ny_, sy), difference(iz, nz_, sz));
+            const double norm = g.norm();
+            set_direction(cells_[i], norm > 1e-12 ? Eigen::Vector3d(g / norm) : Eigen::Vector3d::Zero());
           }
     });
   }

@@ -34,6 +34,10 @@ struct WorldShape {
 EMMA_API double signed_distance(const WorldShape& shape, const Eigen::Vector3d& p);
 // The same for a point already in the shape's frame (shape.pose.inverse() * p): for loops over many points.
 EMMA_API double signed_distance_local(const WorldShape& shape, const Eigen::Vector3d& local);
+// The unit gradient of signed_distance_local at `local`, in the shape's frame (zero where it is undefined,
+// e.g. at a sphere's centre).
+EMMA_API Eigen::Vector3d signed_distance_gradient_local(const WorldShape& shape,
+                                                        const Eigen::Vector3d& local);
 
 // The world-frame axis-aligned box around a shape, grown by `margin` (m); false, leaving lo/hi alone, for an
 // unbounded half-space.
