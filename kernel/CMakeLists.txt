@@ -9,6 +9,7 @@ add_library(emma_kernel SHARED
   src/robot_model.cpp
   src/scenario.cpp
   src/world.cpp
+  src/world_parser.cpp
   src/yaml_reader.cpp)
 add_library(emma::kernel ALIAS emma_kernel)
 target_include_directories(emma_kernel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,0 +1,306 @@
+// Parsing a scenario's world: section into a World (shapes, terrain, OctoMap), with file:line errors.
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "world_parser.hpp"
+
+namespace emma {
+namespace {
+
+Eigen::Vector3d read_vector3(const yaml::Field& f) {
+  f.expect_sequence();
+  if (f.node.size() != 3) f.fail("expected 3 numbers, found " + std::to_string(f.node.size()));
+  return {f.element(0).as_double(), f.element(1).as_double(), f.element(2).as_double()};
+}
+
+Eigen::Vector2d read_vector2(const yaml::Field& f) {
+  f.expect_sequence();
+  if (f.node.size() != 2) f.fail("expected 2 numbers, found " + std::to_string(f.node.size()));
+  return {f.element(0).as_double(), f.element(1).as_double()};
+}
+
+double positive(const yaml::Field& f, const char* what) {
+  const double v = f.as_double();
+  if (!(v > 0.0)) f.fail(std::string(what) + " must be > 0, found " + f.node.Scalar());
+  return v;
+}
+
+WorldShape parse_shape(const yaml::Field& f) {
+  f.expect_map();
+  WorldShape s;
+  s.where = f.where();
+  const std::string type = f.child("type").as_string();
+  static const std::vector<std::string> kTypes = {"box", "cylinder", "sphere", "plane"};
+  if (type == "box") {
+    f.check_keys({"type", "name", "position", "rpy", "size"});
+    s.type = WorldShape::Type::kBox;
+    s.size = read_vector3(f.child("size"));
+    for (int k = 0; k < 3; ++k) {
+      if (!(s.size[k] > 0.0)) f.child("size").fail("box sizes must be > 0 m");
+    }
+  } else if (type == "cylinder") {
+    f.check_keys({"type", "name", "position", "rpy", "radius", "length"});
+    s.type = WorldShape::Type::kCylinder;
+    s.size = {positive(f.child("radius"), "radius"), positive(f.child("length"), "length"), 0.0};
+  } else if (type == "sphere") {
+    f.check_keys({"type", "name", "position", "radius"});
+    s.type = WorldShape::Type::kSphere;
+    s.size = {positive(f.child("radius"), "radius"), 0.0, 0.0};
+  } else if (type == "plane") {
+    f.check_keys({"type", "name", "position", "rpy", "size", "thickness"});
+    s.type = WorldShape::Type::kPlane;
+    if (f.has("size")) {
+      const Eigen::Vector2d extent = read_vector2(f.child("size"));
+      if (!(extent.x() > 0.0 && extent.y() > 0.0)) f.child("size").fail("plane extents must be > 0 m");
+      s.size = {extent.x(), extent.y(),
+                f.has("thickness") ? positive(f.child("thickness"), "thickness") : 0.05};
+    } else if (f.has("thickness")) {
+      f.child("thickness").fail("an unbounded plane (no size) is a half-space and has no thickness");
+    }
+  } else {
+    std::string message = "unknown obstacle type '" + type + "' (box, cylinder, sphere, plane)";
+    const std::string hint = yaml::closest_match(type, kTypes);
+    if (!hint.empty()) message += " - did you mean '" + hint + "'?";
+    f.child("type").fail(message);
+  }
+  if (f.has("name")) s.name = f.child("name").as_string();
+  const Eigen::Vector3d position =
+      f.has("position") ? read_vector3(f.child("position")) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d rpy = f.has("rpy") ? read_vector3(f.child("rpy")) : Eigen::Vector3d::Zero();
+  s.pose = make_pose(position, rpy);
+  return s;
+}
+
+// Smooth radial profile: 1 at the centre, 0 at the rim (a raised cosine).
+double radial_profile(const Eigen::Vector2d& p, const Eigen::Vector2d& centre, double radius) {
+  const double r = (p - centre).norm();
+  return r >= radius ? 0.0 : 0.5 * (1.0 + std::cos(M_PI * r / radius));
+}
+
+struct Feature {
+  enum class Type { kPit, kBump, kRamp } type = Type::kPit;
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();  // centre (pit, bump) or start (ramp)
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();  // end (ramp)
+  double radius_or_width = 0.0;
+  double amount = 0.0;  // depth, height or rise
+};
+
+double feature_height(const Feature& f, const Eigen::Vector2d& p) {
+  switch (f.type) {
+    case Feature::Type::kPit:
+      return -f.amount * radial_profile(p, f.a, f.radius_or_width);
+    case Feature::Type::kBump:
+      return f.amount * radial_profile(p, f.a, f.radius_or_width);
+    case Feature::Type::kRamp: {  // a wedge rising from 0 at `a` to `amount` at `b`, width across
+      const Eigen::Vector2d axis = f.b - f.a;
+      const double t = (p - f.a).dot(axis) / axis.squaredNorm();
+      const double lateral = std::abs((p - f.a).x() * axis.y() - (p - f.a).y() * axis.x()) / axis.norm();
+      return (t >= 0.0 && t <= 1.0 && lateral <= f.radius_or_width / 2) ? f.amount * t : 0.0;
+    }
+  }
+  return 0.0;
+}
+
+// Heights from a CSV (row iy = 0 first, one column per ix, metres) or a PGM (P2/P5; top image row is the
+// largest y; height = value / maxval * max_height).
+std::vector<double> read_height_file(const yaml::Field& field, const std::string& path, double max_height,
+                                     int& nx, int& ny) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) field.fail("cannot open terrain file '" + path + "'");
+  std::vector<double> heights;
+  const bool pgm = path.size() > 4 && path.compare(path.size() - 4, 4, ".pgm") == 0;
+  if (!pgm) {
+    std::string line;
+    int row = 0;
+    nx = -1;
+    while (std::getline(in, line)) {
+      ++row;
+      if (line.empty() || line[0] == '#') continue;
+      std::stringstream cells(line);
+      std::string cell;
+      int columns = 0;
+      while (std::getline(cells, cell, ',')) {
+        std::size_t used = 0;
+        double v = 0.0;
+        try {
+          v = std::stod(cell, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || !std::isfinite(v)) {
+          throw ConfigError({path, row, columns + 1}, "", "not a finite height: '" + cell + "'");
+        }
+        heights.push_back(v);
+        ++columns;
+      }
+      if (nx >= 0 && columns != nx) {
+        throw ConfigError(
+            {path, row, 0}, "",
+            "row has " + std::to_string(columns) + " heights, the first had " + std::to_string(nx));
+      }
+      nx = columns;
+    }
+    if (nx <= 0) throw ConfigError({path, 0, 0}, "", "no heights in the file");
+    ny = static_cast<int>(heights.size()) / nx;
+    return heights;
+  }
+  std::string magic;
+  in >> magic;
+  const auto next_int = [&] {
+    in >> std::ws;
+    while (in.peek() == '#') {
+      std::string comment;
+      std::getline(in, comment);
+      in >> std::ws;
+    }
+    int v = -1;
+    in >> v;
+    return v;
+  };
+  nx = next_int();
+  ny = next_int();
+  const int maxval = next_int();
+  if ((magic != "P2" && magic != "P5") || nx <= 0 || ny <= 0 || maxval <= 0 || maxval > 255 || !in) {
+    throw ConfigError({path, 1, 0}, "", "not a PGM (P2/P5, 8-bit) heightmap");
+  }
+  heights.assign(static_cast<std::size_t>(nx) * ny, 0.0);
+  if (magic == "P5") in.get();  // the single whitespace before binary data
+  for (int row = 0; row < ny; ++row) {
+    for (int ix = 0; ix < nx; ++ix) {
+      int value = 0;
+      if (magic == "P5") {
+        const int c = in.get();
+        value = c;
+      } else {
+        in >> value;
+      }
+      if (!in || value < 0 || value > maxval)
+        throw ConfigError({path, 0, 0}, "", "PGM data ends early or is bad");
+      heights[static_cast<std::size_t>(ny - 1 - row) * nx + ix] = max_height * value / maxval;
+    }
+  }
+  return heights;
+}
+
+Terrain parse_terrain(const yaml::Field& f, const std::string& directory) {
+  f.check_keys({"origin", "size", "resolution", "base_height", "features", "file", "max_height"});
+  Terrain t;
+  t.resolution = positive(f.child("resolution"), "resolution");
+  t.origin = read_vector2(f.child("origin"));
+  if (f.has("file")) {
+    if (f.has("features") || f.has("size"))
+      f.child("file").fail("give either file or size + features, not both");
+    const yaml::Field file = f.child("file");
+    const double max_height = f.has("max_height") ? positive(f.child("max_height"), "max_height") : 1.0;
+    t.heights =
+        read_height_file(file, yaml::resolve_path(directory, file.as_string()), max_height, t.nx, t.ny);
+    return t;
+  }
+  const Eigen::Vector2d size = read_vector2(f.child("size"));
+  if (!(size.x() > 0.0 && size.y() > 0.0)) f.child("size").fail("terrain size must be > 0 m");
+  t.nx = static_cast<int>(std::ceil(size.x() / t.resolution)) + 1;
+  t.ny = static_cast<int>(std::ceil(size.y() / t.resolution)) + 1;
+  const double base = f.has("base_height") ? f.child("base_height").as_double() : 0.0;
+  std::vector<Feature> features;
+  if (f.has("features")) {
+    const yaml::Field list = f.child("features");
+    list.expect_sequence();
+    for (std::size_t i = 0; i < list.node.size(); ++i) {
+      const yaml::Field e = list.element(i);
+      const std::string type = e.child("type").as_string();
+      Feature feature;
+      if (type == "pit" || type == "bump") {
+        e.check_keys({"type", "center", type == "pit" ? "depth" : "height", "radius"});
+        feature.type = type == "pit" ? Feature::Type::kPit : Feature::Type::kBump;
+        feature.a = read_vector2(e.child("center"));
+        feature.radius_or_width = positive(e.child("radius"), "radius");
+        feature.amount =
+            positive(e.child(type == "pit" ? "depth" : "height"), type == "pit" ? "depth" : "height");
+      } else if (type == "ramp") {
+        e.check_keys({"type", "start", "end", "width", "height"});
+        feature.type = Feature::Type::kRamp;
+        feature.a = read_vector2(e.child("start"));
+        feature.b = read_vector2(e.child("end"));
+        if ((feature.b - feature.a).norm() < 1e-9) e.child("end").fail("a ramp needs start != end");
+        feature.radius_or_width = positive(e.child("width"), "width");
+        feature.amount = e.child("height").as_double();
+      } else {
+        e.child("type").fail("unknown terrain feature '" + type + "' (pit, bump, ramp)");
+      }
+      features.push_back(feature);
+    }
+  }
+  t.heights.assign(static_cast<std::size_t>(t.nx) * t.ny, base);
+  for (int iy = 0; iy < t.ny; ++iy) {
+    for (int ix = 0; ix < t.nx; ++ix) {
+      const Eigen::Vector2d p = t.origin + t.resolution * Eigen::Vector2d(ix, iy);
+      double& h = t.heights[static_cast<std::size_t>(iy) * t.nx + ix];
+      for (const Feature& feature : features) h += feature_height(feature, p);
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+std::shared_ptr<const World> parse_world(const yaml::Field& f, const std::string& directory) {
+  f.expect_map();
+  f.check_keys({"resolution", "bounds", "memory_budget_mb", "obstacles", "terrain", "octomap"});
+  auto w = std::make_shared<World>();
+  w->file = f.file;
+  const yaml::Field resolution = f.child("resolution");
+  w->resolution = resolution.as_double();
+  if (!(w->resolution > 0.0)) resolution.fail("resolution must be > 0 m, found " + resolution.node.Scalar());
+  const yaml::Field bounds = f.child("bounds");
+  bounds.check_keys({"min", "max"});
+  w->bounds.min = read_vector3(bounds.child("min"));
+  w->bounds.max = read_vector3(bounds.child("max"));
+  for (int k = 0; k < 3; ++k) {
+    if (!(w->bounds.max[k] > w->bounds.min[k]))
+      bounds.child("max").fail("bounds.max must exceed bounds.min on every axis");
+  }
+  // A grid cell costs 1 byte of occupancy and 4 bytes of distance field.
+  const Eigen::Vector3d cells = ((w->bounds.max - w->bounds.min) / w->resolution).array().ceil();
+  const double megabytes = cells.prod() * 5.0 / (1024.0 * 1024.0);
+  const double budget =
+      f.has("memory_budget_mb") ? positive(f.child("memory_budget_mb"), "memory_budget_mb") : 2048.0;
+  if (megabytes > budget) {
+    resolution.fail("the grid would take " + std::to_string(static_cast<long long>(megabytes)) + " MB (" +
+                    std::to_string(static_cast<long long>(cells.prod())) + " cells), over memory_budget_mb " +
+                    std::to_string(static_cast<long long>(budget)) +
+                    "; coarsen the resolution or shrink the bounds");
+  }
+  if (f.has("obstacles")) {
+    const yaml::Field obstacles = f.child("obstacles");
+    obstacles.expect_sequence();
+    for (std::size_t i = 0; i < obstacles.node.size(); ++i)
+      w->shapes.push_back(parse_shape(obstacles.element(i)));
+  }
+  if (f.has("terrain")) w->terrain = parse_terrain(f.child("terrain"), directory);
+  if (f.has("octomap")) {
+    const yaml::Field file = f.child("octomap");
+    w->octomap_file = yaml::resolve_path(directory, file.as_string());
+    std::ifstream probe(w->octomap_file);
+    if (!probe) file.fail("cannot open OctoMap file '" + w->octomap_file + "'");
+    std::shared_ptr<octomap::OcTree> tree;
+    if (w->octomap_file.size() > 3 && w->octomap_file.compare(w->octomap_file.size() - 3, 3, ".bt") == 0) {
+      tree = std::make_shared<octomap::OcTree>(w->resolution);
+      if (!tree->readBinary(w->octomap_file))
+        file.fail("'" + w->octomap_file + "' is not a binary OctoMap (.bt)");
+    } else {
+      std::unique_ptr<octomap::AbstractOcTree> any(octomap::AbstractOcTree::read(w->octomap_file));
+      auto* as_octree = dynamic_cast<octomap::OcTree*>(any.get());
+      if (as_octree == nullptr) file.fail("'" + w->octomap_file + "' is not an OcTree (.ot)");
+      any.release();
+      tree.reset(as_octree);
+    }
+    w->octomap = tree;
+  }
+  return w;
+}
+
+}  // namespace emma
