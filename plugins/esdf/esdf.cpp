@@ -36,7 +36,7 @@ const ParamSpec kParams[] = {
     {"max_distance", ParamType::kDouble, "100.0", 0.0, 1e6, 0, nullptr, "m",
      "distances are capped here (also the answer everywhere in a world without obstacles)"},
     {"exact_band", ParamType::kDouble, "0.5", 0.0, 10.0, 0, nullptr, "m",
-     "around primitive obstacles, cells this close hold the exact analytic distance (0: voxel field only)"},
+     "around primitive obstacles, cells this close hold the exact analytic distance and gradient (0: voxel only)"},
 };
 
 // One cell, 8 bytes: distance (m) and the gradient's direction in 1/127 steps (0.45 deg), together so a query
