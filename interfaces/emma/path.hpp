@@ -30,6 +30,19 @@ struct Waypoint {
 
 using Path = std::vector<Waypoint>;
 
+// x <- x (+) delta for one waypoint's 9-D tangent (the convention above): the one definition solvers, costs
+// and their tests share.
+inline void retract(Waypoint& x, const double* delta) {
+  x.ee.translation() += Eigen::Vector3d(delta[0], delta[1], delta[2]);
+  const Eigen::Vector3d rotation(delta[3], delta[4], delta[5]);
+  const double angle = rotation.norm();
+  if (angle > 0.0)
+    x.ee.linear() = Eigen::AngleAxisd(angle, rotation / angle).toRotationMatrix() * x.ee.linear();
+  x.base.x += delta[6];
+  x.base.y += delta[7];
+  x.base.yaw += delta[8];
+}
+
 // Read-only view of a path, for interfaces that must not own or resize it.
 struct PathView {
   const Waypoint* data = nullptr;

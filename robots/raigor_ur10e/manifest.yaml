@@ -42,36 +42,32 @@ plugins:
     plugin: esdf
     kind: distance_field
     params: {unknown_space: occupied, outside_distance: 0.0}
-  - name: manipulability        # issue 5: Eq. (7)-(8), Omega_m = 50
+  - name: manipulability        # Eq. (6)-(8), Omega_m = 50; l2, l3 = |a2|, |a3|
     plugin: manipulability
     library: emma_costs
     kind: cost
     weight: 50
-    enabled: false
+    params: {l2: 0.6127, l3: 0.57155, floor: 1.0e-3}
   - name: ee_acceleration       # Eq. (9), Omega_ea = 1e2
     plugin: ee_acceleration
     library: emma_costs
     kind: cost
     weight: 100
-    enabled: false
   - name: ee_curvature          # Eq. (10), Omega_ek = 1e2
     plugin: ee_curvature
     library: emma_costs
     kind: cost
     weight: 100
-    enabled: false
   - name: base_heading          # Eq. (11), Omega_bk = 1e2
     plugin: base_heading
     library: emma_costs
     kind: cost
     weight: 100
-    enabled: false
   - name: workspace             # Eq. (14)-(15), Omega_ew = 1e3; eps_ew = 1.3 m, the UR10e reach
     plugin: workspace
     library: emma_costs
     kind: cost
     weight: 1000
-    enabled: false
     params: {epsilon_ew: 1.3}
   - name: obstacle_distance     # Eq. (16), Omega_op = 1e2
     plugin: obstacle_distance

@@ -1,0 +1,87 @@
+// The EMMa cost terms of the coordinated path problem (paper Sec. III-A), each a Cost plugin with analytic
+// Jacobians with respect to the 9-D waypoint tangent of emma/path.hpp.
+#pragma once
+
+#include <vector>
+
+#include "emma/cost.hpp"
+#include "geometry.hpp"
+
+namespace emma::costs {
+
+// Eq. (6)-(8): e_m = 1 / m_p with m_p = l2 l3 L sqrt(1 - c^2), c = (D^2 - l2^2 - l3^2) / (2 l2 l3).
+class Manipulability final : public Cost {
+ public:
+  explicit Manipulability(const PluginContext& context);
+  CostShape shape() const noexcept override { return {1, 0, 0}; }
+  std::unique_ptr<Workspace> make_workspace(int) const override { return std::make_unique<Workspace>(); }
+  Status evaluate(const CostInput& input, double* residuals, double* const* jacobians,
+                  Workspace& workspace) const noexcept override;
+
+ private:
+  double l2_, l3_, floor_;
+  Shoulder shoulder_;
+};
+
+// Eq. (9): EE acceleration, position and orientation (second differences of rotation vectors), over 2 t^2.
+class EeAcceleration final : public Cost {
+ public:
+  explicit EeAcceleration(const PluginContext& context);
+  CostShape shape() const noexcept override { return {6, -1, 1}; }
+  std::unique_ptr<Workspace> make_workspace(int) const override { return std::make_unique<Workspace>(); }
+  Status evaluate(const CostInput& input, double* residuals, double* const* jacobians,
+                  Workspace& workspace) const noexcept override;
+};
+
+// Eq. (10): 1 - cos of the angle between successive EE displacements (normalised, PAPER_NOTES item 4).
+class EeCurvature final : public Cost {
+ public:
+  explicit EeCurvature(const PluginContext& context);
+  CostShape shape() const noexcept override { return {1, -1, 1}; }
+  std::unique_ptr<Workspace> make_workspace(int) const override { return std::make_unique<Workspace>(); }
+  Status evaluate(const CostInput& input, double* residuals, double* const* jacobians,
+                  Workspace& workspace) const noexcept override;
+
+ private:
+  double min_segment_;
+};
+
+// Eq. (11): the base yaw against the direction of its last displacement, wrapped (PAPER_NOTES item 5).
+class BaseHeading final : public Cost {
+ public:
+  explicit BaseHeading(const PluginContext& context);
+  CostShape shape() const noexcept override { return {1, -1, 0}; }
+  std::unique_ptr<Workspace> make_workspace(int) const override { return std::make_unique<Workspace>(); }
+  Status evaluate(const CostInput& input, double* residuals, double* const* jacobians,
+                  Workspace& workspace) const noexcept override;
+
+ private:
+  double min_step_;
+};
+
+// Eq. (12), (14), (15): lambda_i (D_i^2 - eps_ew^2), lambda_i set before each outer iteration to the
+// multiplier where the workspace bound is violated and to 0 elsewhere (an active set, PAPER_NOTES item 6).
+class WorkspaceLimit final : public Cost {
+ public:
+  explicit WorkspaceLimit(const PluginContext& context);
+  CostShape shape() const noexcept override { return {1, 0, 0}; }
+  std::unique_ptr<Workspace> make_workspace(int path_size) const override;
+  void prepare(const PathView& path, Workspace& workspace) const noexcept override;
+  Status evaluate(const CostInput& input, double* residuals, double* const* jacobians,
+                  Workspace& workspace) const noexcept override;
+  // D^2 - eps^2 at a waypoint (> 0: violated).
+  double violation(const Waypoint& x) const noexcept;
+
+ private:
+  double epsilon_, multiplier_;
+  Shoulder shoulder_;
+};
+
+struct MultiplierWorkspace final : Workspace {
+  std::vector<double> lambda;  // per waypoint
+};
+
+// Reads the optional `shoulder` parameter ([x, y, z] in the chassis frame) or takes it from the robot's URDF.
+Shoulder shoulder_from(const PluginContext& context);
+
+}  // namespace emma::costs

@@ -1,0 +1,51 @@
+// The emma_costs library: the paper's cost terms (Sec. III-A) as Cost plugins. Weights (Omega, Table I) are
+// the manifest entries' `weight`, applied by the kernel.
+#include <cmath>
+
+#include "costs.hpp"
+#include "emma/plugin_export.hpp"
+
+namespace emma::costs {
+namespace {
+
+const ParamSpec kManipulabilityParams[] = {
+    {"l2", ParamType::kDouble, "0.425", 0.01, 5.0, 0, nullptr, "m", "upper arm length (UR5e: |a2|)"},
+    {"l3", ParamType::kDouble, "0.3922", 0.01, 5.0, 0, nullptr, "m", "forearm length (UR5e: |a3|)"},
+    {"floor", ParamType::kDouble, "1e-3", 1e-9, 1.0, 0, nullptr, "m^3",
+     "smallest m_p (e_m is at most 1 / floor)"},
+    {"shoulder", ParamType::kVector, "[]", -10.0, 10.0, 0, nullptr, "m",
+     "shoulder point [x, y, z] in the chassis frame; [] takes the URDF's second arm joint"},
+};
+const ParamSpec kCurvatureParams[] = {
+    {"min_segment", ParamType::kDouble, "1e-4", 0.0, 1.0, 0, nullptr, "m",
+     "shorter EE steps have no direction"},
+};
+const ParamSpec kHeadingParams[] = {
+    {"min_step", ParamType::kDouble, "1e-4", 0.0, 1.0, 0, nullptr, "m",
+     "shorter base steps have no direction"},
+};
+const ParamSpec kWorkspaceParams[] = {
+    {"epsilon_ew", ParamType::kDouble, "0.85", 0.01, 10.0, 0, nullptr, "m", "arm reach bound of Eq. (12)"},
+    {"multiplier", ParamType::kDouble, "1e4", 0.0, 1e12, 0, nullptr, "", "lambda where violated, Eq. (15)"},
+    {"shoulder", ParamType::kVector, "[]", -10.0, 10.0, 0, nullptr, "m",
+     "shoulder point [x, y, z] in the chassis frame; [] takes the URDF's second arm joint"},
+};
+
+const PluginDescriptor kPlugins[] = {
+    describe<Manipulability>(PluginKind::kCost, "manipulability",
+                             "Eq. (6)-(8): 1 / positional manipulability from the EE-shoulder distances",
+                             kManipulabilityParams),
+    describe<EeAcceleration>(PluginKind::kCost, "ee_acceleration",
+                             "Eq. (9): EE linear and angular acceleration by second differences"),
+    describe<EeCurvature>(PluginKind::kCost, "ee_curvature",
+                          "Eq. (10): 1 - cos of the EE path's turning angle", kCurvatureParams),
+    describe<BaseHeading>(PluginKind::kCost, "base_heading",
+                          "Eq. (11): base yaw against the direction of travel", kHeadingParams),
+    describe<WorkspaceLimit>(PluginKind::kCost, "workspace",
+                             "Eq. (12), (14), (15): reach bound as an active-set penalty", kWorkspaceParams),
+};
+
+}  // namespace
+}  // namespace emma::costs
+
+EMMA_PLUGIN_LIBRARY("0.1.0", emma::costs::kPlugins)

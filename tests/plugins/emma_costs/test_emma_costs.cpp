@@ -1,0 +1,201 @@
+// The EMMa costs: analytic Jacobians against central finite differences on the waypoint tangent, and the
+// shapes the paper intends.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "emma/cost.hpp"
+#include "emma/kernel/robot.hpp"
+
+namespace emma {
+namespace {
+
+const std::string kManifest = std::string(EMMA_SOURCE_DIR) + "/robots/raigor_ur5e/manifest.yaml";
+
+struct Evaluated {
+  std::vector<double> residuals;
+  std::vector<std::vector<double>> jacobians;  // per stencil waypoint, row-major rows x 9
+};
+
+Evaluated evaluate(const Cost& cost, std::vector<Waypoint>& stencil, int index, int path_size, double dt,
+                   Workspace& ws) {
+  const CostShape shape = cost.shape();
+  Evaluated e;
+  e.residuals.assign(shape.residual_size, 0.0);
+  e.jacobians.assign(shape.stencil_size(),
+                     std::vector<double>(shape.residual_size * kWaypointTangentDim, 0.0));
+  std::vector<const Waypoint*> pointers;
+  std::vector<double*> blocks;
+  for (int s = 0; s < shape.stencil_size(); ++s) {
+    pointers.push_back(&stencil[s]);
+    blocks.push_back(e.jacobians[s].data());
+  }
+  CostInput in;
+  in.stencil = pointers.data();
+  in.index = index;
+  in.path_size = path_size;
+  in.dt = dt;
+  EXPECT_EQ(cost.evaluate(in, e.residuals.data(), blocks.data(), ws), Status::kOk);
+  return e;
+}
+
+// Every Jacobian entry against central differences through the shared retraction, to 1e-6 relative.
+void expect_jacobians_match(const Cost& cost, std::vector<Waypoint> stencil, int index, int path_size,
+                            double dt, Workspace& ws) {
+  const CostShape shape = cost.shape();
+  const Evaluated analytic = evaluate(cost, stencil, index, path_size, dt, ws);
+  constexpr double kStep = 1e-6;
+  for (int s = 0; s < shape.stencil_size(); ++s) {
+    for (int k = 0; k < kWaypointTangentDim; ++k) {
+      double delta[kWaypointTangentDim] = {};
+      std::vector<Waypoint> plus = stencil, minus = stencil;
+      delta[k] = kStep;
+      retract(plus[s], delta);
+      delta[k] = -kStep;
+      retract(minus[s], delta);
+      const Evaluated ep = evaluate(cost, plus, index, path_size, dt, ws);
+      const Evaluated em = evaluate(cost, minus, index, path_size, dt, ws);
+      for (int row = 0; row < shape.residual_size; ++row) {
+        const double numeric = (ep.residuals[row] - em.residuals[row]) / (2 * kStep);
+        const double exact = analytic.jacobians[s][row * kWaypointTangentDim + k];
+        EXPECT_NEAR(exact, numeric, 1e-6 * std::max(1.0, std::abs(numeric)))
+            << "stencil " << s << " row " << row << " column " << k;
+      }
+    }
+  }
+}
+
+struct Fixture {
+  std::unique_ptr<Robot> robot = Robot::load(kManifest);
+  std::mt19937_64 rng{17};
+  // A waypoint with the EE 0.35-0.75 m from a base at a random pose, inside the arm's reach.
+  Waypoint random_waypoint() {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Waypoint w;
+    w.base = Pose2{u(rng) * 3, u(rng) * 3, u(rng) * M_PI};
+    const double reach = 0.55 + 0.2 * u(rng), bearing = u(rng) * M_PI;
+    w.ee = make_pose(
+        {w.base.x + reach * std::cos(bearing), w.base.y + reach * std::sin(bearing), 0.6 + 0.3 * u(rng)},
+        {u(rng) * M_PI, u(rng) * 1.2, u(rng) * M_PI});
+    return w;
+  }
+  // Three consecutive waypoints a few centimetres apart (a path, not three random poses).
+  std::vector<Waypoint> random_stencil(int size) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<Waypoint> s(size, random_waypoint());
+    for (int k = 1; k < size; ++k) {
+      const double d[kWaypointTangentDim] = {0.05 + 0.02 * u(rng), 0.03 * u(rng), 0.02 * u(rng),
+                                             0.2 * u(rng),         0.2 * u(rng),  0.2 * u(rng),
+                                             0.1 + 0.02 * u(rng),  0.05 * u(rng), 0.1 * u(rng)};
+      s[k] = s[k - 1];
+      retract(s[k], d);
+    }
+    return s;
+  }
+};
+
+TEST(EmmaCosts, JacobiansMatchCentralFiniteDifferences) {
+  Fixture f;
+  for (const char* name :
+       {"manipulability", "ee_acceleration", "ee_curvature", "base_heading", "workspace"}) {
+    SCOPED_TRACE(name);
+    const auto* cost = f.robot->find<Cost>(name);
+    ASSERT_NE(cost, nullptr);
+    for (int trial = 0; trial < 50; ++trial) {
+      std::vector<Waypoint> stencil = f.random_stencil(cost->shape().stencil_size());
+      auto ws = cost->make_workspace(10);
+      if (std::string(name) == "workspace") {
+        // Make the bound active at the evaluated waypoint: put the EE 1.0 m out.
+        Waypoint& x = stencil[0];
+        x.ee.translation() = Eigen::Vector3d(x.base.x + 1.0, x.base.y - 0.3, 0.9);
+        std::vector<Waypoint> path(10, x);
+        cost->prepare(view(path), *ws);
+      }
+      expect_jacobians_match(*cost, stencil, 4, 10, 0.2, *ws);
+    }
+  }
+}
+
+// PAPER_NOTES item 1: with L and D of Eq. (4)-(5) for a planar 2R arm, the law-of-cosines sign in Eq. (6)
+// reproduces Eq. (3), m_p = l2 l3 L |sin q3|; the printed sign does not.
+TEST(EmmaCosts, ManipulabilityEquation6ReproducesEquation3) {
+  Fixture f;
+  const auto* cost = f.robot->find<Cost>("manipulability");
+  auto ws = cost->make_workspace(1);
+  const double l2 = 0.425, l3 = 0.3922;
+  const Eigen::Vector3d shoulder =
+      f.robot->model()
+          .link_pose(f.robot->model().link_index("upper_arm_link"), JointVector::Zero(6))
+          .translation();
+  for (double q2 : {0.3, 0.9, 1.3}) {
+    for (double q3 : {0.4, 1.1, 2.0}) {
+      const double horizontal = l2 * std::sin(q2) + l3 * std::sin(q2 + q3);  // Eq. (4) before |.|
+      const double vertical = l2 * std::cos(q2) + l3 * std::cos(q2 + q3);
+      const double equation3 = l2 * l3 * std::abs(horizontal * std::sin(q3));
+      Waypoint w;  // base at the origin, yaw 0: the EE sits at the 2R arm's tip above the shoulder
+      w.ee.translation() =
+          Eigen::Vector3d(shoulder.x() + std::abs(horizontal), shoulder.y(), shoulder.z() + vertical);
+      std::vector<Waypoint> stencil{w};
+      const Evaluated e = evaluate(*cost, stencil, 0, 1, 0.1, *ws);
+      EXPECT_NEAR(1.0 / e.residuals[0], equation3, 1e-12) << "q2 " << q2 << " q3 " << q3;
+      // The printed sign: (D^2 - l2^2 + l3^2) / (2 l2 l3) differs, so it cannot give Eq. (3) in general.
+      const double d2 = l2 * l2 + l3 * l3 + 2 * l2 * l3 * std::cos(q3);
+      const double printed = (d2 - l2 * l2 + l3 * l3) / (2 * l2 * l3);
+      EXPECT_GT(std::abs(printed - std::cos(q3)), 0.1);
+    }
+  }
+}
+
+// m_p grows with the horizontal reach L at first, so 1/m_p falls; near full extension (D -> l2 + l3 = 0.817
+// m) sin q3 -> 0 dominates and the cost rises steeply, stays finite, and levels at 1 / floor beyond.
+TEST(EmmaCosts, ManipulabilityIsABarrierNearFullExtension) {
+  Fixture f;
+  const auto* cost = f.robot->find<Cost>("manipulability");
+  auto ws = cost->make_workspace(1);
+  const auto at = [&](double reach) {
+    Waypoint w;
+    w.ee.translation() = Eigen::Vector3d(0.25 - reach * std::cos(0.3), 0.0, 0.5425 + reach * std::sin(0.3));
+    std::vector<Waypoint> stencil{w};
+    return evaluate(*cost, stencil, 0, 1, 0.1, *ws).residuals[0];
+  };
+  double previous = at(0.72);
+  for (double reach : {0.76, 0.79, 0.81, 0.816}) {
+    const double e = at(reach);
+    EXPECT_GT(e, previous) << "reach " << reach;
+    EXPECT_TRUE(std::isfinite(e));
+    previous = e;
+  }
+  EXPECT_GT(at(0.816), 5 * at(0.72));
+  EXPECT_DOUBLE_EQ(at(0.9), 1.0 / 1e-3);  // out of reach: the floor, where the workspace term takes over
+}
+
+TEST(EmmaCosts, WorkspaceMultiplierIsAnActiveSet) {
+  Fixture f;
+  const auto* cost = f.robot->find<Cost>("workspace");
+  auto ws = cost->make_workspace(2);
+  std::vector<Waypoint> path(2);
+  path[0].ee.translation() = Eigen::Vector3d(0.25 + 0.5, 0.0, 0.5425);  // 0.5 m: inside
+  path[1].ee.translation() = Eigen::Vector3d(0.25 + 1.0, 0.0, 0.5425);  // 1.0 m: beyond 0.85
+  cost->prepare(view(path), *ws);
+  std::vector<Waypoint> inside{path[0]}, outside{path[1]};
+  EXPECT_EQ(evaluate(*cost, inside, 0, 2, 0.1, *ws).residuals[0], 0.0);
+  EXPECT_NEAR(evaluate(*cost, outside, 1, 2, 0.1, *ws).residuals[0], 1e4 * (1.0 - 0.85 * 0.85), 1e-6);
+}
+
+TEST(EmmaCosts, CurvatureAndHeadingAreZeroOnAStraightAlignedPath) {
+  Fixture f;
+  std::vector<Waypoint> s(3);
+  for (int k = 0; k < 3; ++k) {
+    s[k].ee.translation() = Eigen::Vector3d(0.1 * k, 0.05 * k, 0.7);
+    s[k].base = Pose2{0.1 * k, 0.0, 0.0};
+  }
+  auto ws = f.robot->find<Cost>("ee_curvature")->make_workspace(3);
+  EXPECT_NEAR(evaluate(*f.robot->find<Cost>("ee_curvature"), s, 1, 3, 0.1, *ws).residuals[0], 0.0, 1e-15);
+  std::vector<Waypoint> pair{s[0], s[1]};
+  EXPECT_NEAR(evaluate(*f.robot->find<Cost>("base_heading"), pair, 1, 3, 0.1, *ws).residuals[0], 0.0, 1e-15);
+  pair[1].base.yaw = 3.1;  // driving backwards-facing: the wrapped error, not 3.1 + 2 pi or similar
+  EXPECT_NEAR(evaluate(*f.robot->find<Cost>("base_heading"), pair, 1, 3, 0.1, *ws).residuals[0], 3.1, 1e-12);
+}
+
+}  // namespace
+}  // namespace emma
