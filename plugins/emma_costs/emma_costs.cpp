@@ -4,6 +4,7 @@
 
 #include "costs.hpp"
 #include "emma/plugin_export.hpp"
+#include "obstacles.hpp"
 
 namespace emma::costs {
 namespace {
@@ -31,6 +32,20 @@ const ParamSpec kWorkspaceParams[] = {
      "shoulder point [x, y, z] in the chassis frame; [] takes the URDF's second arm joint"},
 };
 
+const ParamSpec kObstacleDistanceParams[] = {
+    {"floor", ParamType::kDouble, "0.01", 1e-6, 1.0, 0, nullptr, "m",
+     "smallest distance (1/SDF is at most 1/floor)"},
+    {"base_height", ParamType::kDouble, "0.23", -5.0, 5.0, 0, nullptr, "m",
+     "height above the ground of the base point the field is read at (the Raigor hull's centre)"},
+};
+const ParamSpec kObstacleVelocityParams[] = {
+    {"min_segment", ParamType::kDouble, "1e-4", 0.0, 1.0, 0, nullptr, "m", "shorter steps have no direction"},
+    {"base_height", ParamType::kDouble, "0.23", -5.0, 5.0, 0, nullptr, "m",
+     "height above the ground of the base point the field is read at"},
+    {"hessian_step", ParamType::kDouble, "0.025", 1e-6, 1.0, 0, nullptr, "m",
+     "central-difference step for the field gradient's derivative in the Jacobian (half a voxel)"},
+};
+
 const PluginDescriptor kPlugins[] = {
     describe<Manipulability>(PluginKind::kCost, "manipulability",
                              "Eq. (6)-(8): 1 / positional manipulability from the EE-shoulder distances",
@@ -43,6 +58,14 @@ const PluginDescriptor kPlugins[] = {
                           "Eq. (11): base yaw against the direction of travel", kHeadingParams),
     describe<WorkspaceLimit>(PluginKind::kCost, "workspace",
                              "Eq. (12), (14), (15): reach bound as an active-set penalty", kWorkspaceParams),
+    describe<ObstacleDistance>(PluginKind::kCost, "obstacle_distance",
+                               "Eq. (16): 1 / SDF at the EE and the base, on marked waypoints",
+                               kObstacleDistanceParams),
+    describe<ObstacleVelocity>(
+        PluginKind::kCost, "obstacle_velocity",
+        "Eq. (17): motion direction against the SDF gradient at the EE and the base, on "
+        "marked waypoints",
+        kObstacleVelocityParams),
 };
 
 }  // namespace

@@ -74,13 +74,11 @@ plugins:
     library: emma_costs
     kind: cost
     weight: 100
-    enabled: false
   - name: obstacle_velocity     # Eq. (17), Omega_ov = 1e2
     plugin: obstacle_velocity
     library: emma_costs
     kind: cost
     weight: 100
-    enabled: false
   - name: interpolator          # issue 5: Algorithm 2, delta_J = 3.0, n = 7
     plugin: nullspace_interpolator
     kind: interpolator

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "emma/cost.hpp"
+#include "emma/distance_field.hpp"
 #include "emma/kernel/robot.hpp"
 
 namespace emma {
@@ -16,6 +17,23 @@ struct Evaluated {
   std::vector<double> residuals;
   std::vector<std::vector<double>> jacobians;  // per stencil waypoint, row-major rows x 9
 };
+
+// A ball obstacle with its exact signed distance and gradient, to check the obstacle costs' Jacobians.
+class BallField final : public DistanceField {
+ public:
+  FieldBounds bounds() const noexcept override { return {}; }
+  double distance(const Eigen::Vector3d& p) const noexcept override { return (p - centre_).norm() - radius_; }
+  double distance_and_gradient(const Eigen::Vector3d& p, Eigen::Vector3d& g) const noexcept override {
+    g = (p - centre_).normalized();
+    return distance(p);
+  }
+
+ private:
+  Eigen::Vector3d centre_{1.0, 0.5, 0.4};
+  double radius_ = 0.3;
+};
+
+const DistanceField* g_field = nullptr;  // handed to the costs through CostInput
 
 Evaluated evaluate(const Cost& cost, std::vector<Waypoint>& stencil, int index, int path_size, double dt,
                    Workspace& ws) {
@@ -35,6 +53,7 @@ Evaluated evaluate(const Cost& cost, std::vector<Waypoint>& stencil, int index, 
   in.index = index;
   in.path_size = path_size;
   in.dt = dt;
+  in.field = g_field;
   EXPECT_EQ(cost.evaluate(in, e.residuals.data(), blocks.data(), ws), Status::kOk);
   return e;
 }
@@ -195,6 +214,52 @@ TEST(EmmaCosts, CurvatureAndHeadingAreZeroOnAStraightAlignedPath) {
   EXPECT_NEAR(evaluate(*f.robot->find<Cost>("base_heading"), pair, 1, 3, 0.1, *ws).residuals[0], 0.0, 1e-15);
   pair[1].base.yaw = 3.1;  // driving backwards-facing: the wrapped error, not 3.1 + 2 pi or similar
   EXPECT_NEAR(evaluate(*f.robot->find<Cost>("base_heading"), pair, 1, 3, 0.1, *ws).residuals[0], 3.1, 1e-12);
+}
+
+TEST(EmmaCosts, ObstacleJacobiansMatchCentralFiniteDifferencesOnAnAnalyticField) {
+  const auto robot = Robot::load(std::string(EMMA_SOURCE_DIR) + "/tests/data/good/obstacle_costs.yaml");
+  const BallField ball;
+  g_field = &ball;
+  Fixture f;
+  for (const char* name : {"obstacle_distance", "obstacle_velocity"}) {
+    SCOPED_TRACE(name);
+    const auto* cost = robot->find<Cost>(name);
+    ASSERT_NE(cost, nullptr);
+    auto ws = cost->make_workspace(10);
+    for (int trial = 0; trial < 50; ++trial) {
+      std::vector<Waypoint> stencil = f.random_stencil(cost->shape().stencil_size());
+      for (Waypoint& w : stencil) {  // keep EE and base near the ball, outside it
+        w.ee.translation() = Eigen::Vector3d(1.0, 0.5, 0.4) + 0.1 * w.ee.translation().normalized() +
+                             Eigen::Vector3d(0.35, 0.1, 0.2);
+        w.base.x = 1.0 + 0.7 + 0.1 * std::sin(w.base.yaw);
+        w.base.y = 0.5 - 0.4 + 0.1 * std::cos(w.base.yaw);
+      }
+      if (stencil.size() == 2) stencil[1].ee.translation() += Eigen::Vector3d(0.04, -0.02, 0.03);
+      if (stencil.size() == 2) stencil[1].base.x += 0.05;
+      expect_jacobians_match(*cost, stencil, 4, 10, 0.2, *ws);
+    }
+  }
+  g_field = nullptr;
+}
+
+TEST(EmmaCosts, ObstacleTermsApplyToMarkedWaypointsAndGrowNearObstacles) {
+  const auto robot = Robot::load(std::string(EMMA_SOURCE_DIR) + "/tests/data/good/obstacle_costs.yaml");
+  const BallField ball;
+  g_field = &ball;
+  const auto* cost = robot->find<Cost>("obstacle_distance");
+  auto ws = cost->make_workspace(2);
+  Path path(2);
+  path[1].flags = kWaypointMarked;
+  EXPECT_FALSE(cost->applies(view(path), 0, *ws));
+  EXPECT_TRUE(cost->applies(view(path), 1, *ws));
+  std::vector<Waypoint> near{path[1]}, far{path[1]};
+  near[0].ee.translation() = Eigen::Vector3d(1.0, 0.5, 0.4 + 0.3 + 0.05);  // 5 cm above the ball
+  far[0].ee.translation() = Eigen::Vector3d(1.0, 0.5, 0.4 + 0.3 + 0.5);
+  EXPECT_NEAR(evaluate(*cost, near, 1, 2, 0.1, *ws).residuals[0], 1.0 / 0.05, 1e-9);
+  EXPECT_NEAR(evaluate(*cost, far, 1, 2, 0.1, *ws).residuals[0], 1.0 / 0.5, 1e-9);
+  near[0].ee.translation() = Eigen::Vector3d(1.0, 0.5, 0.4);  // inside: floored, finite
+  EXPECT_NEAR(evaluate(*cost, near, 1, 2, 0.1, *ws).residuals[0], 1.0 / 0.01, 1e-9);
+  g_field = nullptr;
 }
 
 }  // namespace

@@ -1,0 +1,42 @@
+// The obstacle terms of the path problem (paper Sec. III-B, Eq. 16-17), on the waypoints Algorithm 1 marks.
+#pragma once
+
+#include "emma/cost.hpp"
+
+namespace emma::costs {
+
+bool marked(const PathView& path, int i);
+
+// Eq. (16): 1 / SDF at the EE and at the base (2 residuals).
+class ObstacleDistance final : public Cost {
+ public:
+  explicit ObstacleDistance(const PluginContext& context);
+  CostShape shape() const noexcept override { return {2, 0, 0}; }
+  std::unique_ptr<Workspace> make_workspace(int) const override { return std::make_unique<Workspace>(); }
+  bool applies(const PathView& path, int i, const Workspace&) const noexcept override {
+    return marked(path, i);
+  }
+  Status evaluate(const CostInput& input, double* residuals, double* const* jacobians,
+                  Workspace& workspace) const noexcept override;
+
+ private:
+  double floor_, base_height_;
+};
+
+// Eq. (17): 1 - (unit displacement) . grad SDF at the EE and at the base (2 residuals).
+class ObstacleVelocity final : public Cost {
+ public:
+  explicit ObstacleVelocity(const PluginContext& context);
+  CostShape shape() const noexcept override { return {2, 0, 1}; }
+  std::unique_ptr<Workspace> make_workspace(int) const override { return std::make_unique<Workspace>(); }
+  bool applies(const PathView& path, int i, const Workspace&) const noexcept override {
+    return marked(path, i);
+  }
+  Status evaluate(const CostInput& input, double* residuals, double* const* jacobians,
+                  Workspace& workspace) const noexcept override;
+
+ private:
+  double min_segment_, base_height_, hessian_step_;
+};
+
+}  // namespace emma::costs
