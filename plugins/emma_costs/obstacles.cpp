@@ -3,9 +3,23 @@
 namespace emma::costs {
 namespace {
 
-// The two points the obstacle terms watch: the EE position and the base position at the hull's height.
+// The two points the obstacle terms watch: the EE position (point 0) and the base position at the hull's
+// height (point 1).
 Eigen::Vector3d base_point(const Waypoint& x, double height) {
   return {x.base.x, x.base.y, height};
+}
+
+// Writes d residual / d point into a tangent row: the EE point moves with the EE position (columns 0-2), the
+// base point with the base x, y (columns 6-7; its height is fixed).
+void write_point_derivative(double* row, int point, const Eigen::Vector3d& v) {
+  if (point == 0) {
+    row[0] = v.x();
+    row[1] = v.y();
+    row[2] = v.z();
+  } else {
+    row[6] = v.x();
+    row[7] = v.y();
+  }
 }
 
 }  // namespace
@@ -35,16 +49,7 @@ Status ObstacleDistance::evaluate(const CostInput& in, double* r, double* const*
     }
     r[k] = 1.0 / d;
     if (j == nullptr) continue;
-    const Eigen::Vector3d dr = -gradient / (d * d);
-    double* row = j + k * kWaypointTangentDim;
-    if (k == 0) {
-      row[0] = dr.x();
-      row[1] = dr.y();
-      row[2] = dr.z();
-    } else {
-      row[6] = dr.x();
-      row[7] = dr.y();
-    }
+    write_point_derivative(j + k * kWaypointTangentDim, k, -gradient / (d * d));
   }
   return Status::kOk;
 }
@@ -95,17 +100,8 @@ Status ObstacleVelocity::evaluate(const CostInput& in, double* r, double* const*
     const Eigen::Vector3d dr_dfrom = -dr_du - hessian.transpose() * e;
     const Eigen::Vector3d* rows[2] = {&dr_dfrom, &dr_du};
     for (int s = 0; s < 2; ++s) {
-      if (jacobians[s] == nullptr) continue;
-      double* row = jacobians[s] + k * kWaypointTangentDim;
-      const Eigen::Vector3d& v = *rows[s];
-      if (k == 0) {
-        row[0] = v.x();
-        row[1] = v.y();
-        row[2] = v.z();
-      } else {
-        row[6] = v.x();
-        row[7] = v.y();
-      }
+      if (jacobians[s] != nullptr)
+        write_point_derivative(jacobians[s] + k * kWaypointTangentDim, k, *rows[s]);
     }
   }
   return Status::kOk;
