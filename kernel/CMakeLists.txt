@@ -1,6 +1,7 @@
 add_library(emma_kernel SHARED
   src/collision_validator.cpp
   src/errors.cpp
+  src/files.cpp
   src/log.cpp
   src/manifest.cpp
   src/parameters.cpp

@@ -1,7 +1,6 @@
 // emma ik MANIFEST --pose x y z roll pitch yaw [--base x y yaw]: every IK solution, labelled, as JSON.
 // emma ik MANIFEST --poses FILE.csv -o OUT.csv: the same for a batch, one CSV row per solution.
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -9,7 +8,9 @@
 #include "commands.hpp"
 #include "emma/ik_solver.hpp"
 #include "emma/kernel/errors.hpp"
+#include "emma/kernel/files.hpp"
 #include "emma/kernel/robot.hpp"
+#include "instances.hpp"
 #include "json_output.hpp"
 
 namespace emma::cli {
@@ -40,16 +41,6 @@ Branch branch_text(std::uint32_t bits) {
           (bits & kBranchWristFlip) ? "flipped" : "not_flipped"};
 }
 
-const IkSolver& pick_solver(const Robot& robot, const std::string& name) {
-  if (!name.empty()) {
-    if (const auto* ik = robot.find<IkSolver>(name)) return *ik;
-    throw Error("--solver '" + name + "' is not an enabled ik_solver instance of " + robot.manifest().file);
-  }
-  const std::vector<Plugin*> all = robot.all(PluginKind::kIkSolver);
-  if (all.empty()) throw Error(robot.manifest().file + " has no enabled ik_solver plugin");
-  return *static_cast<const IkSolver*>(all.front());
-}
-
 // arm_base_T_ee for a world EE pose and a planar chassis pose.
 Eigen::Isometry3d arm_base_target(const RobotModel& m, const double* pose, const Pose2& base) {
   const Eigen::Isometry3d world_T_ee = make_pose({pose[0], pose[1], pose[2]}, {pose[3], pose[4], pose[5]});
@@ -58,7 +49,8 @@ Eigen::Isometry3d arm_base_target(const RobotModel& m, const double* pose, const
 
 class Solver {
  public:
-  Solver(const Robot& robot, const IkOptions& o) : robot_(robot), ik_(pick_solver(robot, o.solver)) {
+  Solver(const Robot& robot, const IkOptions& o)
+      : robot_(robot), ik_(pick_instance<IkSolver>(robot, o.solver, "--solver")) {
     workspace_ = ik_.make_workspace();
     if (!o.seed.empty()) {
       if (static_cast<int>(o.seed.size()) != robot.model().dof()) {
@@ -155,16 +147,13 @@ int run_batch(const Robot& robot, const IkOptions& o) {
   if (o.output.empty()) throw Error("--poses needs -o OUT.csv");
   const auto rows = read_poses(o.poses_file);
   Solver solver(robot, o);
-  const std::string partial = o.output + ".partial";
-  {
-    std::ofstream csv(partial);
-    if (!csv) throw Error("cannot write " + partial);
+  int solved = 0;
+  write_file_atomically(o.output, [&](std::ostream& csv) {
     csv.precision(17);
     csv << "row,status,solution,shoulder,elbow,wrist";
     for (int i = 1; i <= robot.model().dof(); ++i) csv << ",q" << i;
     csv << ",position_error_m,orientation_error_rad\n";
     IkSolutions out;
-    int solved = 0;
     for (std::size_t r = 0; r < rows.size(); ++r) {
       const Status status = solver.solve(rows[r].data(), Pose2{rows[r][6], rows[r][7], rows[r][8]}, out);
       solved += out.count > 0 ? 1 : 0;
@@ -184,11 +173,9 @@ int run_batch(const Robot& robot, const IkOptions& o) {
         std::cerr << "emma ik: " << (r + 1) << " / " << rows.size() << " poses\n";
       }
     }
-    if (!csv) throw Error("writing " + partial + " failed");
-    std::cerr << "emma ik: " << solved << " of " << rows.size() << " poses solved, written to " << o.output
-              << "\n";
-  }
-  std::filesystem::rename(partial, o.output);  // the output appears complete or not at all
+  });
+  std::cerr << "emma ik: " << solved << " of " << rows.size() << " poses solved, written to " << o.output
+            << "\n";
   return 0;
 }
 

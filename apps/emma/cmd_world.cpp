@@ -2,15 +2,15 @@
 // OctoMap, and slices through its signed distance field.
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
-#include <fstream>
 
 #include <fmt/format.h>
 
 #include "commands.hpp"
 #include "emma/distance_field.hpp"
 #include "emma/kernel/errors.hpp"
+#include "emma/kernel/files.hpp"
 #include "emma/kernel/scenario.hpp"
+#include "instances.hpp"
 #include "png.hpp"
 
 namespace emma::cli {
@@ -40,17 +40,6 @@ void parse_slice(const std::string& text, int& axis, double& value) {
   }
 }
 
-const DistanceField& pick_field(const Robot& robot, const std::string& name) {
-  if (!name.empty()) {
-    if (const auto* f = robot.find<DistanceField>(name)) return *f;
-    throw Error("--field '" + name + "' is not an enabled distance_field instance of " +
-                robot.manifest().file);
-  }
-  const std::vector<Plugin*> all = robot.all(PluginKind::kDistanceField);
-  if (all.empty()) throw Error(robot.manifest().file + " has no enabled distance_field plugin");
-  return *static_cast<const DistanceField*>(all.front());
-}
-
 void write_slice(const World& world, const DistanceField& field, int axis, double value,
                  const std::string& path) {
   const int u_axis = axis == 0 ? 1 : 0, v_axis = axis == 2 ? 1 : 2;
@@ -70,19 +59,14 @@ void write_slice(const World& world, const DistanceField& field, int axis, doubl
   };
   const bool csv = path.size() > 4 && path.compare(path.size() - 4, 4, ".csv") == 0;
   if (csv) {
-    const std::string partial = path + ".partial";
-    {
-      std::ofstream out(partial);
-      if (!out) throw Error("cannot write '" + partial + "'");
+    write_file_atomically(path, [&](std::ostream& out) {
       out << "xyz"[u_axis] << ',' << "xyz"[v_axis] << ",distance_m\n";
       for (int iv = 0; iv < nv; ++iv)
         for (int iu = 0; iu < nu; ++iu) {
           const Eigen::Vector3d p = point(iu, iv);
           out << fmt::format("{:.4f},{:.4f},{:.5f}\n", p[u_axis], p[v_axis], field.distance(p));
         }
-      if (!out) throw Error("writing '" + partial + "' failed");
-    }
-    std::filesystem::rename(partial, path);
+    });
     return;
   }
   // Image: top row is the largest v. Inside obstacles red (darker deeper), free space dark blue at the
@@ -138,7 +122,7 @@ void run_world(const WorldOptions& o) {
     int axis = 2;
     double value = 0.0;
     parse_slice(o.slice, axis, value);
-    write_slice(world, pick_field(*robot, o.field), axis, value, o.output);
+    write_slice(world, pick_instance<DistanceField>(*robot, o.field, "--field"), axis, value, o.output);
     fmt::print("slice      {} written to {}\n", o.slice, o.output);
   }
 }

@@ -1,10 +1,8 @@
 #include "png.hpp"
 
 #include <array>
-#include <filesystem>
-#include <fstream>
 
-#include "emma/kernel/errors.hpp"
+#include "emma/kernel/files.hpp"
 
 namespace emma::cli {
 namespace {
@@ -28,7 +26,7 @@ void put32(std::vector<std::uint8_t>& out, std::uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
 }
 
-void chunk(std::ofstream& file, const char* type, const std::vector<std::uint8_t>& data) {
+void chunk(std::ostream& file, const char* type, const std::vector<std::uint8_t>& data) {
   std::vector<std::uint8_t> body(type, type + 4);
   body.insert(body.end(), data.begin(), data.end());
   std::vector<std::uint8_t> out;
@@ -71,10 +69,7 @@ void write_png(const std::string& path, int width, int height, const std::vector
   }
   put32(z, (b << 16) | a);
 
-  const std::string partial = path + ".partial";
-  {
-    std::ofstream file(partial, std::ios::binary);
-    if (!file) throw Error("cannot write '" + partial + "'");
+  write_file_atomically(path, [&](std::ostream& file) {
     const std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
     file.write(reinterpret_cast<const char*>(signature), 8);
     std::vector<std::uint8_t> header;
@@ -84,9 +79,7 @@ void write_png(const std::string& path, int width, int height, const std::vector
     chunk(file, "IHDR", header);
     chunk(file, "IDAT", z);
     chunk(file, "IEND", {});
-    if (!file) throw Error("writing '" + partial + "' failed");
-  }
-  std::filesystem::rename(partial, path);
+  });
 }
 
 }  // namespace emma::cli

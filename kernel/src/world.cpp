@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
+#include "emma/kernel/files.hpp"
 #include "emma/kernel/world.hpp"
 
 namespace emma {
@@ -210,13 +210,10 @@ std::shared_ptr<octomap::OcTree> to_octree(const OccupancyGrid& g) {
 void save_octree(const OccupancyGrid& grid, const std::string& path) {
   const std::shared_ptr<octomap::OcTree> tree = to_octree(grid);
   const bool binary = path.size() > 3 && path.compare(path.size() - 3, 3, ".bt") == 0;
-  const std::string partial = path + ".partial";
-  const bool written = binary ? tree->writeBinary(partial) : tree->write(partial);
-  if (!written) {
-    std::filesystem::remove(partial);
-    throw Error("cannot write OctoMap '" + path + "'");
-  }
-  std::filesystem::rename(partial, path);
+  write_file_atomically(path, [&](std::ostream& out) {
+    if (!(binary ? tree->writeBinary(out) : tree->write(out)))
+      throw Error("cannot write OctoMap '" + path + "'");
+  });
 }
 
 }  // namespace emma

@@ -6,7 +6,8 @@ add_executable(test_kernel
   test_parameters.cpp
   test_sincos.cpp
   test_world.cpp
-  test_collision_validator.cpp)
+  test_collision_validator.cpp
+  test_files.cpp)
 target_link_libraries(test_kernel PRIVATE emma_kernel emma_warnings GTest::gtest_main octomap)
 target_compile_definitions(test_kernel PRIVATE
   EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
