@@ -19,7 +19,8 @@ packages=(
   liboctomap-dev libfcl-dev libccd-dev libdynamicedt3d-dev
   libcli11-dev nlohmann-json3-dev
   libgtest-dev googletest libbenchmark-dev
-  liborocos-kdl-dev
+  libnlopt-cxx-dev
+  liborocos-kdl-dev libceres-dev
 )
 
 install_missing() {

@@ -5,6 +5,8 @@ add_library(emma_kernel SHARED
   src/log.cpp
   src/manifest.cpp
   src/parameters.cpp
+  src/path_problem.cpp
+  src/planner.cpp
   src/plugin_loader.cpp
   src/robot.cpp
   src/robot_model.cpp

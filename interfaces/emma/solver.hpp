@@ -33,8 +33,14 @@ class EMMA_INTERFACE LeastSquaresProblem {
   virtual void retract(const double* delta) = 0;
   virtual void save_state() = 0;
   virtual void restore_state() = 0;
+  // For solvers that keep a chart around the saved state x0 (NLopt): evaluate() gives the gradient J^T r in
+  // the tangent at x = x0 (+) delta; this turns it, in place, into the gradient of f(x0 (+) delta) with
+  // respect to delta (for the rotation part, the transposed SO(3) left Jacobian of delta).
+  virtual void chart_gradient(const double* delta, double* gradient) const = 0;
 };
 
+// The cost a solver minimises and reports: sum over residual blocks of |r|^2 (Eq. 1; residuals carry
+// sqrt(Omega)), no factor 1/2.
 struct SolverReport {
   Status status = Status::kOk;
   int iterations = 0;

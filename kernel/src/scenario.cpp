@@ -1,5 +1,6 @@
 #include "emma/kernel/scenario.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "emma/kernel/log.hpp"
@@ -7,6 +8,88 @@
 #include "yaml_reader.hpp"
 
 namespace emma {
+namespace {
+
+// task.base_path: exactly one of `line` or `circle`, sampled at `step` metres, heading along the travel.
+void parse_base_path(const yaml::Field& f, PlanTask& task) {
+  f.expect_map();
+  f.check_keys({"line", "circle"});
+  if (f.has("line") == f.has("circle")) f.fail("give exactly one of line or circle");
+  if (f.has("line")) {
+    const yaml::Field line = f.child("line");
+    line.check_keys({"from", "to", "step"});
+    const Eigen::Vector2d a = yaml::read_vector2(line.child("from")),
+                          b = yaml::read_vector2(line.child("to"));
+    task.step = yaml::read_positive(line.child("step"), "step");
+    const double length = (b - a).norm();
+    if (!(length > 0.0)) line.child("to").fail("the line has zero length");
+    const int segments = std::max(1, static_cast<int>(std::lround(length / task.step)));
+    const double yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
+    for (int k = 0; k <= segments; ++k) {
+      const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / segments);
+      task.base_path.push_back(Pose2{p.x(), p.y(), yaw});
+    }
+    task.step = length / segments;
+    return;
+  }
+  const yaml::Field circle = f.child("circle");
+  circle.check_keys({"centre", "radius", "step", "start_deg", "sweep_deg"});
+  const Eigen::Vector2d c = yaml::read_vector2(circle.child("centre"));
+  const double radius = yaml::read_positive(circle.child("radius"), "radius");
+  const double step = yaml::read_positive(circle.child("step"), "step");
+  const double start = circle.has("start_deg") ? circle.child("start_deg").as_double() * M_PI / 180.0 : 0.0;
+  const double sweep =
+      circle.has("sweep_deg") ? circle.child("sweep_deg").as_double() * M_PI / 180.0 : 2 * M_PI;
+  if (!(std::abs(sweep) > 0.0)) circle.child("sweep_deg").fail("sweep_deg must not be 0");
+  const int segments = std::max(1, static_cast<int>(std::lround(std::abs(sweep) * radius / step)));
+  const double direction = sweep > 0 ? 1.0 : -1.0;
+  for (int k = 0; k <= segments; ++k) {
+    const double a = start + sweep * k / segments;  // counter-clockwise for sweep > 0
+    task.base_path.push_back(Pose2{c.x() + radius * std::cos(a), c.y() + radius * std::sin(a),
+                                   wrap_angle(a + direction * M_PI / 2)});
+  }
+  task.step = std::abs(sweep) * radius / segments;
+}
+
+std::shared_ptr<const PlanTask> parse_task(const yaml::Field& f) {
+  f.expect_map();
+  f.check_keys({"base_path", "arm_posture", "v_max", "omega_max", "hold_last", "fixed_poses", "solver"});
+  auto task = std::make_shared<PlanTask>();
+  task->where = f.where();
+  parse_base_path(f.child("base_path"), *task);
+  const yaml::Field posture = f.child("arm_posture");
+  posture.expect_sequence();
+  for (std::size_t j = 0; j < posture.node.size(); ++j)
+    task->arm_posture.push_back(posture.element(j).as_double());
+  task->posture_where = posture.where();
+  if (f.has("v_max")) task->v_max = yaml::read_positive(f.child("v_max"), "v_max");
+  if (f.has("omega_max")) task->omega_max = yaml::read_positive(f.child("omega_max"), "omega_max");
+  if (f.has("hold_last")) task->hold_last = f.child("hold_last").as_bool();
+  if (f.has("solver")) task->solver = f.child("solver").as_string();
+  if (f.has("fixed_poses")) {
+    const yaml::Field windows = f.child("fixed_poses");
+    windows.expect_sequence();
+    const int n = static_cast<int>(task->base_path.size());
+    for (std::size_t k = 0; k < windows.node.size(); ++k) {
+      const yaml::Field w = windows.element(k);
+      w.expect_map();
+      w.check_keys({"position", "rpy", "first", "last"});
+      FixedPoseWindow window;
+      window.where = w.where();
+      window.pose = make_pose(yaml::read_vector3(w.child("position")), yaml::read_vector3(w.child("rpy")));
+      window.first = static_cast<int>(w.child("first").as_int());
+      window.last = static_cast<int>(w.child("last").as_int());
+      if (window.first < 0 || window.first >= n)
+        w.child("first").fail("waypoint index out of the initial path (0.." + std::to_string(n - 1) + ")");
+      if (window.last < window.first || window.last >= n)
+        w.child("last").fail("must be in first.." + std::to_string(n - 1));
+      task->fixed_poses.push_back(window);
+    }
+  }
+  return task;
+}
+
+}  // namespace
 
 Scenario load_scenario(const std::string& path) {
   const yaml::Field root = yaml::load_file(path);
@@ -41,7 +124,8 @@ Scenario load_scenario(const std::string& path) {
     }
   }
   if (root.has("world")) s.world = parse_world(root.child("world"), s.directory);
-  for (const char* section : {"task", "execution"}) {
+  if (root.has("task")) s.task = parse_task(root.child("task"));
+  for (const char* section : {"execution"}) {
     if (root.has(section)) {
       root.child(section).expect_map();
       s.sections_present.emplace_back(section);

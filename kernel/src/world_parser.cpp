@@ -11,24 +11,6 @@
 namespace emma {
 namespace {
 
-Eigen::Vector3d read_vector3(const yaml::Field& f) {
-  f.expect_sequence();
-  if (f.node.size() != 3) f.fail("expected 3 numbers, found " + std::to_string(f.node.size()));
-  return {f.element(0).as_double(), f.element(1).as_double(), f.element(2).as_double()};
-}
-
-Eigen::Vector2d read_vector2(const yaml::Field& f) {
-  f.expect_sequence();
-  if (f.node.size() != 2) f.fail("expected 2 numbers, found " + std::to_string(f.node.size()));
-  return {f.element(0).as_double(), f.element(1).as_double()};
-}
-
-double positive(const yaml::Field& f, const char* what) {
-  const double v = f.as_double();
-  if (!(v > 0.0)) f.fail(std::string(what) + " must be > 0, found " + f.node.Scalar());
-  return v;
-}
-
 WorldShape parse_shape(const yaml::Field& f) {
   f.expect_map();
   WorldShape s;
@@ -38,26 +20,27 @@ WorldShape parse_shape(const yaml::Field& f) {
   if (type == "box") {
     f.check_keys({"type", "name", "position", "rpy", "size"});
     s.type = WorldShape::Type::kBox;
-    s.size = read_vector3(f.child("size"));
+    s.size = yaml::read_vector3(f.child("size"));
     for (int k = 0; k < 3; ++k) {
       if (!(s.size[k] > 0.0)) f.child("size").fail("box sizes must be > 0 m");
     }
   } else if (type == "cylinder") {
     f.check_keys({"type", "name", "position", "rpy", "radius", "length"});
     s.type = WorldShape::Type::kCylinder;
-    s.size = {positive(f.child("radius"), "radius"), positive(f.child("length"), "length"), 0.0};
+    s.size = {yaml::read_positive(f.child("radius"), "radius"),
+              yaml::read_positive(f.child("length"), "length"), 0.0};
   } else if (type == "sphere") {
     f.check_keys({"type", "name", "position", "radius"});
     s.type = WorldShape::Type::kSphere;
-    s.size = {positive(f.child("radius"), "radius"), 0.0, 0.0};
+    s.size = {yaml::read_positive(f.child("radius"), "radius"), 0.0, 0.0};
   } else if (type == "plane") {
     f.check_keys({"type", "name", "position", "rpy", "size", "thickness"});
     s.type = WorldShape::Type::kPlane;
     if (f.has("size")) {
-      const Eigen::Vector2d extent = read_vector2(f.child("size"));
+      const Eigen::Vector2d extent = yaml::read_vector2(f.child("size"));
       if (!(extent.x() > 0.0 && extent.y() > 0.0)) f.child("size").fail("plane extents must be > 0 m");
       s.size = {extent.x(), extent.y(),
-                f.has("thickness") ? positive(f.child("thickness"), "thickness") : 0.05};
+                f.has("thickness") ? yaml::read_positive(f.child("thickness"), "thickness") : 0.05};
     } else if (f.has("thickness")) {
       f.child("thickness").fail("an unbounded plane (no size) is a half-space and has no thickness");
     }
@@ -69,8 +52,8 @@ WorldShape parse_shape(const yaml::Field& f) {
   }
   if (f.has("name")) s.name = f.child("name").as_string();
   const Eigen::Vector3d position =
-      f.has("position") ? read_vector3(f.child("position")) : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d rpy = f.has("rpy") ? read_vector3(f.child("rpy")) : Eigen::Vector3d::Zero();
+      f.has("position") ? yaml::read_vector3(f.child("position")) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d rpy = f.has("rpy") ? yaml::read_vector3(f.child("rpy")) : Eigen::Vector3d::Zero();
   s.pose = make_pose(position, rpy);
   return s;
 }
@@ -189,18 +172,19 @@ std::vector<double> read_height_file(const yaml::Field& field, const std::string
 Terrain parse_terrain(const yaml::Field& f, const std::string& directory) {
   f.check_keys({"origin", "size", "resolution", "base_height", "features", "file", "max_height"});
   Terrain t;
-  t.resolution = positive(f.child("resolution"), "resolution");
-  t.origin = read_vector2(f.child("origin"));
+  t.resolution = yaml::read_positive(f.child("resolution"), "resolution");
+  t.origin = yaml::read_vector2(f.child("origin"));
   if (f.has("file")) {
     if (f.has("features") || f.has("size"))
       f.child("file").fail("give either file or size + features, not both");
     const yaml::Field file = f.child("file");
-    const double max_height = f.has("max_height") ? positive(f.child("max_height"), "max_height") : 1.0;
+    const double max_height =
+        f.has("max_height") ? yaml::read_positive(f.child("max_height"), "max_height") : 1.0;
     t.heights =
         read_height_file(file, yaml::resolve_path(directory, file.as_string()), max_height, t.nx, t.ny);
     return t;
   }
-  const Eigen::Vector2d size = read_vector2(f.child("size"));
+  const Eigen::Vector2d size = yaml::read_vector2(f.child("size"));
   if (!(size.x() > 0.0 && size.y() > 0.0)) f.child("size").fail("terrain size must be > 0 m");
   t.nx = static_cast<int>(std::ceil(size.x() / t.resolution)) + 1;
   t.ny = static_cast<int>(std::ceil(size.y() / t.resolution)) + 1;
@@ -216,17 +200,17 @@ Terrain parse_terrain(const yaml::Field& f, const std::string& directory) {
       if (type == "pit" || type == "bump") {
         e.check_keys({"type", "center", type == "pit" ? "depth" : "height", "radius"});
         feature.type = type == "pit" ? Feature::Type::kPit : Feature::Type::kBump;
-        feature.a = read_vector2(e.child("center"));
-        feature.radius_or_width = positive(e.child("radius"), "radius");
-        feature.amount =
-            positive(e.child(type == "pit" ? "depth" : "height"), type == "pit" ? "depth" : "height");
+        feature.a = yaml::read_vector2(e.child("center"));
+        feature.radius_or_width = yaml::read_positive(e.child("radius"), "radius");
+        feature.amount = yaml::read_positive(e.child(type == "pit" ? "depth" : "height"),
+                                             type == "pit" ? "depth" : "height");
       } else if (type == "ramp") {
         e.check_keys({"type", "start", "end", "width", "height"});
         feature.type = Feature::Type::kRamp;
-        feature.a = read_vector2(e.child("start"));
-        feature.b = read_vector2(e.child("end"));
+        feature.a = yaml::read_vector2(e.child("start"));
+        feature.b = yaml::read_vector2(e.child("end"));
         if ((feature.b - feature.a).norm() < 1e-9) e.child("end").fail("a ramp needs start != end");
-        feature.radius_or_width = positive(e.child("width"), "width");
+        feature.radius_or_width = yaml::read_positive(e.child("width"), "width");
         feature.amount = e.child("height").as_double();
       } else {
         e.child("type").fail("unknown terrain feature '" + type + "' (pit, bump, ramp)");
@@ -257,8 +241,8 @@ std::shared_ptr<const World> parse_world(const yaml::Field& f, const std::string
   if (!(w->resolution > 0.0)) resolution.fail("resolution must be > 0 m, found " + resolution.node.Scalar());
   const yaml::Field bounds = f.child("bounds");
   bounds.check_keys({"min", "max"});
-  w->bounds.min = read_vector3(bounds.child("min"));
-  w->bounds.max = read_vector3(bounds.child("max"));
+  w->bounds.min = yaml::read_vector3(bounds.child("min"));
+  w->bounds.max = yaml::read_vector3(bounds.child("max"));
   for (int k = 0; k < 3; ++k) {
     if (!(w->bounds.max[k] > w->bounds.min[k]))
       bounds.child("max").fail("bounds.max must exceed bounds.min on every axis");
@@ -266,8 +250,9 @@ std::shared_ptr<const World> parse_world(const yaml::Field& f, const std::string
   // A grid cell costs 1 byte of occupancy and 4 bytes of distance field.
   const Eigen::Vector3d cells = ((w->bounds.max - w->bounds.min) / w->resolution).array().ceil();
   const double megabytes = cells.prod() * 5.0 / (1024.0 * 1024.0);
-  const double budget =
-      f.has("memory_budget_mb") ? positive(f.child("memory_budget_mb"), "memory_budget_mb") : 2048.0;
+  const double budget = f.has("memory_budget_mb")
+                            ? yaml::read_positive(f.child("memory_budget_mb"), "memory_budget_mb")
+                            : 2048.0;
   if (megabytes > budget) {
     resolution.fail("the grid would take " + std::to_string(static_cast<long long>(megabytes)) + " MB (" +
                     std::to_string(static_cast<long long>(cells.prod())) + " cells), over memory_budget_mb " +

@@ -187,4 +187,22 @@ std::string resolve_path(const std::string& directory, const std::string& path) 
   return (std::filesystem::path(directory) / p).lexically_normal().string();
 }
 
+Eigen::Vector3d read_vector3(const Field& f) {
+  f.expect_sequence();
+  if (f.node.size() != 3) f.fail("expected 3 numbers, found " + std::to_string(f.node.size()));
+  return {f.element(0).as_double(), f.element(1).as_double(), f.element(2).as_double()};
+}
+
+Eigen::Vector2d read_vector2(const Field& f) {
+  f.expect_sequence();
+  if (f.node.size() != 2) f.fail("expected 2 numbers, found " + std::to_string(f.node.size()));
+  return {f.element(0).as_double(), f.element(1).as_double()};
+}
+
+double read_positive(const Field& f, const char* what) {
+  const double v = f.as_double();
+  if (!(v > 0.0)) f.fail(std::string(what) + " must be > 0, found " + f.node.Scalar());
+  return v;
+}
+
 }  // namespace emma::yaml

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
 #include <initializer_list>
 #include <string>
 
@@ -36,6 +37,11 @@ struct Field {
   std::uint64_t as_uint64() const;
   bool as_bool() const;
 };
+
+// Sequences of exactly 3 / 2 numbers, and a number that must be > 0 (`what` names it in the message).
+Eigen::Vector3d read_vector3(const Field& f);
+Eigen::Vector2d read_vector2(const Field& f);
+double read_positive(const Field& f, const char* what);
 
 // Loads a file; a missing file or a YAML syntax error becomes a ConfigError with the location.
 Field load_file(const std::string& path);

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "emma/constraint.hpp"
 #include "emma/cost.hpp"
 #include "geometry.hpp"
 
@@ -76,6 +77,24 @@ class WorkspaceLimit final : public Cost {
   double epsilon_, multiplier_;
   Shoulder shoulder_;
 };
+
+// Eq. (12) as a Constraint, h = D^2 - eps_ew^2 <= 0: what the planner reports as still violated after the
+// penalty of Eq. (14) has done its work.
+class WorkspaceBound final : public Constraint {
+ public:
+  explicit WorkspaceBound(const PluginContext& context);
+  ConstraintSense sense() const noexcept override { return ConstraintSense::kLessEqual; }
+  int dimension() const noexcept override { return 1; }
+  bool applies(int, int) const noexcept override { return true; }
+  Status evaluate(const Waypoint& x, int i, double* h) const noexcept override;
+
+ private:
+  double epsilon_;
+  Shoulder shoulder_;
+};
+
+// D^2 - eps^2 of Eq. (12) at a waypoint, D from the shoulder (h_b) to the EE.
+double reach_violation(const Shoulder& shoulder, double epsilon, const Waypoint& x);
 
 struct MultiplierWorkspace final : Workspace {
   std::vector<double> lambda;  // per waypoint

@@ -32,6 +32,12 @@ const ParamSpec kWorkspaceParams[] = {
      "shoulder point [x, y, z] in the chassis frame; [] takes the URDF's second arm joint"},
 };
 
+const ParamSpec kWorkspaceBoundParams[] = {
+    {"epsilon_ew", ParamType::kDouble, "0.85", 0.01, 10.0, 0, nullptr, "m", "arm reach bound of Eq. (12)"},
+    {"shoulder", ParamType::kVector, "[]", -10.0, 10.0, 0, nullptr, "m",
+     "shoulder point [x, y, z] in the chassis frame; [] takes the URDF's second arm joint"},
+};
+
 const ParamSpec kObstacleDistanceParams[] = {
     {"floor", ParamType::kDouble, "0.01", 1e-6, 1.0, 0, nullptr, "m",
      "smallest distance (1/SDF is at most 1/floor)"},
@@ -58,6 +64,9 @@ const PluginDescriptor kPlugins[] = {
                           "Eq. (11): base yaw against the direction of travel", kHeadingParams),
     describe<WorkspaceLimit>(PluginKind::kCost, "workspace",
                              "Eq. (12), (14), (15): reach bound as an active-set penalty", kWorkspaceParams),
+    describe<WorkspaceBound>(PluginKind::kConstraint, "workspace_bound",
+                             "Eq. (12): D^2 - eps_ew^2 <= 0, checked on the planned path",
+                             kWorkspaceBoundParams),
     describe<ObstacleDistance>(PluginKind::kCost, "obstacle_distance",
                                "Eq. (16): 1 / SDF at the EE and the base, on marked waypoints",
                                kObstacleDistanceParams),

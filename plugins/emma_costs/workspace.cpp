@@ -1,5 +1,7 @@
 #include "costs.hpp"
 
+#include <cmath>
+
 namespace emma::costs {
 
 WorkspaceLimit::WorkspaceLimit(const PluginContext& c)
@@ -13,10 +15,22 @@ std::unique_ptr<Workspace> WorkspaceLimit::make_workspace(int path_size) const {
   return ws;
 }
 
+double reach_violation(const Shoulder& shoulder, double epsilon, const Waypoint& x) {
+  const Eigen::Vector2d delta = x.ee.translation().head<2>() - shoulder_xy(shoulder, x.base);
+  const double h = x.ee.translation().z() - shoulder.height;
+  return delta.squaredNorm() + h * h - epsilon * epsilon;
+}
+
 double WorkspaceLimit::violation(const Waypoint& x) const noexcept {
-  const Eigen::Vector2d delta = x.ee.translation().head<2>() - shoulder_xy(shoulder_, x.base);
-  const double h = x.ee.translation().z() - shoulder_.height;
-  return delta.squaredNorm() + h * h - epsilon_ * epsilon_;
+  return reach_violation(shoulder_, epsilon_, x);
+}
+
+WorkspaceBound::WorkspaceBound(const PluginContext& c)
+    : epsilon_(c.parameters().get_double("epsilon_ew")), shoulder_(shoulder_from(c)) {}
+
+Status WorkspaceBound::evaluate(const Waypoint& x, int, double* h) const noexcept {
+  *h = reach_violation(shoulder_, epsilon_, x);
+  return std::isfinite(*h) ? Status::kOk : Status::kInvalidInput;
 }
 
 // Eq. (15), before each outer iteration.

@@ -69,6 +69,11 @@ plugins:
     kind: cost
     weight: 1000
     params: {epsilon_ew: 1.3}
+  - name: reach                 # Eq. (12) checked on the planned path: what the penalty left violated
+    plugin: workspace_bound
+    library: emma_costs
+    kind: constraint
+    params: {epsilon_ew: 0.85}
   - name: obstacle_distance     # Eq. (16), Omega_op = 1e2
     plugin: obstacle_distance
     library: emma_costs
@@ -79,10 +84,12 @@ plugins:
     library: emma_costs
     kind: cost
     weight: 100
-  - name: interpolator          # issue 5: Algorithm 2, delta_J = 3.0, n = 7
+  - name: solver                # the default backend of the path problem, Eq. (1)/(a)
+    plugin: lm_sparse
+    kind: solver
+  - name: interpolator          # Algorithm 2, delta_J = 3.0, n = 7; also refines joint jumps > 0.2 rad
     plugin: nullspace_interpolator
     kind: interpolator
-    enabled: false
     params: {delta_j: 3.0, steps: 7}
   - name: f3b                   # issue 6: Eq. (22)-(26), Kp 3.0, Kd 0.1, N0 -0.3
     plugin: f3b

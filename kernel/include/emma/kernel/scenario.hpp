@@ -1,5 +1,5 @@
-// A scenario (YAML): which robot, the seed, and per-run overrides of plugin parameters. The world, task and
-// execution sections are parsed by the parts that use them (world model, planner, execution loop).
+// A scenario (YAML): which robot, the seed, per-run overrides of plugin parameters, the world and the planning
+// task. The execution section is parsed by the execution loop.
 #pragma once
 
 #include <cstdint>
@@ -8,6 +8,7 @@
 
 #include "emma/kernel/export.hpp"
 #include "emma/kernel/robot.hpp"
+#include "emma/kernel/task.hpp"
 #include "emma/kernel/world.hpp"
 
 namespace emma {
@@ -22,7 +23,8 @@ struct Scenario {
   std::uint64_t seed = 0;
   RobotLoadOptions robot_options;             // the plugins: overrides
   std::shared_ptr<const World> world;         // null when the scenario has no world section
-  std::vector<std::string> sections_present;  // task / execution, as written (parsed by the parts using them)
+  std::shared_ptr<const PlanTask> task;       // null when the scenario has no task section
+  std::vector<std::string> sections_present;  // execution, as written (parsed by the execution loop)
 };
 
 // Parses and validates the structure; throws ConfigError naming file, line and field.

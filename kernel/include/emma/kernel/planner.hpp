@@ -1,0 +1,111 @@
+// The EMMa planner pipeline (paper Sec. III, Fig. 2), on the plugins a manifest names:
+//   1. initial path: the task's base path and uniform arm posture, EE by FK; fixed-pose windows (Eq. 13);
+//   2. Algorithm 1: every analytic IK branch per waypoint, envelope points on the distance field with the
+//      Table I clearances; unsafe waypoints are marked for the obstacle terms, partly safe ones take the
+//      branch whose elbow midline n_k best follows the field gradient n_o;
+//   3. the coordinated optimisation of Eq. (1)/(a) over [EE SE(3) | base SE(2)] with the manifest's costs and
+//      weights, by the manifest's Solver; 2 and 3 repeat while some waypoint has no safe branch;
+//   4. the joint path derived by Algorithm 1 on the optimised poses, then Algorithm 2 (the Interpolator);
+//   5. timing at the speed limits, FCL validation against the world, and the constraint checks.
+// plan() starts from the task; replan() is the warm start of a running robot.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "emma/interpolator.hpp"
+#include "emma/kernel/collision_validator.hpp"
+#include "emma/kernel/robot.hpp"
+#include "emma/kernel/task.hpp"
+#include "emma/solver.hpp"
+
+namespace emma {
+
+struct PlannerOptions {
+  // Instance names in the manifest.
+  std::string ik = "ik";                      // analytic IkSolver (all branches)
+  std::string envelope = "envelope";          // CollisionEnvelope
+  std::string field = "field";                // DistanceField (optional: without it, no obstacle avoidance)
+  std::string interpolator = "interpolator";  // Interpolator (optional)
+  int avoidance_rounds = 3;                   // Algorithm 1 + optimisation rounds at most
+};
+
+struct StageTimes {  // seconds
+  double initial = 0, avoidance = 0, optimisation = 0, joints = 0, interpolation = 0, timing = 0,
+         validation = 0, total = 0;
+};
+
+struct TermCost {
+  std::string name;
+  double weight = 0.0;
+  int waypoints = 0;                  // residual blocks of the term
+  double initial = 0.0, final = 0.0;  // sum of e^T Omega e
+};
+
+struct AvoidanceCounts {  // Algorithm 1 on the final path
+  int all_safe = 0;       // every branch safe (Lines 12-13)
+  int partly_safe = 0;    // best branch chosen (Lines 14-15)
+  int unsafe = 0;         // no safe branch (Lines 9-11)
+  int unreachable = 0;    // no IK solution at all
+  int marked = 0;         // waypoints carrying the obstacle terms
+};
+
+struct ConstraintReport {
+  // Max over waypoints and the manifest's inequality constraints of h (<= 0 holds; Eq. 12: D^2 - eps_ew^2).
+  double max_inequality = -HUGE_VAL;
+  std::string max_inequality_name;
+  double max_fixed_position_error = 0;  // m, over fixed-pose waypoints (Eq. 13)
+  double max_fixed_rotation_error = 0;  // rad
+  double max_ee_consistency_error = 0;  // |EE - FK(base, q)| over the path, m (joint path consistency)
+  double max_joint_step = 0.0;          // rad between adjacent waypoints, any joint
+  double max_joint_speed_ratio = 0.0;   // max |dq/dt| / limit
+  double max_base_speed = 0.0;          // m/s
+  int joint_limit_violations = 0;
+};
+
+struct PlanResult {
+  Path initial_path;
+  Path path;
+  bool feasible = false;                // collision-free with clearances, every constraint met
+  std::vector<std::string> violations;  // what is violated when not feasible
+  PathValidation initial_validation;    // FCL on the initial path (with its uniform posture)
+  PathValidation validation;            // FCL on the planned path
+  SolverReport solver;                  // the last optimisation round
+  std::string solver_name;
+  int optimisation_rounds = 0;
+  int solver_iterations = 0;  // over all rounds
+  std::vector<TermCost> terms;
+  AvoidanceCounts avoidance;
+  InterpolationReport interpolation;
+  ConstraintReport constraints;
+  StageTimes times;
+  double dt_nominal = 0.0;  // s, step / v_max, the t of Eq. (9)
+};
+
+class EMMA_API Planner {
+ public:
+  // Finds the instances (throws emma::Error naming a missing one). The robot (and its world) must outlive
+  // the planner.
+  explicit Planner(const Robot& robot, PlannerOptions options = {});
+  ~Planner();
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  // Throws ConfigError when the task does not fit the robot (posture size, solver name).
+  PlanResult plan(const PlanTask& task, bool validate = true);
+
+  // Warm start (the execution loop, when the robot drifts from the path or the world changes): continues
+  // from the waypoint of `previous` nearest the robot, with waypoint 0 replaced by the robot's current base
+  // pose and joints (EE by FK, held), and optimises from the previous solution.
+  PlanResult replan(const PlanTask& task, const Path& previous, const Pose2& base, const JointVector& q,
+                    bool validate = true);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace emma

@@ -1,0 +1,359 @@
+#include "emma/kernel/planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "emma/collision_envelope.hpp"
+#include "emma/constraint.hpp"
+#include "emma/distance_field.hpp"
+#include "emma/ik_solver.hpp"
+#include "emma/kernel/path_problem.hpp"
+
+namespace emma {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return Eigen::AngleAxisd(a.transpose() * b).angle();
+}
+
+enum class Safety { kAllSafe, kPartlySafe, kUnsafe, kUnreachable };
+
+}  // namespace
+
+struct Planner::Impl {
+  const Robot& robot;
+  const RobotModel& model;
+  PlannerOptions options;
+  const IkSolver* ik = nullptr;
+  const CollisionEnvelope* envelope = nullptr;
+  const DistanceField* field = nullptr;
+  const Interpolator* interpolator = nullptr;
+  std::unique_ptr<Workspace> ik_ws, envelope_ws;
+  std::vector<EnvelopePoint> points;
+  IkSolutions solutions;
+  std::unique_ptr<CollisionValidator> validator;
+  std::vector<CostTerm> terms;
+  std::vector<std::pair<std::string, const Constraint*>> inequalities;
+
+  Impl(const Robot& r, PlannerOptions o) : robot(r), model(r.model()), options(std::move(o)) {
+    ik = robot.find<IkSolver>(options.ik);
+    if (ik == nullptr)
+      throw Error("planner: the manifest has no enabled ik_solver named '" + options.ik + "'");
+    envelope = robot.find<CollisionEnvelope>(options.envelope);
+    if (envelope == nullptr)
+      throw Error("planner: the manifest has no enabled collision_envelope named '" + options.envelope + "'");
+    field = robot.find<DistanceField>(options.field);
+    interpolator = robot.find<Interpolator>(options.interpolator);
+    ik_ws = ik->make_workspace();
+    envelope_ws = envelope->make_workspace();
+    points.resize(envelope->point_capacity());
+    if (robot.world() != nullptr)
+      validator = std::make_unique<CollisionValidator>(model, *robot.world(), robot.manifest().clearances);
+    for (const LoadedPlugin& p : robot.plugins()) {
+      if (p.instance == nullptr) continue;
+      if (p.entry->kind == PluginKind::kCost)
+        terms.push_back(CostTerm{static_cast<const Cost*>(&p.instance->get()), p.entry->instance,
+                                 p.entry->weight.value_or(1.0)});
+      if (p.entry->kind == PluginKind::kConstraint) {
+        const auto* c = static_cast<const Constraint*>(&p.instance->get());
+        if (c->sense() == ConstraintSense::kLessEqual) inequalities.emplace_back(p.entry->instance, c);
+      }
+    }
+  }
+
+  const Solver& solver(const PlanTask& task) const {
+    const Solver* s = robot.find<Solver>(task.solver);
+    if (s == nullptr)
+      throw ConfigError(task.where, "task.solver",
+                        "the robot's manifest has no enabled solver named '" + task.solver + "'");
+    return *s;
+  }
+
+  Eigen::Isometry3d world_T_arm_base(const Pose2& base) const {
+    return to_isometry(base) * model.chassis_T_arm_base();
+  }
+
+  double clearance(BodyPart part) const {
+    const Clearances& c = robot.manifest().clearances;
+    return part == BodyPart::kBase ? c.base : part == BodyPart::kArm ? c.arm : c.end_effector;
+  }
+
+  // Algorithm 1 at one waypoint: every IK branch (Line 2), its envelope points against the field with the
+  // Table I clearances (Lines 3-8). `chosen` gets the branch to use: nearest the reference when all or none
+  // are safe, else the safe branch whose elbow midline n_k is best aligned with the gradient n_o (Fig. 4).
+  Safety classify(const Waypoint& x, const JointVector& reference, JointVector& chosen) {
+    const IkRequest request{world_T_arm_base(x.base).inverse() * x.ee, &reference};
+    if (ik->solve(request, solutions, *ik_ws) != Status::kOk || solutions.count == 0)
+      return Safety::kUnreachable;
+    chosen = solutions.items[0].q;  // ur_ik sorts by distance to the seed
+    if (field == nullptr) return Safety::kAllSafe;
+    const Eigen::Isometry3d world_T_chassis = to_isometry(x.base);
+    int safe = 0, best = -1;
+    double best_alignment = -std::numeric_limits<double>::infinity();
+    for (int j = 0; j < solutions.count; ++j) {
+      EnvelopeSample sample{points.data(), 0, {}, {}};
+      if (envelope->sample(world_T_chassis, solutions.items[j].q, sample, *envelope_ws) != Status::kOk)
+        continue;
+      bool ok = true;
+      for (int k = 0; k < sample.count && ok; ++k)
+        ok = field->distance(sample.points[k].position) - sample.points[k].radius >
+             clearance(sample.points[k].part);
+      if (!ok) continue;
+      ++safe;
+      Eigen::Vector3d n_o = Eigen::Vector3d::Zero();
+      field->distance_and_gradient(sample.midline_origin, n_o);
+      const double alignment = sample.elbow_midline.dot(n_o);  // cos(delta): both unit vectors
+      if (alignment > best_alignment) {
+        best_alignment = alignment;
+        best = j;
+      }
+    }
+    if (safe == 0) return Safety::kUnsafe;
+    if (safe == solutions.count) return Safety::kAllSafe;
+    chosen = solutions.items[best].q;
+    return Safety::kPartlySafe;
+  }
+
+  // Algorithm 1 over the path. The reference of waypoint i is the joint configuration chosen at i - 1 (at 0,
+  // its own): a safe waypoint keeps the branch the path is on, so the joint path changes branch only where
+  // obstacles ask for it (PAPER_NOTES 8: each waypoint is handled and the loop goes on). Unsafe waypoints
+  // are marked for the obstacle terms of Eq. (16)-(17) and stay marked.
+  AvoidanceCounts avoid(Path& path) {
+    AvoidanceCounts counts;
+    JointVector reference = path.front().q;
+    for (Waypoint& x : path) {
+      JointVector chosen = x.q;
+      switch (classify(x, reference, chosen)) {
+        case Safety::kAllSafe:
+          ++counts.all_safe;
+          break;
+        case Safety::kPartlySafe:
+          ++counts.partly_safe;
+          break;
+        case Safety::kUnsafe:
+          ++counts.unsafe;
+          x.flags |= kWaypointMarked;
+          break;
+        case Safety::kUnreachable:
+          ++counts.unreachable;
+          break;
+      }
+      x.q = chosen;
+      reference = chosen;
+      if (x.flags & kWaypointMarked) ++counts.marked;
+    }
+    return counts;
+  }
+
+  SolverReport optimise(Path& path, const PlanTask& task, double dt, bool first, PlanResult& result) {
+    PathProblemOptions o;
+    o.dt = dt;
+    o.field = field;
+    o.hold_first = true;
+    o.hold_last = task.hold_last;
+    PathProblem problem(path, terms, o);
+    const Solver& s = solver(task);
+    const std::vector<double> before = problem.term_costs();
+    if (first) {
+      const std::vector<int> counts = problem.term_block_counts();
+      result.terms.clear();
+      for (std::size_t t = 0; t < terms.size(); ++t)
+        result.terms.push_back(TermCost{terms[t].name, terms[t].weight, counts[t], before[t], before[t]});
+    }
+    const std::unique_ptr<Workspace> ws = s.make_workspace(problem);
+    const SolverReport report = s.solve(problem, *ws);
+    const std::vector<double> after = problem.term_costs();
+    const std::vector<int> counts = problem.term_block_counts();
+    for (std::size_t t = 0; t < terms.size(); ++t) {
+      result.terms[t].final = after[t];
+      result.terms[t].waypoints = counts[t];
+    }
+    return report;
+  }
+
+  // Times each segment at the slowest of: the base at v_max, its yaw at omega_max, every joint at its URDF
+  // speed limit (PAPER_NOTES 14). The base moves at its limit wherever the arm allows.
+  void time_path(Path& path, const PlanTask& task) const {
+    const JointVector& limits = model.velocity_limits();
+    path.front().t = 0.0;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      const Waypoint& a = path[i - 1];
+      Waypoint& b = path[i];
+      double dt = std::hypot(b.base.x - a.base.x, b.base.y - a.base.y) / task.v_max;
+      dt = std::max(dt, std::abs(wrap_angle(b.base.yaw - a.base.yaw)) / task.omega_max);
+      for (int j = 0; j < model.dof(); ++j)
+        if (limits[j] > 0.0) dt = std::max(dt, std::abs(b.q[j] - a.q[j]) / limits[j]);
+      b.t = a.t + std::max(dt, 1e-6);
+    }
+  }
+
+  void check(PlanResult& r, const PlanTask& task) const {
+    ConstraintReport& c = r.constraints;
+    const Path& path = r.path;
+    const JointVector& limits = model.velocity_limits();
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const Waypoint& x = path[i];
+      const Eigen::Isometry3d fk = world_T_arm_base(x.base) * model.fk(x.q);
+      c.max_ee_consistency_error =
+          std::max(c.max_ee_consistency_error, (fk.translation() - x.ee.translation()).norm());
+      if (model.first_limit_violation(x.q) >= 0) ++c.joint_limit_violations;
+      if (x.flags & kWaypointFixed) {
+        double p = HUGE_VAL, a = HUGE_VAL;
+        for (const FixedPoseWindow& w : task.fixed_poses) {
+          p = std::min(p, (w.pose.translation() - x.ee.translation()).norm());
+          a = std::min(a, rotation_angle(w.pose.linear(), x.ee.linear()));
+        }
+        c.max_fixed_position_error = std::max(c.max_fixed_position_error, p);
+        c.max_fixed_rotation_error = std::max(c.max_fixed_rotation_error, a);
+      }
+      for (const auto& [name, constraint] : inequalities) {
+        double h = 0.0;
+        if (constraint->dimension() == 1 && constraint->evaluate(x, static_cast<int>(i), &h) == Status::kOk &&
+            h > c.max_inequality) {
+          c.max_inequality = h;
+          c.max_inequality_name = name;
+        }
+      }
+      if (i == 0) continue;
+      const Waypoint& p = path[i - 1];
+      const double dt = x.t - p.t;
+      c.max_base_speed =
+          std::max(c.max_base_speed, std::hypot(x.base.x - p.base.x, x.base.y - p.base.y) / dt);
+      for (int j = 0; j < model.dof(); ++j) {
+        const double step = std::abs(x.q[j] - p.q[j]);
+        c.max_joint_step = std::max(c.max_joint_step, step);
+        if (limits[j] > 0.0)
+          c.max_joint_speed_ratio = std::max(c.max_joint_speed_ratio, step / dt / limits[j]);
+      }
+    }
+    std::vector<std::string>& v = r.violations;
+    if (r.validation.first_violation >= 0) v.push_back(r.validation.first_violation_reason);
+    if (r.avoidance.unreachable > 0)
+      v.push_back(std::to_string(r.avoidance.unreachable) + " waypoints have no IK solution");
+    if (c.max_inequality > 1e-9)
+      v.push_back(c.max_inequality_name + " is violated: max h = " + std::to_string(c.max_inequality));
+    if (c.max_fixed_position_error > 1e-9 || c.max_fixed_rotation_error > 1e-9)
+      v.push_back("a fixed-pose waypoint left its pose (Eq. 13)");
+    if (c.max_ee_consistency_error > 1e-6) v.push_back("the joint path does not reproduce the EE path");
+    if (c.joint_limit_violations > 0)
+      v.push_back(std::to_string(c.joint_limit_violations) + " waypoints outside the joint limits");
+    if (r.solver.status != Status::kOk)
+      v.push_back(std::string("the solver failed: ") + to_string(r.solver.status) + " (" +
+                  r.solver.stop_reason + ")");
+    if (r.interpolation.status != Status::kOk)
+      v.push_back(std::string("the interpolation failed: ") + to_string(r.interpolation.status));
+    r.feasible = v.empty();
+  }
+
+  // Stages 2-5 on a prepared path.
+  void run(PlanResult& r, const PlanTask& task, bool validate, Clock::time_point start) {
+    r.solver_name = task.solver;
+    r.dt_nominal = task.step / task.v_max;
+    Path& path = r.path;
+    for (int round = 0;; ++round) {
+      auto t0 = Clock::now();
+      r.avoidance = avoid(path);
+      r.times.avoidance += seconds_since(t0);
+      if (round == options.avoidance_rounds ||
+          (round > 0 && r.avoidance.unsafe + r.avoidance.unreachable == 0))
+        break;
+      t0 = Clock::now();
+      r.solver = optimise(path, task, r.dt_nominal, round == 0, r);
+      r.times.optimisation += seconds_since(t0);
+      r.solver_iterations += r.solver.iterations;
+      ++r.optimisation_rounds;
+    }
+    auto t0 = Clock::now();
+    if (interpolator != nullptr) r.interpolation = interpolator->interpolate(path);
+    r.times.interpolation = seconds_since(t0);
+    t0 = Clock::now();
+    time_path(path, task);
+    r.times.timing = seconds_since(t0);
+    t0 = Clock::now();
+    if (validate && validator != nullptr) r.validation = validator->validate(path);
+    r.times.validation = seconds_since(t0);
+    check(r, task);
+    r.times.total = seconds_since(start);
+  }
+
+  void check_task(const PlanTask& task) const {
+    if (static_cast<int>(task.arm_posture.size()) != model.dof())
+      throw ConfigError(task.posture_where, "task.arm_posture",
+                        "has " + std::to_string(task.arm_posture.size()) + " joints; the robot's arm has " +
+                            std::to_string(model.dof()));
+    solver(task);
+  }
+};
+
+Planner::Planner(const Robot& robot, PlannerOptions options)
+    : impl_(std::make_unique<Impl>(robot, std::move(options))) {}
+
+Planner::~Planner() = default;
+
+PlanResult Planner::plan(const PlanTask& task, bool validate) {
+  const auto start = Clock::now();
+  impl_->check_task(task);
+  PlanResult r;
+  JointVector q(impl_->model.dof());
+  for (int j = 0; j < q.size(); ++j) q[j] = task.arm_posture[j];
+  // Stage 1: the initial EE path is the FK of the initial base path and posture (paper Sec. III).
+  for (const Pose2& base : task.base_path) {
+    Waypoint x;
+    x.base = base;
+    x.q = q;
+    x.ee = impl_->world_T_arm_base(base) * impl_->model.fk(q);
+    r.path.push_back(x);
+  }
+  // Eq. (13): the EE vertices of each window are the desired pose, and held there.
+  for (const FixedPoseWindow& w : task.fixed_poses) {
+    for (int i = w.first; i <= w.last; ++i) {
+      r.path[i].ee = w.pose;
+      r.path[i].flags |= kWaypointFixed;
+    }
+  }
+  r.initial_path = r.path;
+  if (validate && impl_->validator != nullptr)
+    r.initial_validation = impl_->validator->validate(r.initial_path);
+  r.times.initial = seconds_since(start);
+  impl_->run(r, task, validate, start);
+  return r;
+}
+
+PlanResult Planner::replan(const PlanTask& task, const Path& previous, const Pose2& base,
+                           const JointVector& q, bool validate) {
+  const auto start = Clock::now();
+  impl_->check_task(task);
+  if (previous.empty()) throw Error("replan: the previous path is empty");
+  std::size_t nearest = 0;
+  double best = HUGE_VAL;
+  for (std::size_t i = 0; i < previous.size(); ++i) {
+    const double d = std::hypot(previous[i].base.x - base.x, previous[i].base.y - base.y);
+    if (d < best) {
+      best = d;
+      nearest = i;
+    }
+  }
+  PlanResult r;
+  r.path.assign(previous.begin() + static_cast<std::ptrdiff_t>(nearest), previous.end());
+  for (Waypoint& x : r.path) x.flags &= static_cast<std::uint8_t>(~kWaypointInserted);
+  Waypoint& now = r.path.front();
+  now.base = base;
+  now.q = q;
+  now.ee = impl_->world_T_arm_base(base) * impl_->model.fk(q);
+  now.flags &= static_cast<std::uint8_t>(~kWaypointFixed);
+  r.initial_path = r.path;
+  r.times.initial = seconds_since(start);
+  impl_->run(r, task, validate, start);
+  return r;
+}
+
+}  // namespace emma

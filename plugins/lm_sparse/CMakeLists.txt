@@ -1,0 +1,2 @@
+emma_add_plugin(lm_sparse SOURCES lm_sparse.cpp)
+emma_install_plugin(lm_sparse)

@@ -1,0 +1,255 @@
+// Plugin lm_sparse (Solver): Levenberg-Marquardt for the block-banded path problem (paper Sec. III-A: the
+// decomposed states keep the Hessian sparse, as in square-root SAM). A residual block reads `span`
+// consecutive waypoints, so J^T J is banded with half-bandwidth dim * (max span) - 1; the damped normal
+// equations are solved by a banded Cholesky factorisation, O(N) per iteration.
+//
+// Minimises f = sum |r|^2 (emma/solver.hpp). Damping: Marquardt's diagonal scaling D = diag(J^T J), clamped,
+// with Nielsen's update of mu from the gain ratio rho. Before every iteration the problem's
+// prepare_iteration() runs at the accepted state (the Eq. 15 multiplier update).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "emma/plugin_export.hpp"
+#include "emma/solver.hpp"
+
+namespace emma {
+namespace {
+
+const ParamSpec kParams[] = {
+    {"max_iterations", ParamType::kInt, "100", 1, 100000, 0, nullptr, "", "accepted-or-rejected LM steps"},
+    {"function_tolerance", ParamType::kDouble, "1e-8", 0.0, 1.0, 0, nullptr, "",
+     "stop when an accepted step lowers the cost by less than this fraction"},
+    {"gradient_tolerance", ParamType::kDouble, "1e-10", 0.0, 1e6, 0, nullptr, "",
+     "stop when max |J^T r| is below this"},
+    {"step_tolerance", ParamType::kDouble, "1e-10", 0.0, 1.0, 0, nullptr, "m, rad",
+     "stop when no component of a step is larger than this"},
+    {"initial_damping", ParamType::kDouble, "1e-4", 1e-16, 1e16, 0, nullptr, "",
+     "mu at the start, relative to diag(J^T J)"},
+    {"max_damping", ParamType::kDouble, "1e16", 1.0, 1e32, 0, nullptr, "",
+     "give up when mu grows beyond this (no descent found)"},
+};
+
+// Scaling floor/ceiling of D = diag(J^T J), as Ceres clamps its LM diagonal.
+constexpr double kMinDiagonal = 1e-6;
+constexpr double kMaxDiagonal = 1e32;
+
+struct LmWorkspace final : Workspace {
+  int n = 0;                    // unknowns
+  int band = 0;                 // half-bandwidth b: H(i, j) == 0 for |i - j| > b
+  std::vector<double> hessian;  // lower band, row i holds H(i, i-b .. i) at [i * (b+1) + (j - i + b)]
+  std::vector<double> factor;   // the damped copy, overwritten by its Cholesky factor
+  std::vector<double> gradient, delta, diagonal;
+  std::vector<double> residuals, jacobian;  // one residual block
+};
+
+class LmSparse final : public Solver {
+ public:
+  explicit LmSparse(const PluginContext& c) {
+    const ParameterSet& p = c.parameters();
+    max_iterations_ = static_cast<int>(p.get_int("max_iterations"));
+    function_tolerance_ = p.get_double("function_tolerance");
+    gradient_tolerance_ = p.get_double("gradient_tolerance");
+    step_tolerance_ = p.get_double("step_tolerance");
+    initial_damping_ = p.get_double("initial_damping");
+    max_damping_ = p.get_double("max_damping");
+  }
+
+  std::unique_ptr<Workspace> make_workspace(const LeastSquaresProblem& problem) const override {
+    auto ws = std::make_unique<LmWorkspace>();
+    const int dim = problem.block_dim();
+    ws->n = problem.block_count() * dim;
+    int max_span = 1, max_rows = 1;
+    for (int r = 0; r < problem.residual_block_count(); ++r) {
+      const ResidualBlockShape s = problem.residual_block(r);
+      max_span = std::max(max_span, s.block_span);
+      max_rows = std::max(max_rows, s.rows);
+    }
+    ws->band = std::min(dim * max_span - 1, std::max(ws->n - 1, 0));
+    const std::size_t band_size = static_cast<std::size_t>(ws->n) * (ws->band + 1);
+    ws->hessian.assign(band_size, 0.0);
+    ws->factor.assign(band_size, 0.0);
+    ws->gradient.assign(ws->n, 0.0);
+    ws->delta.assign(ws->n, 0.0);
+    ws->diagonal.assign(ws->n, 0.0);
+    ws->residuals.assign(max_rows, 0.0);
+    ws->jacobian.assign(static_cast<std::size_t>(max_rows) * max_span * dim, 0.0);
+    return ws;
+  }
+
+  SolverReport solve(LeastSquaresProblem& problem, Workspace& workspace) const noexcept override {
+    const auto start = std::chrono::steady_clock::now();
+    SolverReport report;
+    auto& ws = static_cast<LmWorkspace&>(workspace);
+    const auto finish = [&](const char* reason, Status status) {
+      report.stop_reason = reason;
+      report.status = status;
+      report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return report;
+    };
+    if (ws.n != problem.block_count() * problem.block_dim())
+      return finish("workspace made for another problem", Status::kInvalidInput);
+
+    problem.prepare_iteration();
+    double cost = 0.0;
+    if (!evaluate_cost(problem, ws, cost)) return finish("evaluation failed", Status::kDiverged);
+    report.initial_cost = report.final_cost = cost;
+    double mu = initial_damping_, nu = 2.0;
+    bool linearised = false;
+    for (int iteration = 0; iteration < max_iterations_; ++iteration) {
+      report.iterations = iteration + 1;
+      if (!linearised) {
+        if (iteration > 0) {
+          // Eq. (15): the multipliers follow the accepted state; the cost is re-read under them.
+          problem.prepare_iteration();
+          if (!evaluate_cost(problem, ws, cost)) return finish("evaluation failed", Status::kDiverged);
+        }
+        if (!linearise(problem, ws)) return finish("evaluation failed", Status::kDiverged);
+        linearised = true;
+        double g_max = 0.0;
+        for (double g : ws.gradient) g_max = std::max(g_max, std::abs(g));
+        if (g_max <= gradient_tolerance_) {
+          report.final_cost = cost;
+          return finish("gradient tolerance", Status::kOk);
+        }
+      }
+      if (!solve_damped(ws, mu)) {  // not positive definite at this damping: damp harder
+        mu *= nu;
+        nu *= 2.0;
+        if (mu > max_damping_) return finish("damping diverged", Status::kNotConverged);
+        continue;
+      }
+      double step_max = 0.0, predicted = 0.0;
+      for (int i = 0; i < ws.n; ++i) {
+        step_max = std::max(step_max, std::abs(ws.delta[i]));
+        // f - |r + J d|^2 = -g^T d + mu d^T D d with g = J^T r and (H + mu D) d = -g.
+        predicted += -ws.gradient[i] * ws.delta[i] + mu * ws.diagonal[i] * ws.delta[i] * ws.delta[i];
+      }
+      problem.save_state();
+      problem.retract(ws.delta.data());
+      double new_cost = 0.0;
+      const bool ok = evaluate_cost(problem, ws, new_cost);
+      const double rho = ok && predicted > 0.0 ? (cost - new_cost) / predicted : -1.0;
+      if (rho > 0.0) {
+        const double reduction = cost - new_cost;
+        cost = new_cost;
+        report.final_cost = cost;
+        mu *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+        nu = 2.0;
+        linearised = false;
+        if (reduction <= function_tolerance_ * std::max(cost + reduction, 1e-300))
+          return finish("function tolerance", Status::kOk);
+        if (step_max <= step_tolerance_) return finish("step tolerance", Status::kOk);
+      } else {
+        problem.restore_state();
+        if (step_max <= step_tolerance_) return finish("step tolerance", Status::kOk);
+        mu *= nu;
+        nu *= 2.0;
+        if (mu > max_damping_) return finish("damping diverged", Status::kNotConverged);
+      }
+    }
+    return finish("max iterations", Status::kOk);
+  }
+
+ private:
+  static bool evaluate_cost(LeastSquaresProblem& problem, LmWorkspace& ws, double& cost) {
+    cost = 0.0;
+    for (int r = 0; r < problem.residual_block_count(); ++r) {
+      const ResidualBlockShape s = problem.residual_block(r);
+      if (problem.evaluate(r, ws.residuals.data(), nullptr) != Status::kOk) return false;
+      for (int k = 0; k < s.rows; ++k) cost += ws.residuals[k] * ws.residuals[k];
+    }
+    return std::isfinite(cost);
+  }
+
+  // H = J^T J (lower band) and g = J^T r, with held components decoupled (H row/column 0, H_ii 1, g_i 0).
+  static bool linearise(LeastSquaresProblem& problem, LmWorkspace& ws) {
+    const int b = ws.band, stride = b + 1, dim = problem.block_dim();
+    std::fill(ws.hessian.begin(), ws.hessian.end(), 0.0);
+    std::fill(ws.gradient.begin(), ws.gradient.end(), 0.0);
+    for (int r = 0; r < problem.residual_block_count(); ++r) {
+      const ResidualBlockShape s = problem.residual_block(r);
+      if (problem.evaluate(r, ws.residuals.data(), ws.jacobian.data()) != Status::kOk) return false;
+      const int cols = s.block_span * dim, offset = s.first_block * dim;
+      const double* J = ws.jacobian.data();
+      for (int a = 0; a < cols; ++a) {
+        double g = 0.0;
+        for (int k = 0; k < s.rows; ++k) g += J[k * cols + a] * ws.residuals[k];
+        ws.gradient[offset + a] += g;
+        double* row = ws.hessian.data() + static_cast<std::size_t>(offset + a) * stride + b - a;
+        for (int c = 0; c <= a; ++c) {
+          double h = 0.0;
+          for (int k = 0; k < s.rows; ++k) h += J[k * cols + a] * J[k * cols + c];
+          row[c] += h;  // H(offset + a, offset + c)
+        }
+      }
+    }
+    const std::uint8_t* free = problem.free_mask();
+    for (int i = 0; i < ws.n; ++i) {
+      if (free[i]) continue;
+      ws.gradient[i] = 0.0;
+      double* row = ws.hessian.data() + static_cast<std::size_t>(i) * stride;
+      std::fill(row, row + b, 0.0);
+      row[b] = 1.0;
+      for (int j = i + 1; j <= std::min(ws.n - 1, i + b); ++j)
+        ws.hessian[static_cast<std::size_t>(j) * stride + (i - j + b)] = 0.0;
+    }
+    for (int i = 0; i < ws.n; ++i)
+      ws.diagonal[i] =
+          std::clamp(ws.hessian[static_cast<std::size_t>(i) * stride + b], kMinDiagonal, kMaxDiagonal);
+    return std::all_of(ws.gradient.begin(), ws.gradient.end(), [](double g) { return std::isfinite(g); });
+  }
+
+  // (H + mu D) delta = -g by banded Cholesky (lower, LL^T); false when not positive definite.
+  static bool solve_damped(LmWorkspace& ws, double mu) {
+    const int n = ws.n, b = ws.band, stride = b + 1;
+    double* L = ws.factor.data();
+    std::copy(ws.hessian.begin(), ws.hessian.end(), ws.factor.begin());
+    for (int i = 0; i < n; ++i) L[static_cast<std::size_t>(i) * stride + b] += mu * ws.diagonal[i];
+    for (int i = 0; i < n; ++i) {
+      double* row_i = L + static_cast<std::size_t>(i) * stride;
+      for (int j = std::max(0, i - b); j <= i; ++j) {
+        const double* row_j = L + static_cast<std::size_t>(j) * stride;
+        // s = A(i, j) - sum_k L(i, k) L(j, k) over k in [max(i, j) - b, j).
+        double s = row_i[j - i + b];
+        for (int k = std::max(0, i - b); k < j; ++k) s -= row_i[k - i + b] * row_j[k - j + b];
+        if (j < i) {
+          row_i[j - i + b] = s / row_j[b];
+        } else {
+          if (!(s > 0.0) || !std::isfinite(s)) return false;
+          row_i[b] = std::sqrt(s);
+        }
+      }
+    }
+    double* y = ws.delta.data();
+    for (int i = 0; i < n; ++i) {  // L y = -g
+      const double* row = L + static_cast<std::size_t>(i) * stride;
+      double s = -ws.gradient[i];
+      for (int k = std::max(0, i - b); k < i; ++k) s -= row[k - i + b] * y[k];
+      y[i] = s / row[b];
+    }
+    for (int i = n - 1; i >= 0; --i) {  // L^T delta = y
+      double s = y[i];
+      for (int k = i + 1; k <= std::min(n - 1, i + b); ++k)
+        s -= L[static_cast<std::size_t>(k) * stride + (i - k + b)] * y[k];
+      y[i] = s / L[static_cast<std::size_t>(i) * stride + b];
+    }
+    return true;
+  }
+
+  int max_iterations_;
+  double function_tolerance_, gradient_tolerance_, step_tolerance_, initial_damping_, max_damping_;
+};
+
+const PluginDescriptor kPlugins[] = {
+    describe<LmSparse>(PluginKind::kSolver, "lm_sparse",
+                       "Levenberg-Marquardt on the block-banded path problem (banded Cholesky, O(N) per "
+                       "iteration)",
+                       kParams),
+};
+
+}  // namespace
+}  // namespace emma
+
+EMMA_PLUGIN_LIBRARY("0.1.0", emma::kPlugins)

@@ -1,0 +1,2 @@
+emma_add_plugin(nullspace_interpolator SOURCES nullspace_interpolator.cpp)
+emma_install_plugin(nullspace_interpolator)

@@ -1,0 +1,218 @@
+// Plugin nullspace_interpolator (Interpolator): Algorithm 2, joint-configuration interpolation with the EE
+// held on its SE(3) interpolation and the joint-induced base motion kept in the XOY plane by the null-space
+// projection of Eq. (18)-(21).
+//
+// Choices where the paper cannot be coded literally (each also noted at the code):
+//  * Trigger: the paper's Line 2 (|‖J_b^e(q_i)‖_F - ‖J_b^e(q_i+1)‖_F| > delta_J) and, in addition, a joint
+//    jump max_j |q_i+1,j - q_i,j| > max_joint_step. The latter is our reading of "continuous interpolation
+//    updates of the paths until a smooth transition across the segment is achieved" (after Eq. 21): a
+//    branch switch at similar Jacobian norms is exactly the abrupt change the section is about.
+//  * Passes: the refinement repeats over the whole path until no segment triggers or max_passes is reached
+//    (then the report says kNotConverged).
+//  * Insertion: n = steps poses strictly between x_i and x_i+1 at s = a/(n+1). The paper's loop
+//    (a = 0..n, x_new = x_i+a (+) (x_i+1 - x_i)/n) would insert n+1 poses, the last one beyond x_i+1.
+//  * Joint step: dq~ = (q_i+1 - q_current)/(remaining segments) instead of the fixed (q_i+1 - q_i)/n of
+//    Line 3: the projection removes part of every step, so fixed steps would not arrive at q_i+1.
+//  * Planar correction: Eq. (18) only zeroes the *joint-induced* base motion; when the EE pose itself moves
+//    between x_i and x_i+1 (or at second order in dq) the base still leaves the plane. After the projected
+//    step a few Gauss-Newton steps along sJ^+ (orthogonal to the null space, so they do not undo it) bring
+//    z, roll, pitch of world_T_chassis back to zero, so every inserted waypoint satisfies
+//    EE = base (+) FK(q) exactly. correction_iterations = 0 gives the paper's first-order step alone.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "emma/interpolator.hpp"
+#include "emma/kernel/robot_model.hpp"
+#include "emma/plugin_export.hpp"
+#include "nullspace_projection.hpp"
+
+namespace emma {
+namespace {
+
+const ParamSpec kParams[] = {
+    {"delta_j", ParamType::kDouble, "3.0", 0.0, HUGE_VAL, 0, nullptr, "",
+     "delta_J of Alg. 2 Line 2: refine a segment when the chassis-frame EE Jacobians' Frobenius norms differ "
+     "by more"},
+    {"steps", ParamType::kInt, "7", 1, 64, 0, nullptr, "", "n of Alg. 2: waypoints inserted per refinement"},
+    {"max_joint_step", ParamType::kDouble, "0.2", 1.0e-6, HUGE_VAL, 0, nullptr, "rad",
+     "also refine when a joint moves more than this between waypoints (our reading of 'until a smooth "
+     "transition across the segment is achieved')"},
+    {"max_passes", ParamType::kInt, "4", 1, 16, 0, nullptr, "",
+     "whole-path refinement passes before giving up (status not_converged)"},
+    {"correction_iterations", ParamType::kInt, "10", 0, 100, 0, nullptr, "",
+     "Gauss-Newton steps that put the base back on the XOY plane exactly (0: Eq. 20 first-order step only)"},
+    {"correction_tolerance", ParamType::kDouble, "1.0e-10", 1.0e-15, 1.0, 0, nullptr, "m",
+     "largest base z / tilt left after the correction; more is status unreachable"},
+    {"rank_tolerance", ParamType::kDouble, "1.0e-6", 0.0, 1.0, 0, nullptr, "",
+     "singular values of sJ below this count as zero in the Eq. (21) inverse"},
+};
+
+bool finite(const Waypoint& w) {
+  return w.ee.matrix().allFinite() && w.q.allFinite() && std::isfinite(w.base.x) && std::isfinite(w.base.y) &&
+         std::isfinite(w.base.yaw) && std::isfinite(w.t);
+}
+
+// Keeps the first failure: later statuses are consequences of it.
+void fail(InterpolationReport& report, Status s) {
+  if (report.status == Status::kOk) report.status = s;
+}
+
+class NullspaceInterpolator final : public Interpolator {
+ public:
+  explicit NullspaceInterpolator(const PluginContext& c) : model_(c.robot()) {
+    if (model_ == nullptr)
+      throw std::runtime_error("nullspace_interpolator needs the robot model (load it through a manifest)");
+    const ParameterSet& p = c.parameters();
+    delta_j_ = p.get_double("delta_j");
+    steps_ = static_cast<int>(p.get_int("steps"));
+    max_joint_step_ = p.get_double("max_joint_step");
+    max_passes_ = static_cast<int>(p.get_int("max_passes"));
+    correction_iterations_ = static_cast<int>(p.get_int("correction_iterations"));
+    correction_tolerance_ = p.get_double("correction_tolerance");
+    rank_tolerance_ = p.get_double("rank_tolerance");
+  }
+
+  InterpolationReport interpolate(Path& path) const override {
+    InterpolationReport report;
+    for (const Waypoint& w : path) {
+      if (w.q.size() != model_->dof() || !finite(w)) {
+        report.status = Status::kInvalidInput;
+        return report;
+      }
+    }
+    if (path.size() < 2) return report;
+
+    // ‖J_b^e(q)‖_F per waypoint (Alg. 2, Line 2), carried along with the path so each is computed once.
+    std::vector<double> norms(path.size());
+    for (std::size_t i = 0; i < path.size(); ++i)
+      norms[i] = model_->jacobian(path[i].q, JacobianFrame::kChassis).norm();
+
+    Path work = path;
+    Path next;
+    std::vector<double> next_norms;
+    for (int pass = 0;; ++pass) {
+      bool triggered = false;
+      for (std::size_t i = 0; i + 1 < work.size() && !triggered; ++i)
+        triggered = needs_refinement(work[i], work[i + 1], norms[i], norms[i + 1]);
+      if (!triggered) break;
+      if (pass == max_passes_) {
+        // Passes ran out with a segment still jumping: the path is valid but not as smooth as asked.
+        report.status = Status::kNotConverged;
+        break;
+      }
+      next.clear();
+      next_norms.clear();
+      next.reserve(work.size() * 2);
+      next_norms.reserve(work.size() * 2);
+      for (std::size_t i = 0; i < work.size(); ++i) {
+        next.push_back(work[i]);
+        next_norms.push_back(norms[i]);
+        if (i + 1 == work.size() || !needs_refinement(work[i], work[i + 1], norms[i], norms[i + 1])) continue;
+        refine_segment(work[i], work[i + 1], next, next_norms, report);
+        if (report.status != Status::kOk) return report;  // `path` is left as it was
+        ++report.segments_refined;
+        report.waypoints_inserted += steps_;
+      }
+      work.swap(next);
+      norms.swap(next_norms);
+    }
+    path.swap(work);
+    return report;
+  }
+
+ private:
+  bool needs_refinement(const Waypoint& a, const Waypoint& b, double norm_a, double norm_b) const {
+    // Alg. 2, Line 2.
+    if (std::abs(norm_a - norm_b) > delta_j_) return true;
+    // Our reading of "until a smooth transition across the segment is achieved" (after Eq. 21).
+    return (b.q - a.q).cwiseAbs().maxCoeff() > max_joint_step_;
+  }
+
+  // Alg. 2, Lines 3-13 for one segment: appends `steps_` waypoints strictly between a and b to `out`.
+  void refine_segment(const Waypoint& a, const Waypoint& b, Path& out, std::vector<double>& out_norms,
+                      InterpolationReport& report) const {
+    const int n = steps_;
+    // Line 4, in SE(3): position linear, rotation R_a Exp(s Log(R_a^T R_b)).
+    const Eigen::AngleAxisd relative(a.ee.linear().transpose() * b.ee.linear());
+    const std::uint8_t flags = kWaypointInserted | (a.flags & b.flags & kWaypointFixed);
+
+    JointVector q = a.q;
+    double yaw_previous = a.base.yaw;
+    // J_g^b, the chassis pose and ‖J_b^e‖_F at the current waypoint; after each step they are those of the
+    // waypoint just inserted, which is the next step's "current" one (Alg. 2: q_i+a), so each is computed
+    // once.
+    Jacobian jb;
+    Eigen::Isometry3d world_T_chassis;
+    double norm = 0.0;
+    nullspace::base_jacobian(*model_, a.ee, q, jb, world_T_chassis, &norm);
+    for (int k = 1; k <= n; ++k) {
+      const double s = static_cast<double>(k) / (n + 1);
+      Waypoint w;
+      w.ee.linear() =
+          a.ee.linear() * Eigen::AngleAxisd(s * relative.angle(), relative.axis()).toRotationMatrix();
+      w.ee.translation() = (1.0 - s) * a.ee.translation() + s * b.ee.translation();
+      w.t = (1.0 - s) * a.t + s * b.t;
+      w.flags = flags;
+
+      // Line 3, remaining distance over remaining segments (n - k + 2 of them from the current waypoint).
+      const JointVector dq_tilde = (b.q - q) / static_cast<double>(n - k + 2);
+      // Lines 7-9, Eq. (18)-(21): dq* = P dq~ with sJ at the current configuration.
+      JointVector q_new = q + nullspace::project(nullspace::plane_rows(jb), dq_tilde, rank_tolerance_);
+      nullspace::base_jacobian(*model_, w.ee, q_new, jb, world_T_chassis, &norm);
+
+      // Planar correction (see the file comment): Gauss-Newton on plane_residual at the new EE pose. The
+      // minimum-norm step lies in the row space of the residual Jacobian, orthogonal to the null space the
+      // projected step moved in.
+      if (correction_iterations_ > 0) {
+        double residual_norm = nullspace::plane_residual(world_T_chassis).norm();
+        for (int it = 0; it < correction_iterations_ && residual_norm > correction_tolerance_; ++it) {
+          q_new -= nullspace::min_norm_solve(nullspace::plane_residual_jacobian(jb, world_T_chassis),
+                                             nullspace::plane_residual(world_T_chassis), rank_tolerance_);
+          nullspace::base_jacobian(*model_, w.ee, q_new, jb, world_T_chassis, &norm);
+          residual_norm = nullspace::plane_residual(world_T_chassis).norm();
+        }
+        if (!std::isfinite(residual_norm)) return fail(report, Status::kDiverged);
+        // No configuration near the projected one keeps this EE pose with a planar base.
+        if (residual_norm > correction_tolerance_) return fail(report, Status::kUnreachable);
+      }
+
+      // Lines 10-13: base pose from FK, the planar part of world_T_chassis (the paper plans the base in
+      // SE(2)); yaw unwrapped against the previous waypoint so the path's yaw stays continuous.
+      const Eigen::Matrix3d& r = world_T_chassis.linear();
+      const double yaw = std::atan2(r(1, 0), r(0, 0));
+      w.base.x = world_T_chassis.translation().x();
+      w.base.y = world_T_chassis.translation().y();
+      w.base.yaw = yaw_previous + wrap_angle(yaw - yaw_previous);
+      w.q = q_new;
+      if (!finite(w) || !std::isfinite(norm)) return fail(report, Status::kDiverged);
+      if (model_->first_limit_violation(q_new) >= 0) return fail(report, Status::kJointLimits);
+
+      out.push_back(w);
+      out_norms.push_back(norm);
+      q = q_new;
+      yaw_previous = w.base.yaw;
+    }
+  }
+
+  const RobotModel* model_;
+  double delta_j_ = 3.0;
+  int steps_ = 7;
+  double max_joint_step_ = 0.2;
+  int max_passes_ = 4;
+  int correction_iterations_ = 10;
+  double correction_tolerance_ = 1e-10;
+  double rank_tolerance_ = 1e-6;
+};
+
+const PluginDescriptor kPlugins[] = {
+    describe<NullspaceInterpolator>(PluginKind::kInterpolator, "nullspace_interpolator",
+                                    "Algorithm 2: refines segments with abrupt joint changes, EE on its "
+                                    "SE(3) interpolation, base kept on the "
+                                    "XOY plane by the null-space projection of Eq. (18)-(21)",
+                                    kParams)};
+
+}  // namespace
+}  // namespace emma
+
+EMMA_PLUGIN_LIBRARY("0.1.0", emma::kPlugins)

@@ -1,0 +1,106 @@
+// The kinematics behind Algorithm 2: the mobile base's world-frame Jacobian when the EE pose is held and the
+// arm joints move (J_g^b of Eq. 18), its z/roll/pitch rows sJ, the null-space projection of Eq. (20)-(21),
+// and the Gauss-Newton correction that puts the base back on the XOY plane exactly. Header-only so the unit
+// tests can check the derivation by finite differences; everything here is inline and allocation-free.
+#pragma once
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "emma/kernel/robot_model.hpp"
+#include "emma/types.hpp"
+
+namespace emma {
+namespace nullspace {
+
+// Three constraint rows over the arm joints (fixed capacity, no heap).
+using ConstraintJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxDof>;
+
+// world_T_chassis for the EE held at world_T_ee with the arm at q: world_T_ee * (chassis_T_ee(q))^-1, where
+// chassis_T_ee = chassis_T_arm_base * fk(q) (the "FKSolver(q_new) (+) x_new" of Algorithm 2, Line 10).
+inline Eigen::Isometry3d chassis_pose(const RobotModel& model, const Eigen::Isometry3d& world_T_ee,
+                                      const JointVector& q) {
+  return world_T_ee * (model.chassis_T_arm_base() * model.fk(q)).inverse(Eigen::Isometry);
+}
+
+// J_g^b (6 x dof, rows [linear; angular], world frame, reference point the chassis origin) and the chassis
+// pose it was evaluated at. Also returns the chassis-frame EE Jacobian J_b^e's Frobenius norm (Alg. 2,
+// Line 2) since it comes for free.
+//
+// Derivation (PAPER_NOTES 9). Let J_c = [J_v; J_w] be the arm Jacobian in the chassis frame, so the EE moves
+// relative to the chassis with twist [v; w] = J_c dq at the EE origin p = chassis_p_ee. With world_T_ee held
+// fixed, world_T_chassis = world_T_ee * (chassis_T_ee)^-1, i.e. R_wc = R_we R_ce^T and p_wc = p_we - R_wc p:
+//   dR_wc = R_we d(R_ce^T) = -R_we R_ce^T [w]x = -[R_wc w]x R_wc          =>  w_base = -R_wc w,
+//   dp_wc = -dR_wc p - R_wc dp = R_wc (w x p) - R_wc v = -R_wc (v + [p]x w).
+// The base twist is minus the EE twist, moved from the EE origin to the chassis origin (v - w x p) and
+// rotated into the world:   J_g^b = -[R_wc  R_wc [p]x; 0  R_wc] J_c.
+inline void base_jacobian(const RobotModel& model, const Eigen::Isometry3d& world_T_ee, const JointVector& q,
+                          Jacobian& base_jacobian_out, Eigen::Isometry3d& world_T_chassis,
+                          double* ee_jacobian_norm = nullptr) {
+  Eigen::Isometry3d arm_base_T_ee;
+  Jacobian jc;
+  model.fk_jacobian(q, arm_base_T_ee, jc, JacobianFrame::kChassis);
+  if (ee_jacobian_norm != nullptr) *ee_jacobian_norm = jc.norm();  // Frobenius norm
+  const Eigen::Isometry3d chassis_T_ee = model.chassis_T_arm_base() * arm_base_T_ee;
+  world_T_chassis = world_T_ee * chassis_T_ee.inverse(Eigen::Isometry);
+  const Eigen::Vector3d p = chassis_T_ee.translation();
+  const Eigen::Matrix3d& r = world_T_chassis.linear();
+  base_jacobian_out.resize(6, jc.cols());
+  for (int j = 0; j < jc.cols(); ++j) {
+    const Eigen::Vector3d v = jc.col(j).head<3>();
+    const Eigen::Vector3d w = jc.col(j).tail<3>();
+    base_jacobian_out.col(j).head<3>() = -(r * (v + p.cross(w)));
+    base_jacobian_out.col(j).tail<3>() = -(r * w);
+  }
+}
+
+// sJ = J_g^b[z, roll, pitch] (Eq. 18, PAPER_NOTES 9: the paper's "rows 2 to 5" are the three rows z, w_x,
+// w_y). For a level chassis, w_x = w_y = 0 is exactly roll-rate = pitch-rate = 0 (they differ by a rotation
+// about z by yaw), so these rows say "no motion out of the XOY plane".
+inline ConstraintJacobian plane_rows(const Jacobian& base_jacobian) {
+  return base_jacobian.middleRows<3>(2);
+}
+
+// Minimum-norm solution x of A x = b for a 3 x k matrix A via the 3 x 3 Gram matrix A A^T, truncating
+// directions whose singular value is below rank_tolerance (rank deficiency: those constraint directions
+// cannot be moved by the joints to first order, so they are dropped rather than amplified).
+inline JointVector min_norm_solve(const ConstraintJacobian& a, const Eigen::Vector3d& b,
+                                  double rank_tolerance) {
+  const Eigen::Matrix3d gram = a * a.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(gram);
+  const Eigen::Vector3d mu = eig.eigenvalues();
+  const Eigen::Matrix3d& v = eig.eigenvectors();
+  const double floor = rank_tolerance * rank_tolerance;
+  Eigen::Vector3d y = v.transpose() * b;
+  for (int k = 0; k < 3; ++k) y[k] = mu[k] > floor ? y[k] / mu[k] : 0.0;
+  return a.transpose() * (v * y);
+}
+
+// Eq. (20)-(21): dq* = P dq~, P = I - sJ^T (sJ sJ^T)^-1 sJ, computed as dq~ - sJ^+ (sJ dq~) (the 3 x 3
+// truncated pseudo-inverse keeps P an exact projector even when sJ loses rank).
+inline JointVector project(const ConstraintJacobian& sj, const JointVector& dq, double rank_tolerance) {
+  return dq - min_norm_solve(sj, sj * dq, rank_tolerance);
+}
+
+// Residual of "the chassis is on the XOY plane" (Sec. III-A): [z; -k_y; k_x] with k = R_wc e_z the chassis
+// up axis. Zero iff z = roll = pitch = 0; unlike roll/pitch numbers it needs no Euler-angle rates.
+inline Eigen::Vector3d plane_residual(const Eigen::Isometry3d& world_T_chassis) {
+  const Eigen::Vector3d k = world_T_chassis.linear().col(2);
+  return {world_T_chassis.translation().z(), -k.y(), k.x()};
+}
+
+// d(plane_residual)/dq from J_g^b: dz = row 2; dk = w_base x k, so d(-k_y) = w_x k_z - w_z k_x and
+// d(k_x) = w_y k_z - w_z k_y. At a level chassis (k = e_z) these are exactly sJ's rows.
+inline ConstraintJacobian plane_residual_jacobian(const Jacobian& base_jacobian,
+                                                  const Eigen::Isometry3d& world_T_chassis) {
+  const Eigen::Vector3d k = world_T_chassis.linear().col(2);
+  ConstraintJacobian out(3, base_jacobian.cols());
+  out.row(0) = base_jacobian.row(2);
+  out.row(1) = k.z() * base_jacobian.row(3) - k.x() * base_jacobian.row(5);
+  out.row(2) = k.z() * base_jacobian.row(4) - k.y() * base_jacobian.row(5);
+  return out;
+}
+
+}  // namespace nullspace
+}  // namespace emma

@@ -1,0 +1,5 @@
+add_executable(test_lm_sparse test_lm_sparse.cpp)
+target_link_libraries(test_lm_sparse PRIVATE emma_kernel emma_warnings GTest::gtest_main)
+target_compile_definitions(test_lm_sparse PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_lm_sparse lm_sparse)
+gtest_discover_tests(test_lm_sparse DISCOVERY_TIMEOUT 60)
