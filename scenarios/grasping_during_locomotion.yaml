@@ -11,7 +11,7 @@ world:
   resolution: 0.05
   bounds: {min: [-7.0, -7.0, -0.1], max: [7.5, 7.0, 1.6]}
   obstacles:
-    - {type: box, name: platform, position: [6.5, 0.0, 0.3], size: [0.6, 0.8, 0.6]}
+    - {type: box, name: platform, position: [6.55, 0.0, 0.3], size: [0.6, 0.8, 0.6]}
 task:
   base_path:
     circle: {centre: [0.0, 0.0], radius: 5.5, step: 0.1, start_deg: -90, sweep_deg: 180}
@@ -23,4 +23,4 @@ task:
   fixed_poses:
     # Top-down grasp of the can at the platform's edge (x = 6.25 m), gripper frame 0.12 m above the top,
     # held over 7 waypoints (0.6 m of base travel) around the circle's point (5.5, 0).
-    - {position: [6.27, 0.0, 0.72], rpy: [3.14159265, 0.0, 0.0], first: 83, last: 89}
+    - {position: [6.3, 0.0, 0.72], rpy: [3.14159265, 0.0, 0.0], first: 83, last: 89}

@@ -11,8 +11,8 @@ world:
   resolution: 0.05
   bounds: {min: [-0.5, -2.0, -0.1], max: [11.0, 2.5, 1.6]}
   obstacles:
-    # 0.8 x 0.7 m, 0.5 m high; its near edge 0.7 m left of the line (0.26 m beyond the chassis' side).
-    - {type: box, name: platform, position: [3.6, 1.05, 0.25], size: [0.8, 0.7, 0.5]}
+    # 0.8 x 0.7 m, 0.5 m high; its near edge 0.75 m left of the line (0.31 m beyond the chassis' side).
+    - {type: box, name: platform, position: [3.6, 1.1, 0.25], size: [0.8, 0.7, 0.5]}
 task:
   base_path:
     line: {from: [1.0, 0.0], to: [9.5, 0.0], step: 0.1}
@@ -24,4 +24,4 @@ task:
   fixed_poses:
     # Top-down grasp of the can (radius 0.033 m, 0.12 m tall) standing 0.1 m inside the platform's edge:
     # gripper frame 0.12 m above the platform's top, held while the base passes x = 2.9 .. 3.3 m.
-    - {position: [3.6, 0.8, 0.62], rpy: [3.14159265, 0.0, 0.0], first: 19, last: 23}
+    - {position: [3.6, 0.85, 0.62], rpy: [3.14159265, 0.0, 0.0], first: 19, last: 23}

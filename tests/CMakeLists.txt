@@ -4,6 +4,7 @@ add_subdirectory(fixtures)
 add_subdirectory(kernel)
 add_subdirectory(apps)
 add_subdirectory(plugins)
+add_subdirectory(planner)
 
 # find_package(emma) from an installed copy, with a user's own app and plugin (not under sanitizers: the
 # consumer project is built with plain flags).

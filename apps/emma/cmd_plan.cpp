@@ -159,6 +159,7 @@ void run_plan(const PlanOptions& o) {
   const PlanResult r = planner.plan(task);
   std::filesystem::create_directories(o.output);
   write_path_csv(o.output + "/initial_path.csv", r.initial_path);
+  write_path_csv(o.output + "/optimised_path.csv", r.optimised_path);
   write_path_csv(o.output + "/path.csv", r.path);
   write_file_atomically(o.output + "/plan.json", [&](std::ostream& out) {
     out << plan_json(scenario, *robot, task, r).dump(2) << '\n';

@@ -272,6 +272,7 @@ struct Planner::Impl {
       r.solver_iterations += r.solver.iterations;
       ++r.optimisation_rounds;
     }
+    r.optimised_path = path;
     auto t0 = Clock::now();
     if (interpolator != nullptr) r.interpolation = interpolator->interpolate(path);
     r.times.interpolation = seconds_since(t0);

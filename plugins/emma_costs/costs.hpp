@@ -34,6 +34,19 @@ class EeAcceleration final : public Cost {
                   Workspace& workspace) const noexcept override;
 };
 
+// Not in the paper: the base's second differences (x, y, wrapped yaw) over 2 t^2, Eq. (9)'s form for the
+// chassis. Eq. (11) alone leaves the spacing of base waypoints free, so where the EE is held (Eq. 13) the
+// optimum bunches the base waypoints together (the base would stop, or back up); this keeps it moving
+// evenly along its path. Switch it off in the manifest to run the paper's cost set as printed.
+class BaseAcceleration final : public Cost {
+ public:
+  explicit BaseAcceleration(const PluginContext& context);
+  CostShape shape() const noexcept override { return {3, -1, 1}; }
+  std::unique_ptr<Workspace> make_workspace(int) const override { return std::make_unique<Workspace>(); }
+  Status evaluate(const CostInput& input, double* residuals, double* const* jacobians,
+                  Workspace& workspace) const noexcept override;
+};
+
 // Eq. (10): 1 - cos of the angle between successive EE displacements (normalised, PAPER_NOTES item 4).
 class EeCurvature final : public Cost {
  public:

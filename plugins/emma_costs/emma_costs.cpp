@@ -12,8 +12,8 @@ namespace {
 const ParamSpec kManipulabilityParams[] = {
     {"l2", ParamType::kDouble, "0.425", 0.01, 5.0, 0, nullptr, "m", "upper arm length (UR5e: |a2|)"},
     {"l3", ParamType::kDouble, "0.3922", 0.01, 5.0, 0, nullptr, "m", "forearm length (UR5e: |a3|)"},
-    {"floor", ParamType::kDouble, "1e-3", 1e-9, 1.0, 0, nullptr, "m^3",
-     "smallest m_p (e_m is at most 1 / floor)"},
+    {"floor", ParamType::kDouble, "1e-2", 1e-9, 1.0, 0, nullptr, "m^3",
+     "m_p below which e_m continues linearly in m_p^2 (a barrier through full extension)"},
     {"shoulder", ParamType::kVector, "[]", -10.0, 10.0, 0, nullptr, "m",
      "shoulder point [x, y, z] in the chassis frame; [] takes the URDF's second arm joint"},
 };
@@ -43,6 +43,11 @@ const ParamSpec kObstacleDistanceParams[] = {
      "smallest distance (1/SDF is at most 1/floor)"},
     {"base_height", ParamType::kDouble, "0.23", -5.0, 5.0, 0, nullptr, "m",
      "height above the ground of the base point the field is read at (the Raigor hull's centre)"},
+    {"ee_radius", ParamType::kDouble, "0.0", 0.0, 2.0, 0, nullptr, "m",
+     "subtracted from the field at the EE point (gripper size)"},
+    {"base_radius", ParamType::kDouble, "0.0", 0.0, 5.0, 0, nullptr, "m",
+     "subtracted from the field at the base point: the chassis' half width, so 1/SDF is the hull's "
+     "clearance"},
 };
 const ParamSpec kObstacleVelocityParams[] = {
     {"min_segment", ParamType::kDouble, "1e-4", 0.0, 1.0, 0, nullptr, "m", "shorter steps have no direction"},
@@ -58,6 +63,9 @@ const PluginDescriptor kPlugins[] = {
                              kManipulabilityParams),
     describe<EeAcceleration>(PluginKind::kCost, "ee_acceleration",
                              "Eq. (9): EE linear and angular acceleration by second differences"),
+    describe<BaseAcceleration>(
+        PluginKind::kCost, "base_acceleration",
+        "not in the paper: base second differences, keeps base waypoints evenly spaced"),
     describe<EeCurvature>(PluginKind::kCost, "ee_curvature",
                           "Eq. (10): 1 - cos of the EE path's turning angle", kCurvatureParams),
     describe<BaseHeading>(PluginKind::kCost, "base_heading",

@@ -34,8 +34,9 @@ Manipulability::Manipulability(const PluginContext& c)
 
 // PAPER_NOTES items 1-2: Eq. (6) with the law of cosines' sign (D^2 - l2^2 - l3^2; the printed "- l2^2 +
 // l3^2" does not reproduce Eq. 3 from Eq. 4-5), and its square-root form rather than Eq. (7)'s sine, which
-// turns negative inside the workspace. m_p is floored so e_m stays finite at full extension and with the EE
-// above the shoulder (L = 0), where the workspace term takes over.
+// turns negative inside the workspace. Below m_p = floor, e_m continues as its first-order expansion in
+// M = m_p^2 = k^2 L^2 (1 - c^2), which stays smooth through full extension (c = 1) and beyond (M < 0) and at
+// L = 0: a clamp would leave a plateau without gradient where a waypoint beyond reach stays stuck.
 Status Manipulability::evaluate(const CostInput& in, double* r, double* const* jacobians,
                                 Workspace&) const noexcept {
   const Waypoint& x = *in.stencil[0];
@@ -45,24 +46,31 @@ Status Manipulability::evaluate(const CostInput& in, double* r, double* const* j
   const double h = x.ee.translation().z() - shoulder_.height;
   const double k = l2_ * l3_;
   const double c = (length * length + h * h - l2_ * l2_ - l3_ * l3_) / (2.0 * k);
-  const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
-  const double m = k * length * s;
-  if (!(m > floor_)) {
-    r[0] = 1.0 / floor_;
-    if (jacobians && jacobians[0]) std::fill(jacobians[0], jacobians[0] + kWaypointTangentDim, 0.0);
-    return Status::kOk;
-  }
-  r[0] = 1.0 / m;
-  if (jacobians && jacobians[0]) {
+  const double u = 1.0 - c * c;
+  const double big_m = k * k * length * length * u;  // m_p^2
+  double de_dl = 0.0, de_dh = 0.0;
+  if (big_m > floor_ * floor_) {
+    const double m = std::sqrt(big_m);
+    const double s = std::sqrt(u);
+    r[0] = 1.0 / m;
     const double de_dm = -1.0 / (m * m);
-    const double dm_dl = k * (s - length * (c / s) * (length / k));  // d(L s)/dL with dc/dL = L / k
-    const double dm_dh = -k * length * (c / s) * (h / k);
-    const Eigen::Vector2d de_ddelta = de_dm * dm_dl * delta / length;
+    de_dl = de_dm * k * (s - length * (c / s) * (length / k));  // d(L s)/dL with dc/dL = L / k
+    de_dh = de_dm * (-k * length * (c / s) * (h / k));
+  } else {
+    const double f3 = floor_ * floor_ * floor_;
+    r[0] = 1.0 / floor_ + (floor_ * floor_ - big_m) / (2.0 * f3);
+    const double de_dbig = -1.0 / (2.0 * f3);
+    de_dl = de_dbig * (2.0 * k * k * length * u - 2.0 * k * length * length * length * c);
+    de_dh = de_dbig * (-2.0 * k * length * length * c * h);
+  }
+  if (jacobians && jacobians[0]) {
+    const Eigen::Vector2d de_ddelta =
+        length > 0.0 ? Eigen::Vector2d(de_dl * delta / length) : Eigen::Vector2d::Zero();
     double* j = jacobians[0];
     std::fill(j, j + kWaypointTangentDim, 0.0);
     j[0] = de_ddelta.x();
     j[1] = de_ddelta.y();
-    j[2] = de_dm * dm_dh;
+    j[2] = de_dh;
     j[6] = -de_ddelta.x();
     j[7] = -de_ddelta.y();
     j[8] = -de_ddelta.dot(d_yaw);

@@ -29,10 +29,14 @@ bool marked(const PathView& path, int i) {
 }
 
 ObstacleDistance::ObstacleDistance(const PluginContext& c)
-    : floor_(c.parameters().get_double("floor")), base_height_(c.parameters().get_double("base_height")) {}
+    : floor_(c.parameters().get_double("floor")),
+      base_height_(c.parameters().get_double("base_height")),
+      radius_{c.parameters().get_double("ee_radius"), c.parameters().get_double("base_radius")} {}
 
 // Eq. (16) for the EE and the base: 1 / SDF, the distance floored (PAPER_NOTES item 7: 1/SDF is singular at
-// contact and meaningless inside), evaluated at the waypoints Algorithm 1 marked.
+// contact and meaningless inside), evaluated at the waypoints Algorithm 1 marked. The distance is the body's:
+// the field at the point minus the body's radius (Algorithm 1's SDF(x_b) > eps_bd is a clearance of the
+// chassis, not of its centre point, which sits half a track width inside it).
 Status ObstacleDistance::evaluate(const CostInput& in, double* r, double* const* jacobians,
                                   Workspace&) const noexcept {
   if (in.field == nullptr) return Status::kInvalidInput;
@@ -42,7 +46,7 @@ Status ObstacleDistance::evaluate(const CostInput& in, double* r, double* const*
   if (j) std::fill(j, j + 2 * kWaypointTangentDim, 0.0);
   for (int k = 0; k < 2; ++k) {
     Eigen::Vector3d gradient;
-    const double d = in.field->distance_and_gradient(points[k], gradient);
+    const double d = in.field->distance_and_gradient(points[k], gradient) - radius_[k];
     if (!(d > floor_)) {  // at or inside an obstacle: the largest value, flat
       r[k] = 1.0 / floor_;
       continue;

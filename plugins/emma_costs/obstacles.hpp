@@ -21,6 +21,7 @@ class ObstacleDistance final : public Cost {
 
  private:
   double floor_, base_height_;
+  double radius_[2];  // EE, base: subtracted from the field's distance
 };
 
 // Eq. (17): 1 - (unit displacement) . grad SDF at the EE and at the base (2 residuals).

@@ -38,6 +38,27 @@ Status EeAcceleration::evaluate(const CostInput& in, double* r, double* const* j
   return Status::kOk;
 }
 
+BaseAcceleration::BaseAcceleration(const PluginContext&) {}
+
+Status BaseAcceleration::evaluate(const CostInput& in, double* r, double* const* jacobians,
+                                  Workspace&) const noexcept {
+  if (!(in.dt > 0.0)) return Status::kInvalidInput;
+  const Pose2 &a = in.stencil[0]->base, &b = in.stencil[1]->base, &c = in.stencil[2]->base;
+  const double scale = 1.0 / (2.0 * in.dt * in.dt);
+  r[0] = (c.x - 2.0 * b.x + a.x) * scale;
+  r[1] = (c.y - 2.0 * b.y + a.y) * scale;
+  r[2] = (wrap_angle(c.yaw - b.yaw) - wrap_angle(b.yaw - a.yaw)) * scale;
+  if (jacobians == nullptr) return Status::kOk;
+  const double weight[3] = {scale, -2.0 * scale, scale};
+  for (int s = 0; s < 3; ++s) {
+    double* j = jacobians[s];
+    if (j == nullptr) continue;
+    std::fill(j, j + 3 * kWaypointTangentDim, 0.0);
+    for (int k = 0; k < 3; ++k) j[k * kWaypointTangentDim + 6 + k] = weight[s];
+  }
+  return Status::kOk;
+}
+
 EeCurvature::EeCurvature(const PluginContext& c) : min_segment_(c.parameters().get_double("min_segment")) {}
 
 // Eq. (10) on unit displacements: 1 - u_{i+1} . u_i; zero (and flat) where a segment is shorter than

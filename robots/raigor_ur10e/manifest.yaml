@@ -47,7 +47,7 @@ plugins:
     library: emma_costs
     kind: cost
     weight: 50
-    params: {l2: 0.6127, l3: 0.57155, floor: 1.0e-3}
+    params: {l2: 0.6127, l3: 0.57155, floor: 1.0e-2}
   - name: ee_acceleration       # Eq. (9), Omega_ea = 1e2
     plugin: ee_acceleration
     library: emma_costs
@@ -60,6 +60,11 @@ plugins:
     weight: 100
   - name: base_heading          # Eq. (11), Omega_bk = 1e2
     plugin: base_heading
+    library: emma_costs
+    kind: cost
+    weight: 100
+  - name: base_acceleration     # not in the paper (see README): keeps the base moving evenly, Omega = 1e2
+    plugin: base_acceleration
     library: emma_costs
     kind: cost
     weight: 100
@@ -79,6 +84,7 @@ plugins:
     library: emma_costs
     kind: cost
     weight: 100
+    params: {ee_radius: 0.05, base_radius: 0.44}   # m: tube_envelope's EE radius; half the track width
   - name: obstacle_velocity     # Eq. (17), Omega_ov = 1e2
     plugin: obstacle_velocity
     library: emma_costs
@@ -86,6 +92,10 @@ plugins:
     weight: 100
   - name: solver                # the default backend of the path problem, Eq. (1)/(a)
     plugin: lm_sparse
+    kind: solver
+  - name: nlopt                 # the NLopt backend (L-BFGS, 10 stored vectors): task `solver: nlopt` selects it
+    plugin: nlopt
+    library: nlopt_solver
     kind: solver
   - name: interpolator          # Algorithm 2, delta_J = 3.0, n = 7; also refines joint jumps > 0.2 rad
     plugin: nullspace_interpolator

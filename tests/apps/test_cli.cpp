@@ -48,7 +48,8 @@ const std::string kUr5e = kSource + "/robots/raigor_ur5e/manifest.yaml";
 const std::string kUr10e = kSource + "/robots/raigor_ur10e/manifest.yaml";
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const char* args : {"--help", "info --help", "fk --help", "ik --help", "world --help"}) {
+  for (const char* args :
+       {"--help", "info --help", "fk --help", "ik --help", "world --help", "plan --help"}) {
     const Result r = run(args);
     EXPECT_EQ(r.exit_code, 0) << args;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << args << ": " << r.out;
@@ -246,3 +247,42 @@ TEST(Cli, WorldWritesAnOctomapAndSlicesThatMatchTheField) {
 }
 
 }  // namespace
+
+namespace {
+
+std::vector<std::string> read_lines(const std::string& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
+TEST(Cli, PlanWritesThePathTheJsonAndSaysFeasibleOrNot) {
+  const std::string dir = ::testing::TempDir() + "emma_cli_plan_" + std::to_string(getpid());
+  const Result r =
+      run("plan " + kUr5e + " " + kSource + "/scenarios/grasping_during_locomotion.yaml -o " + dir);
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 5) << r.err;
+  EXPECT_EQ(r.exit_code == 0, r.out.find("result      feasible") != std::string::npos) << r.out;
+  const std::vector<std::string> lines = read_lines(dir + "/path.csv");
+  ASSERT_GT(lines.size(), 100u);
+  EXPECT_EQ(
+      lines[0],
+      "i,t,ee_x,ee_y,ee_z,ee_roll,ee_pitch,ee_yaw,base_x,base_y,base_yaw,q1,q2,q3,q4,q5,q6,fixed,marked,"
+      "inserted");
+  std::ifstream json(dir + "/plan.json");
+  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  for (const char* key : {"\"timings_s\"", "\"solver\"", "\"terms\"", "\"validation\"", "\"constraints\"",
+                          "\"plugins\"", "\"min_clearance_m\"", "\"stop_reason\""})
+    EXPECT_NE(text.find(key), std::string::npos) << key;
+}
+
+TEST(Cli, PlanThroughAWallIsInfeasibleWithExitFiveAndStillWritesThePath) {
+  const std::string dir = ::testing::TempDir() + "emma_cli_wall_" + std::to_string(getpid());
+  const Result r = run("plan " + kUr5e + " " + kSource + "/tests/data/good/plan_wall.yaml -o " + dir);
+  EXPECT_EQ(r.exit_code, 5) << r.out << r.err;
+  EXPECT_NE(r.err.find("infeasible"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("wall"), std::string::npos) << r.err;
+  EXPECT_GT(read_lines(dir + "/path.csv").size(), 10u);
+}

@@ -10,3 +10,8 @@ plugins:
     plugin: lm_sparse
     kind: solver
     params: {max_iterations: 500, function_tolerance: 1.0e-14, gradient_tolerance: 1.0e-12, step_tolerance: 1.0e-14}
+  - name: nlopt
+    plugin: nlopt
+    library: nlopt_solver
+    kind: solver
+    params: {ftol_rel: 1.0e-15, xtol_rel: 1.0e-15, max_evaluations: 200000, max_rounds: 200}

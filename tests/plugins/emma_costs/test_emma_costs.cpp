@@ -116,7 +116,7 @@ struct Fixture {
 TEST(EmmaCosts, JacobiansMatchCentralFiniteDifferences) {
   Fixture f;
   for (const char* name :
-       {"manipulability", "ee_acceleration", "ee_curvature", "base_heading", "workspace"}) {
+       {"manipulability", "ee_acceleration", "ee_curvature", "base_heading", "base_acceleration", "workspace"}) {
     SCOPED_TRACE(name);
     const auto* cost = f.robot->find<Cost>(name);
     ASSERT_NE(cost, nullptr);
@@ -185,7 +185,18 @@ TEST(EmmaCosts, ManipulabilityIsABarrierNearFullExtension) {
     previous = e;
   }
   EXPECT_GT(at(0.816), 5 * at(0.72));
-  EXPECT_DOUBLE_EQ(at(0.9), 1.0 / 1e-3);  // out of reach: the floor, where the workspace term takes over
+  for (double reach : {0.83, 0.9, 1.2}) {  // out of reach: still a gradient back towards the arm
+    const double e = at(reach);
+    EXPECT_GT(e, previous) << "reach " << reach;
+    previous = e;
+  }
+  for (double reach : {0.8165, 0.9, 1.2}) {
+    Waypoint w;
+    w.ee.translation() = Eigen::Vector3d(0.25 - reach * std::cos(0.3), 0.1, 0.5425 + reach * std::sin(0.3));
+    w.base = Pose2{0.05, -0.02, 0.1};
+    std::vector<Waypoint> stencil{w};
+    expect_jacobians_match(*cost, stencil, 0, 1, 0.1, *ws);
+  }
 }
 
 TEST(EmmaCosts, WorkspaceMultiplierIsAnActiveSet) {

@@ -68,6 +68,7 @@ struct ConstraintReport {
 
 struct PlanResult {
   Path initial_path;
+  Path optimised_path;  // after the optimisation and the final Algorithm 1 pass, before Algorithm 2
   Path path;
   bool feasible = false;                // collision-free with clearances, every constraint met
   std::vector<std::string> violations;  // what is violated when not feasible

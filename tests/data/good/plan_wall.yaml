@@ -1,0 +1,13 @@
+# A 2 m drive straight into a wall: no plan can pass, so `emma plan` must say infeasible (exit 5), name the
+# collision, and still write the best path it found.
+name: drive into a wall
+robot: ../../../robots/raigor_ur5e/manifest.yaml
+world:
+  resolution: 0.05
+  bounds: {min: [-1.0, -2.0, -0.1], max: [3.0, 2.0, 1.6]}
+  obstacles:
+    - {type: box, name: wall, position: [1.2, 0.0, 0.75], size: [0.2, 3.9, 1.5]}
+task:
+  base_path:
+    line: {from: [0.0, 0.0], to: [2.0, 0.0], step: 0.1}
+  arm_posture: [1.957, -1.821, -1.46, -1.431, 1.571, -2.756]

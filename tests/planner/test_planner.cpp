@@ -1,0 +1,174 @@
+// The planner on the default robot: problem Jacobians against finite differences, lm_sparse against nlopt,
+// Eq. (13) windows held exactly while the base moves, the warm start, and task errors.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "emma/kernel/path_problem.hpp"
+#include "emma/kernel/planner.hpp"
+#include "emma/kernel/scenario.hpp"
+
+namespace emma {
+namespace {
+
+const std::string kSource = EMMA_SOURCE_DIR;
+
+// A short straight path with a gentle EE wave: every smooth term is active and nothing is at a minimum.
+Path wavy_path(const RobotModel& model, int n) {
+  JointVector q(6);
+  q << 1.957, -1.821, -1.46, -1.431, 1.571, -2.756;  // elbow-up, EE on the right
+  Path path;
+  for (int i = 0; i < n; ++i) {
+    Waypoint x;
+    x.base = Pose2{0.1 * i, 0.02 * std::sin(0.5 * i), 0.01 * i};
+    x.q = q;
+    x.ee = to_isometry(x.base) * model.chassis_T_arm_base() * model.fk(q);
+    x.ee.translation().z() += 0.03 * std::sin(0.7 * i);
+    path.push_back(x);
+  }
+  return path;
+}
+
+// All smooth terms; `barriers` false leaves out the manipulability barrier and the workspace active set.
+std::vector<CostTerm> smooth_terms(const Robot& robot, bool barriers = true) {
+  std::vector<CostTerm> terms;
+  for (const char* name : {"manipulability", "ee_acceleration", "ee_curvature", "base_heading",
+                           "base_acceleration", "workspace"}) {
+    if (!barriers && (std::string(name) == "workspace" || std::string(name) == "manipulability")) continue;
+    const PluginEntry* entry = nullptr;
+    for (const PluginEntry& e : robot.manifest().plugins)
+      if (e.instance == name) entry = &e;
+    terms.push_back(CostTerm{robot.find<Cost>(name), name, entry->weight.value_or(1.0)});
+  }
+  return terms;
+}
+
+struct Loaded {
+  std::unique_ptr<Robot> robot = Robot::load(kSource + "/robots/raigor_ur5e/manifest.yaml");
+};
+
+double total(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s;
+}
+
+// The assembled problem (weights, layout of the span x 9 blocks, retraction) against central differences.
+TEST(PathProblem, ResidualBlockJacobiansMatchCentralDifferences) {
+  Loaded l;
+  Path path = wavy_path(l.robot->model(), 12);
+  PathProblem problem(path, smooth_terms(*l.robot), PathProblemOptions{0.3, nullptr, true, false});
+  std::vector<double> r(16), rp(16), rm(16), jac(16 * 27);
+  const double h = 1e-6;
+  for (int b = 0; b < problem.residual_block_count(); ++b) {
+    const ResidualBlockShape s = problem.residual_block(b);
+    ASSERT_EQ(problem.evaluate(b, r.data(), jac.data()), Status::kOk);
+    const int cols = s.block_span * kWaypointTangentDim;
+    for (int c = 0; c < cols; ++c) {
+      std::vector<double> delta(path.size() * kWaypointTangentDim, 0.0);
+      delta[s.first_block * kWaypointTangentDim + c] = h;
+      problem.save_state();
+      problem.retract(delta.data());
+      problem.evaluate(b, rp.data(), nullptr);
+      problem.restore_state();
+      for (double& d : delta) d = -d;
+      problem.retract(delta.data());
+      problem.evaluate(b, rm.data(), nullptr);
+      problem.restore_state();
+      const bool held = problem.free_mask()[s.first_block * kWaypointTangentDim + c] == 0;
+      for (int k = 0; k < s.rows; ++k) {
+        const double fd = held ? 0.0 : (rp[k] - rm[k]) / (2 * h);
+        const double analytic = held ? 0.0 : jac[k * cols + c];
+        EXPECT_NEAR(analytic, fd, 1e-5 * std::max(1.0, std::abs(fd))) << "block " << b << " col " << c;
+      }
+    }
+  }
+}
+
+// Must-show 4: the two backends reach the same optimum of the same path problem.
+TEST(Solvers, LmSparseAndNloptReachTheSameFinalCost) {
+  std::unique_ptr<Robot> backends = Robot::load(kSource + "/tests/data/good/solvers.yaml");
+  Loaded l;
+  double final_cost[2] = {0.0, 0.0};
+  int k = 0;
+  for (const char* name : {"lm", "nlopt"}) {
+    Path path = wavy_path(l.robot->model(), 30);
+    PathProblem problem(path, smooth_terms(*l.robot, false), PathProblemOptions{0.3, nullptr, true, true});
+    const Solver* solver = backends->find<Solver>(name);
+    ASSERT_NE(solver, nullptr);
+    auto ws = solver->make_workspace(problem);
+    const SolverReport report = solver->solve(problem, *ws);
+    // NLopt's L-BFGS ends with "line search failed" once it sits at the optimum to roundoff; what is
+    // compared is where each backend ends.
+    if (std::string(name) == "lm") {
+      EXPECT_EQ(report.status, Status::kOk) << report.stop_reason;
+    }
+    EXPECT_LT(report.final_cost, report.initial_cost);
+    EXPECT_NEAR(report.final_cost, total(problem.term_costs()), 1e-9 * report.final_cost);
+    final_cost[k++] = report.final_cost;
+  }
+  EXPECT_NEAR(final_cost[0], final_cost[1], 1e-6 * final_cost[0]);
+}
+
+// Must-show 3: over the window the EE is exactly the grasp pose, while the base keeps moving.
+TEST(Planner, GraspingDuringLocomotionHoldsTheEeExactlyWhileTheBaseMoves) {
+  const Scenario scenario = load_scenario(kSource + "/scenarios/grasping_during_locomotion.yaml");
+  const std::unique_ptr<Robot> robot = load_robot(scenario);
+  Planner planner(*robot);
+  const PlanResult r = planner.plan(*scenario.task, false);
+  const FixedPoseWindow& window = scenario.task->fixed_poses.at(0);
+  int fixed = 0;
+  const Waypoint *window_start = nullptr, *window_end = nullptr;
+  for (const Waypoint& x : r.path) {
+    if (!(x.flags & kWaypointFixed)) continue;
+    ++fixed;
+    if (window_start == nullptr) window_start = &x;
+    window_end = &x;
+    EXPECT_EQ((x.ee.matrix() - window.pose.matrix()).cwiseAbs().maxCoeff(), 0.0);
+    // The joint path reaches it: FK of (base, q) is the grasp pose.
+    const Eigen::Isometry3d fk =
+        to_isometry(x.base) * robot->model().chassis_T_arm_base() * robot->model().fk(x.q);
+    EXPECT_LT((fk.translation() - window.pose.translation()).norm(), 1e-9);
+  }
+  EXPECT_GE(fixed, window.last - window.first + 1);
+  ASSERT_NE(window_start, nullptr);
+  // The base keeps moving while the EE is held. It slows down there (manipulability pulls it towards the
+  // grasp: 0.16 m over the window against 0.6 m on the initial path), but it does not stop.
+  const double covered =
+      std::hypot(window_end->base.x - window_start->base.x, window_end->base.y - window_start->base.y);
+  EXPECT_GT(covered, 0.1);
+  EXPECT_LT(r.constraints.max_ee_consistency_error, 1e-6);
+  EXPECT_LE(r.constraints.max_inequality, 1e-9) << "D <= eps_ew (Eq. 12) everywhere";
+  EXPECT_LE(r.constraints.max_joint_speed_ratio, 1.0 + 1e-9);
+}
+
+TEST(Planner, WarmStartContinuesFromTheRobotsStateAndHoldsIt) {
+  const Scenario scenario = load_scenario(kSource + "/scenarios/grasping_during_locomotion.yaml");
+  const std::unique_ptr<Robot> robot = load_robot(scenario);
+  Planner planner(*robot);
+  const PlanResult first = planner.plan(*scenario.task, false);
+  const Waypoint& now = first.path[20];
+  Pose2 drifted = now.base;
+  drifted.y += 0.05;  // the robot drifted 5 cm off the path
+  const PlanResult again = planner.replan(*scenario.task, first.path, drifted, now.q, false);
+  ASSERT_FALSE(again.path.empty());
+  EXPECT_DOUBLE_EQ(again.path.front().base.y, drifted.y);
+  EXPECT_NEAR(again.path.back().base.x, first.path.back().base.x, 1e-9) << "same goal";
+  EXPECT_LT(again.solver_iterations, first.solver_iterations) << "warm: starts near the optimum";
+  EXPECT_LT(again.constraints.max_ee_consistency_error, 1e-6);
+}
+
+TEST(Planner, ATaskThatDoesNotFitTheRobotIsAConfigError) {
+  const Scenario scenario = load_scenario(kSource + "/scenarios/grasping_during_locomotion.yaml");
+  const std::unique_ptr<Robot> robot = load_robot(scenario);
+  Planner planner(*robot);
+  PlanTask task = *scenario.task;
+  task.arm_posture.pop_back();
+  EXPECT_THROW(planner.plan(task), ConfigError);
+  task = *scenario.task;
+  task.solver = "no_such_solver";
+  EXPECT_THROW(planner.plan(task), ConfigError);
+}
+
+}  // namespace
+}  // namespace emma
