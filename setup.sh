@@ -20,7 +20,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev
   libgtest-dev googletest libbenchmark-dev
   libnlopt-cxx-dev
-  liborocos-kdl-dev libceres-dev
+  liborocos-kdl-dev
 )
 
 install_missing() {

@@ -11,7 +11,7 @@ world:
   resolution: 0.05
   bounds: {min: [-7.0, -7.0, -0.1], max: [7.5, 7.0, 1.6]}
   obstacles:
-    - {type: box, name: platform, position: [6.55, 0.0, 0.3], size: [0.6, 0.8, 0.6]}
+    - {type: box, name: platform, position: [6.57, 0.0, 0.3], size: [0.6, 0.8, 0.6]}
 task:
   base_path:
     circle: {centre: [0.0, 0.0], radius: 5.5, step: 0.1, start_deg: -90, sweep_deg: 180}

@@ -43,11 +43,12 @@ const ParamSpec kObstacleDistanceParams[] = {
      "smallest distance (1/SDF is at most 1/floor)"},
     {"base_height", ParamType::kDouble, "0.23", -5.0, 5.0, 0, nullptr, "m",
      "height above the ground of the base point the field is read at (the Raigor hull's centre)"},
-    {"ee_radius", ParamType::kDouble, "0.0", 0.0, 2.0, 0, nullptr, "m",
-     "subtracted from the field at the EE point (gripper size)"},
-    {"base_radius", ParamType::kDouble, "0.0", 0.0, 5.0, 0, nullptr, "m",
-     "subtracted from the field at the base point: the chassis' half width, so 1/SDF is the hull's "
-     "clearance"},
+    {"ee_margin", ParamType::kDouble, "0.0", 0.0, 2.0, 0, nullptr, "m",
+     "subtracted from the field at the EE point: the gripper's radius plus the clearance to keep"},
+    {"base_margin", ParamType::kDouble, "0.0", 0.0, 5.0, 0, nullptr, "m",
+     "subtracted from the field at the base points: the clearance to keep (they lie on the hull)"},
+    {"base_points", ParamType::kVector, "[0.0, 0.0]", -10.0, 10.0, 0, nullptr, "m",
+     "x, y pairs in the chassis frame where the base is watched; [0, 0] is the paper's base position"},
 };
 const ParamSpec kObstacleVelocityParams[] = {
     {"min_segment", ParamType::kDouble, "1e-4", 0.0, 1.0, 0, nullptr, "m", "shorter steps have no direction"},
@@ -76,7 +77,7 @@ const PluginDescriptor kPlugins[] = {
                              "Eq. (12): D^2 - eps_ew^2 <= 0, checked on the planned path",
                              kWorkspaceBoundParams),
     describe<ObstacleDistance>(PluginKind::kCost, "obstacle_distance",
-                               "Eq. (16): 1 / SDF at the EE and the base, on marked waypoints",
+                               "Eq. (16): 1 / SDF at the EE and the base points, on marked waypoints",
                                kObstacleDistanceParams),
     describe<ObstacleVelocity>(
         PluginKind::kCost, "obstacle_velocity",

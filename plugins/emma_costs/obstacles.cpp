@@ -1,5 +1,8 @@
 #include "obstacles.hpp"
 
+#include <cmath>
+#include <stdexcept>
+
 namespace emma::costs {
 namespace {
 
@@ -31,29 +34,56 @@ bool marked(const PathView& path, int i) {
 ObstacleDistance::ObstacleDistance(const PluginContext& c)
     : floor_(c.parameters().get_double("floor")),
       base_height_(c.parameters().get_double("base_height")),
-      radius_{c.parameters().get_double("ee_radius"), c.parameters().get_double("base_radius")} {}
+      margin_{c.parameters().get_double("ee_margin"), c.parameters().get_double("base_margin")} {
+  const std::vector<double>& xy = c.parameters().get_vector("base_points");
+  if (xy.empty() || xy.size() % 2 != 0)
+    throw std::runtime_error("base_points needs pairs x, y (m, chassis frame), at least one");
+  for (std::size_t k = 0; k < xy.size(); k += 2) base_points_.emplace_back(xy[k], xy[k + 1]);
+}
 
-// Eq. (16) for the EE and the base: 1 / SDF, the distance floored (PAPER_NOTES item 7: 1/SDF is singular at
-// contact and meaningless inside), evaluated at the waypoints Algorithm 1 marked. The distance is the body's:
-// the field at the point minus the body's radius (Algorithm 1's SDF(x_b) > eps_bd is a clearance of the
-// chassis, not of its centre point, which sits half a track width inside it).
+// Eq. (16) for the EE and the base: 1 / SDF, evaluated at the waypoints Algorithm 1 marked (PAPER_NOTES item
+// 7: 1/SDF is singular at contact and meaningless inside). Below `floor` it continues as its tangent line in
+// the distance, so a point at or inside an obstacle is still pushed out along the field's gradient instead of
+// sitting on a flat top. Distances are margins: the field at the point minus the body's radius and the
+// clearance it must keep (Table I), so the term is a barrier at the clearance, not at contact.
+// The base is watched at `base_points` (chassis frame): the paper's base position is [0, 0]; the default
+// manifests add the hull's corners and side midpoints, so a chassis turning its corner into an obstacle is
+// seen (Algorithm 1's footprint check sees it, the centre point does not).
 Status ObstacleDistance::evaluate(const CostInput& in, double* r, double* const* jacobians,
                                   Workspace&) const noexcept {
   if (in.field == nullptr) return Status::kInvalidInput;
   const Waypoint& x = *in.stencil[0];
-  const Eigen::Vector3d points[2] = {x.ee.translation(), base_point(x, base_height_)};
+  const int rows = 1 + static_cast<int>(base_points_.size());
   double* j = jacobians ? jacobians[0] : nullptr;
-  if (j) std::fill(j, j + 2 * kWaypointTangentDim, 0.0);
-  for (int k = 0; k < 2; ++k) {
-    Eigen::Vector3d gradient;
-    const double d = in.field->distance_and_gradient(points[k], gradient) - radius_[k];
-    if (!(d > floor_)) {  // at or inside an obstacle: the largest value, flat
-      r[k] = 1.0 / floor_;
-      continue;
+  if (j) std::fill(j, j + rows * kWaypointTangentDim, 0.0);
+  const double c = std::cos(x.base.yaw), sn = std::sin(x.base.yaw);
+  for (int k = 0; k < rows; ++k) {
+    Eigen::Vector3d point = x.ee.translation(), d_yaw = Eigen::Vector3d::Zero();
+    if (k > 0) {
+      const Eigen::Vector2d& o = base_points_[k - 1];
+      point =
+          Eigen::Vector3d(x.base.x + c * o.x() - sn * o.y(), x.base.y + sn * o.x() + c * o.y(), base_height_);
+      d_yaw = Eigen::Vector3d(-sn * o.x() - c * o.y(), c * o.x() - sn * o.y(), 0.0);
     }
-    r[k] = 1.0 / d;
+    Eigen::Vector3d gradient;
+    const double d = in.field->distance_and_gradient(point, gradient) - margin_[k == 0 ? 0 : 1];
+    double de_dd;
+    if (d > floor_) {
+      r[k] = 1.0 / d;
+      de_dd = -1.0 / (d * d);
+    } else {
+      r[k] = 1.0 / floor_ + (floor_ - d) / (floor_ * floor_);
+      de_dd = -1.0 / (floor_ * floor_);
+    }
     if (j == nullptr) continue;
-    write_point_derivative(j + k * kWaypointTangentDim, k, -gradient / (d * d));
+    double* row = j + k * kWaypointTangentDim;
+    const Eigen::Vector3d v = de_dd * gradient;
+    if (k == 0) {
+      write_point_derivative(row, 0, v);
+    } else {
+      write_point_derivative(row, 1, v);
+      row[8] = v.dot(d_yaw);
+    }
   }
   return Status::kOk;
 }

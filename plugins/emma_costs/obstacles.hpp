@@ -1,17 +1,19 @@
 // The obstacle terms of the path problem (paper Sec. III-B, Eq. 16-17), on the waypoints Algorithm 1 marks.
 #pragma once
 
+#include <vector>
+
 #include "emma/cost.hpp"
 
 namespace emma::costs {
 
 bool marked(const PathView& path, int i);
 
-// Eq. (16): 1 / SDF at the EE and at the base (2 residuals).
+// Eq. (16): 1 / SDF at the EE and at the base's points (1 + base point count residuals).
 class ObstacleDistance final : public Cost {
  public:
   explicit ObstacleDistance(const PluginContext& context);
-  CostShape shape() const noexcept override { return {2, 0, 0}; }
+  CostShape shape() const noexcept override { return {1 + static_cast<int>(base_points_.size()), 0, 0}; }
   std::unique_ptr<Workspace> make_workspace(int) const override { return std::make_unique<Workspace>(); }
   bool applies(const PathView& path, int i, const Workspace&) const noexcept override {
     return marked(path, i);
@@ -21,7 +23,8 @@ class ObstacleDistance final : public Cost {
 
  private:
   double floor_, base_height_;
-  double radius_[2];  // EE, base: subtracted from the field's distance
+  double margin_[2];                          // EE, base: subtracted from the field's distance
+  std::vector<Eigen::Vector2d> base_points_;  // chassis frame
 };
 
 // Eq. (17): 1 - (unit displacement) . grad SDF at the EE and at the base (2 residuals).

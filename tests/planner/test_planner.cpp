@@ -142,6 +142,34 @@ TEST(Planner, GraspingDuringLocomotionHoldsTheEeExactlyWhileTheBaseMoves) {
   EXPECT_LE(r.constraints.max_joint_speed_ratio, 1.0 + 1e-9);
 }
 
+// The whole plan, validated by FCL against the world with Table I clearances.
+TEST(Planner, GraspingDuringLocomotionIsFeasibleUnderFcl) {
+  const Scenario scenario = load_scenario(kSource + "/scenarios/grasping_during_locomotion.yaml");
+  const std::unique_ptr<Robot> robot = load_robot(scenario);
+  Planner planner(*robot);
+  const PlanResult r = planner.plan(*scenario.task);
+  EXPECT_TRUE(r.feasible) << (r.violations.empty() ? "" : r.violations.front());
+  EXPECT_TRUE(r.validation.collision_free);
+  EXPECT_TRUE(r.validation.clearances_respected);
+  const Clearances& c = robot->manifest().clearances;
+  EXPECT_GE(r.validation.min_clearance[static_cast<int>(BodyPart::kBase)], c.base);
+  EXPECT_GE(r.validation.min_clearance[static_cast<int>(BodyPart::kArm)], c.arm);
+  EXPECT_GE(r.validation.min_clearance[static_cast<int>(BodyPart::kEndEffector)], c.end_effector);
+  EXPECT_LE(r.constraints.max_joint_step, 0.2 + 1e-9);
+}
+
+// Must-show 2, first part: driving the initial path as it is hits the platform, and the planner says so.
+TEST(Planner, ObstacleAwareGraspingReportsTheInitialPathsCollision) {
+  const Scenario scenario = load_scenario(kSource + "/scenarios/obstacle_aware_grasping.yaml");
+  const std::unique_ptr<Robot> robot = load_robot(scenario);
+  Planner planner(*robot);
+  const PlanResult r = planner.plan(*scenario.task);
+  EXPECT_GE(r.initial_validation.first_violation, 0);
+  EXPECT_NE(r.initial_validation.first_violation_reason.find("arm"), std::string::npos)
+      << r.initial_validation.first_violation_reason;
+  EXPECT_EQ(r.feasible, r.violations.empty());
+}
+
 TEST(Planner, WarmStartContinuesFromTheRobotsStateAndHoldsIt) {
   const Scenario scenario = load_scenario(kSource + "/scenarios/grasping_during_locomotion.yaml");
   const std::unique_ptr<Robot> robot = load_robot(scenario);

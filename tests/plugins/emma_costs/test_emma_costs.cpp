@@ -115,8 +115,8 @@ struct Fixture {
 
 TEST(EmmaCosts, JacobiansMatchCentralFiniteDifferences) {
   Fixture f;
-  for (const char* name :
-       {"manipulability", "ee_acceleration", "ee_curvature", "base_heading", "base_acceleration", "workspace"}) {
+  for (const char* name : {"manipulability", "ee_acceleration", "ee_curvature", "base_heading",
+                           "base_acceleration", "workspace"}) {
     SCOPED_TRACE(name);
     const auto* cost = f.robot->find<Cost>(name);
     ASSERT_NE(cost, nullptr);
@@ -268,8 +268,12 @@ TEST(EmmaCosts, ObstacleTermsApplyToMarkedWaypointsAndGrowNearObstacles) {
   far[0].ee.translation() = Eigen::Vector3d(1.0, 0.5, 0.4 + 0.3 + 0.5);
   EXPECT_NEAR(evaluate(*cost, near, 1, 2, 0.1, *ws).residuals[0], 1.0 / 0.05, 1e-9);
   EXPECT_NEAR(evaluate(*cost, far, 1, 2, 0.1, *ws).residuals[0], 1.0 / 0.5, 1e-9);
-  near[0].ee.translation() = Eigen::Vector3d(1.0, 0.5, 0.4);  // inside: floored, finite
-  EXPECT_NEAR(evaluate(*cost, near, 1, 2, 0.1, *ws).residuals[0], 1.0 / 0.01, 1e-9);
+  // Inside (0.3 m deep at the centre): past the floor the cost keeps growing along its tangent line, so the
+  // gradient still points out.
+  near[0].ee.translation() = Eigen::Vector3d(1.0, 0.5, 0.4 + 0.2);  // 0.1 m inside
+  const Evaluated inside = evaluate(*cost, near, 1, 2, 0.1, *ws);
+  EXPECT_NEAR(inside.residuals[0], 1.0 / 0.01 + (0.01 + 0.1) / (0.01 * 0.01), 1e-6);
+  EXPECT_LT(inside.jacobians[0][2], 0.0) << "moving up (out of the ball) lowers the cost";
   g_field = nullptr;
 }
 
