@@ -128,7 +128,8 @@ Json plan_json(const Scenario& scenario, const Robot& robot, const PlanTask& tas
                      {"marked", a.marked}};
   j["algorithm2"] = {{"status", to_string(r.interpolation.status)},
                      {"segments_refined", r.interpolation.segments_refined},
-                     {"waypoints_inserted", r.interpolation.waypoints_inserted}};
+                     {"waypoints_inserted", r.interpolation.waypoints_inserted},
+                     {"segments_failed", r.interpolation.segments_failed}};
   const ConstraintReport& k = r.constraints;
   j["constraints"] = {
       {"max_inequality", k.max_inequality == -HUGE_VAL ? Json(nullptr) : Json(k.max_inequality)},

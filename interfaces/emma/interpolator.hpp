@@ -11,6 +11,7 @@ struct InterpolationReport {
   Status status = Status::kOk;
   int segments_refined = 0;
   int waypoints_inserted = 0;
+  int segments_failed = 0;  // left unrefined (status says why): the rest of the path is still refined
 };
 
 class EMMA_INTERFACE Interpolator : public Plugin {

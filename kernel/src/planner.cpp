@@ -250,7 +250,10 @@ struct Planner::Impl {
       v.push_back(std::string("the solver failed: ") + to_string(r.solver.status) + " (" +
                   r.solver.stop_reason + ")");
     if (r.interpolation.status != Status::kOk)
-      v.push_back(std::string("the interpolation failed: ") + to_string(r.interpolation.status));
+      v.push_back(std::string("Algorithm 2 did not smooth every segment: ") +
+                  to_string(r.interpolation.status) + " (" + std::to_string(r.interpolation.segments_failed) +
+                  " refinements failed); largest joint step left " + std::to_string(c.max_joint_step) +
+                  " rad");
     r.feasible = v.empty();
   }
 

@@ -109,8 +109,18 @@ class NullspaceInterpolator final : public Interpolator {
         next.push_back(work[i]);
         next_norms.push_back(norms[i]);
         if (i + 1 == work.size() || !needs_refinement(work[i], work[i + 1], norms[i], norms[i + 1])) continue;
-        refine_segment(work[i], work[i + 1], next, next_norms, report);
-        if (report.status != Status::kOk) return report;  // `path` is left as it was
+        // A segment that cannot be refined (joint limits, no planar base) stays as it is and is reported;
+        // the others are still refined, so the path returned is the best this stage can give.
+        const std::size_t kept = next.size();
+        InterpolationReport segment;
+        refine_segment(work[i], work[i + 1], next, next_norms, segment);
+        if (segment.status != Status::kOk) {
+          next.resize(kept);
+          next_norms.resize(kept);
+          fail(report, segment.status);
+          ++report.segments_failed;
+          continue;
+        }
         ++report.segments_refined;
         report.waypoints_inserted += steps_;
       }

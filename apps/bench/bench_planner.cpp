@@ -1,0 +1,93 @@
+// The planner end to end on the paper's four scenarios (plan from the task, FCL validation excluded: it is
+// reported apart), with the time of each stage as counters; and the warm start of a running robot (replan
+// from the previous solution after a 5 cm drift).
+#include <benchmark/benchmark.h>
+
+#include <map>
+
+#include "emma/kernel/planner.hpp"
+#include "emma/kernel/scenario.hpp"
+
+namespace {
+
+struct Loaded {
+  emma::Scenario scenario;
+  std::unique_ptr<emma::Robot> robot;
+  std::unique_ptr<emma::Planner> planner;
+};
+
+Loaded& loaded(const std::string& name) {
+  static std::map<std::string, Loaded> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    Loaded l;
+    l.scenario = emma::load_scenario(EMMA_SOURCE_DIR "/scenarios/" + name + ".yaml");
+    l.robot = emma::load_robot(l.scenario);
+    l.planner = std::make_unique<emma::Planner>(*l.robot);
+    it = cache.emplace(name, std::move(l)).first;
+  }
+  return it->second;
+}
+
+void report(benchmark::State& state, const emma::PlanResult& r) {
+  const emma::StageTimes& t = r.times;
+  state.counters["waypoints"] = static_cast<double>(r.path.size());
+  state.counters["iterations"] = r.solver_iterations;
+  state.counters["rounds"] = r.optimisation_rounds;
+  state.counters["avoidance_ms"] = 1e3 * t.avoidance;
+  state.counters["optimisation_ms"] = 1e3 * t.optimisation;
+  state.counters["interpolation_ms"] = 1e3 * t.interpolation;
+  state.counters["feasible"] = r.feasible;
+}
+
+void BM_Plan(benchmark::State& state, const std::string& name) {
+  Loaded& l = loaded(name);
+  emma::PlanResult r;
+  for (auto _ : state) {
+    r = l.planner->plan(*l.scenario.task, false);
+    benchmark::DoNotOptimize(r.path.data());
+  }
+  report(state, r);
+}
+
+void BM_Validate(benchmark::State& state, const std::string& name) {
+  Loaded& l = loaded(name);
+  const emma::PlanResult planned = l.planner->plan(*l.scenario.task, false);
+  const emma::CollisionValidator validator(l.robot->model(), *l.robot->world(),
+                                           l.robot->manifest().clearances);
+  for (auto _ : state) benchmark::DoNotOptimize(validator.validate(planned.path));
+  state.counters["waypoints"] = static_cast<double>(planned.path.size());
+}
+
+void BM_Replan(benchmark::State& state, const std::string& name) {
+  Loaded& l = loaded(name);
+  const emma::PlanResult first = l.planner->plan(*l.scenario.task, false);
+  const emma::Waypoint& now = first.path[first.path.size() / 4];
+  emma::Pose2 drifted = now.base;
+  drifted.y += 0.05;
+  emma::PlanResult r;
+  for (auto _ : state) {
+    r = l.planner->replan(*l.scenario.task, first.path, drifted, now.q, false);
+    benchmark::DoNotOptimize(r.path.data());
+  }
+  report(state, r);
+}
+
+const char* const kScenarios[] = {"obstacle_aware_grasping", "grasping_during_locomotion",
+                                  "inspection_during_locomotion", "payload_transport"};
+
+const bool kRegistered = [] {
+  for (const char* s : kScenarios) {
+    benchmark::RegisterBenchmark((std::string("BM_Plan/") + s).c_str(), BM_Plan, std::string(s))
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((std::string("BM_Validate/") + s).c_str(), BM_Validate, std::string(s))
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((std::string("BM_Replan/") + s).c_str(), BM_Replan, std::string(s))
+        ->Unit(benchmark::kMillisecond);
+  }
+  return true;
+}();
+
+}  // namespace
+
+BENCHMARK_MAIN();
