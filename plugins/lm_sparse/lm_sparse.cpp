@@ -19,7 +19,7 @@ namespace {
 
 const ParamSpec kParams[] = {
     {"max_iterations", ParamType::kInt, "100", 1, 100000, 0, nullptr, "", "accepted-or-rejected LM steps"},
-    {"function_tolerance", ParamType::kDouble, "1e-8", 0.0, 1.0, 0, nullptr, "",
+    {"function_tolerance", ParamType::kDouble, "1e-6", 0.0, 1.0, 0, nullptr, "",
      "stop when an accepted step lowers the cost by less than this fraction"},
     {"gradient_tolerance", ParamType::kDouble, "1e-10", 0.0, 1e6, 0, nullptr, "",
      "stop when max |J^T r| is below this"},
@@ -40,8 +40,11 @@ struct LmWorkspace final : Workspace {
   int band = 0;                 // half-bandwidth b: H(i, j) == 0 for |i - j| > b
   std::vector<double> hessian;  // lower band, row i holds H(i, i-b .. i) at [i * (b+1) + (j - i + b)]
   std::vector<double> factor;   // the damped copy, overwritten by its Cholesky factor
-  std::vector<double> gradient, delta, diagonal;
+  std::vector<double> gradient, delta, diagonal, inverse_diagonal;
+  std::vector<double> column_scratch;       // one column of the factor below the diagonal
   std::vector<double> residuals, jacobian;  // one residual block
+  std::vector<double> columns;              // its non-zero Jacobian columns, transposed
+  std::vector<int> column_index;
 };
 
 class LmSparse final : public Solver {
@@ -73,8 +76,12 @@ class LmSparse final : public Solver {
     ws->gradient.assign(ws->n, 0.0);
     ws->delta.assign(ws->n, 0.0);
     ws->diagonal.assign(ws->n, 0.0);
+    ws->inverse_diagonal.assign(ws->n, 0.0);
+    ws->column_scratch.assign(ws->band + 1, 0.0);
     ws->residuals.assign(max_rows, 0.0);
     ws->jacobian.assign(static_cast<std::size_t>(max_rows) * max_span * dim, 0.0);
+    ws->columns.assign(ws->jacobian.size(), 0.0);
+    ws->column_index.assign(static_cast<std::size_t>(max_span) * dim, 0);
     return ws;
   }
 
@@ -172,16 +179,30 @@ class LmSparse final : public Solver {
       const ResidualBlockShape s = problem.residual_block(r);
       if (problem.evaluate(r, ws.residuals.data(), ws.jacobian.data()) != Status::kOk) return false;
       const int cols = s.block_span * dim, offset = s.first_block * dim;
-      const double* J = ws.jacobian.data();
+      // Most terms read only the EE or only the base of their waypoints: accumulate over the columns that
+      // are not identically zero, each column contiguous (transposed), so J^T J costs what the term uses.
+      int used = 0;
       for (int a = 0; a < cols; ++a) {
+        double* column = ws.columns.data() + used * s.rows;
+        bool nonzero = false;
+        for (int k = 0; k < s.rows; ++k) {
+          column[k] = ws.jacobian[k * cols + a];
+          nonzero |= column[k] != 0.0;
+        }
+        if (nonzero) ws.column_index[used++] = a;
+      }
+      for (int u = 0; u < used; ++u) {
+        const double* ja = ws.columns.data() + u * s.rows;
+        const int a = ws.column_index[u];
         double g = 0.0;
-        for (int k = 0; k < s.rows; ++k) g += J[k * cols + a] * ws.residuals[k];
+        for (int k = 0; k < s.rows; ++k) g += ja[k] * ws.residuals[k];
         ws.gradient[offset + a] += g;
         double* row = ws.hessian.data() + static_cast<std::size_t>(offset + a) * stride + b - a;
-        for (int c = 0; c <= a; ++c) {
+        for (int v = 0; v <= u; ++v) {
+          const double* jc = ws.columns.data() + v * s.rows;
           double h = 0.0;
-          for (int k = 0; k < s.rows; ++k) h += J[k * cols + a] * J[k * cols + c];
-          row[c] += h;  // H(offset + a, offset + c)
+          for (int k = 0; k < s.rows; ++k) h += ja[k] * jc[k];
+          row[ws.column_index[v]] += h;  // H(offset + a, offset + c), c <= a
         }
       }
     }
@@ -205,21 +226,29 @@ class LmSparse final : public Solver {
   static bool solve_damped(LmWorkspace& ws, double mu) {
     const int n = ws.n, b = ws.band, stride = b + 1;
     double* L = ws.factor.data();
+    double* inverse = ws.inverse_diagonal.data();  // 1 / L(i, i)
     std::copy(ws.hessian.begin(), ws.hessian.end(), ws.factor.begin());
     for (int i = 0; i < n; ++i) L[static_cast<std::size_t>(i) * stride + b] += mu * ws.diagonal[i];
-    for (int i = 0; i < n; ++i) {
-      double* row_i = L + static_cast<std::size_t>(i) * stride;
-      for (int j = std::max(0, i - b); j <= i; ++j) {
-        const double* row_j = L + static_cast<std::size_t>(j) * stride;
-        // s = A(i, j) - sum_k L(i, k) L(j, k) over k in [max(i, j) - b, j).
-        double s = row_i[j - i + b];
-        for (int k = std::max(0, i - b); k < j; ++k) s -= row_i[k - i + b] * row_j[k - j + b];
-        if (j < i) {
-          row_i[j - i + b] = s / row_j[b];
-        } else {
-          if (!(s > 0.0) || !std::isfinite(s)) return false;
-          row_i[b] = std::sqrt(s);
-        }
+    // Right-looking: column j is scaled, then the trailing band takes a rank-1 update. The updates of one
+    // column are independent of each other and contiguous along each row, unlike the dot products of the
+    // row-by-row form, whose dependency chain (and divisions) bound its speed.
+    double* column = ws.column_scratch.data();
+    for (int j = 0; j < n; ++j) {
+      double* row_j = L + static_cast<std::size_t>(j) * stride;
+      const double d = row_j[b];
+      if (!(d > 0.0) || !std::isfinite(d)) return false;
+      row_j[b] = std::sqrt(d);
+      inverse[j] = 1.0 / row_j[b];
+      const int last = std::min(n - 1, j + b);
+      for (int i = j + 1; i <= last; ++i) {
+        double& l = L[static_cast<std::size_t>(i) * stride + (j - i + b)];
+        l *= inverse[j];
+        column[i - j - 1] = l;
+      }
+      for (int i = j + 1; i <= last; ++i) {
+        const double l_ij = column[i - j - 1];
+        double* row_i = L + static_cast<std::size_t>(i) * stride + (b - i);  // row_i[k] is A(i, k)
+        for (int k = j + 1; k <= i; ++k) row_i[k] -= l_ij * column[k - j - 1];
       }
     }
     double* y = ws.delta.data();
@@ -227,13 +256,13 @@ class LmSparse final : public Solver {
       const double* row = L + static_cast<std::size_t>(i) * stride;
       double s = -ws.gradient[i];
       for (int k = std::max(0, i - b); k < i; ++k) s -= row[k - i + b] * y[k];
-      y[i] = s / row[b];
+      y[i] = s * inverse[i];
     }
     for (int i = n - 1; i >= 0; --i) {  // L^T delta = y
       double s = y[i];
       for (int k = i + 1; k <= std::min(n - 1, i + b); ++k)
         s -= L[static_cast<std::size_t>(k) * stride + (i - k + b)] * y[k];
-      y[i] = s / L[static_cast<std::size_t>(i) * stride + b];
+      y[i] = s * inverse[i];
     }
     return true;
   }
