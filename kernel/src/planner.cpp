@@ -347,8 +347,11 @@ PlanResult Planner::replan(const PlanTask& task, const Path& previous, const Pos
     }
   }
   PlanResult r;
-  r.path.assign(previous.begin() + static_cast<std::ptrdiff_t>(nearest), previous.end());
-  for (Waypoint& x : r.path) x.flags &= static_cast<std::uint8_t>(~kWaypointInserted);
+  // The previous solution's optimised waypoints: those Algorithm 2 inserted are dropped (they are derived
+  // from their neighbours and re-derived below), so the problem keeps the task's waypoint spacing.
+  for (std::size_t i = nearest; i < previous.size(); ++i)
+    if (i == nearest || !(previous[i].flags & kWaypointInserted)) r.path.push_back(previous[i]);
+  r.path.front().flags &= static_cast<std::uint8_t>(~kWaypointInserted);
   Waypoint& now = r.path.front();
   now.base = base;
   now.q = q;

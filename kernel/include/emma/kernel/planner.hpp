@@ -100,7 +100,8 @@ class EMMA_API Planner {
 
   // Warm start (the execution loop, when the robot drifts from the path or the world changes): continues
   // from the waypoint of `previous` nearest the robot, with waypoint 0 replaced by the robot's current base
-  // pose and joints (EE by FK, held), and optimises from the previous solution.
+  // pose and joints (EE by FK, held), and optimises from the previous solution (its Algorithm 2 insertions
+  // dropped and re-derived).
   PlanResult replan(const PlanTask& task, const Path& previous, const Pose2& base, const JointVector& q,
                     bool validate = true);
 
