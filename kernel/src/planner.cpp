@@ -97,7 +97,14 @@ struct Planner::Impl {
     chosen = solutions.items[0].q;  // ur_ik sorts by distance to the seed
     if (field == nullptr) return Safety::kAllSafe;
     const Eigen::Isometry3d world_T_chassis = to_isometry(x.base);
+    // getBestCfg (Line 14) compares elbow triangles (Fig. 4): it chooses elbow up or down. Among the safe
+    // branches, those keeping the shoulder and wrist of the branch nearest the reference are preferred;
+    // another shoulder or wrist is taken only when no such branch is safe, so the path does not swing the
+    // whole arm around (a pi jump in q1 or q5) for a marginally better aligned elbow.
+    constexpr std::uint32_t kKeep = kBranchShoulderLeft | kBranchWristFlip;
+    const std::uint32_t reference_branch = solutions.items[0].branch & kKeep;
     int safe = 0, best = -1;
+    bool best_keeps = false;
     double best_alignment = -std::numeric_limits<double>::infinity();
     for (int j = 0; j < solutions.count; ++j) {
       EnvelopeSample sample{points.data(), 0, {}, {}};
@@ -111,10 +118,14 @@ struct Planner::Impl {
       ++safe;
       Eigen::Vector3d n_o = Eigen::Vector3d::Zero();
       field->distance_and_gradient(sample.midline_origin, n_o);
-      const double alignment = sample.elbow_midline.dot(n_o);  // cos(delta): both unit vectors
-      if (alignment > best_alignment) {
+      // cos(delta), both unit vectors. Of equals, the first wins: the one nearest the reference (ur_ik sorts
+      // by distance to the seed).
+      const double alignment = sample.elbow_midline.dot(n_o);
+      const bool keeps = (solutions.items[j].branch & kKeep) == reference_branch;
+      if ((keeps && !best_keeps) || (keeps == best_keeps && alignment > best_alignment + 1e-9)) {
         best_alignment = alignment;
         best = j;
+        best_keeps = keeps;
       }
     }
     if (safe == 0) return Safety::kUnsafe;

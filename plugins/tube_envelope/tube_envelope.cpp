@@ -128,7 +128,7 @@ class TubeEnvelope final : public CollisionEnvelope {
       p.part = BodyPart::kBase;
     }
     // Fig. 4: n_k from the midpoint of base and EE towards the elbow.
-    out.midline_origin = 0.5 * (vertex(0) + vertex(centre_line_.size() - 1));
+    out.midline_origin = 0.5 * (vertex(0) + ee.position);
     const Eigen::Vector3d towards_elbow = ws.data.link_poses[elbow_].translation() - out.midline_origin;
     const double norm = towards_elbow.norm();
     out.elbow_midline = norm > 1e-12 ? Eigen::Vector3d(towards_elbow / norm) : Eigen::Vector3d::Zero();

@@ -29,7 +29,7 @@ plugins:
     plugin: tube_envelope
     kind: collision_envelope
     params:
-      centre_line: [arm_base_link, upper_arm_link, forearm_link, wrist_1_link, tool0]
+      centre_line: [arm_base_link, upper_arm_link, forearm_link, wrist_1_link, wrist_3_link]  # the tool below wrist 3 is the EE point's
       elbow_link: forearm_link
       points: 12
       radii: [0.11, 0.09, 0.075, 0.06]   # m, per segment: base-shoulder, upper arm, forearm, wrist

@@ -29,7 +29,7 @@ double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, c
 TEST(TubeEnvelope, ArmPointsLieEvenlyOnTheCentreLineWithTheirSegmentsRadius) {
   Sampled s;
   const RobotModel& m = s.robot->model();
-  const char* links[] = {"arm_base_link", "upper_arm_link", "forearm_link", "wrist_1_link", "tool0"};
+  const char* links[] = {"arm_base_link", "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_3_link"};
   const double radii[] = {0.09, 0.07, 0.06, 0.05};
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> u(-M_PI, M_PI);
