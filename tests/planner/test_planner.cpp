@@ -143,8 +143,10 @@ TEST(Planner, GraspingDuringLocomotionHoldsTheEeExactlyWhileTheBaseMoves) {
 }
 
 // The whole plan, validated by FCL against the world with Table I clearances.
-TEST(Planner, GraspingDuringLocomotionIsFeasibleUnderFcl) {
-  const Scenario scenario = load_scenario(kSource + "/scenarios/grasping_during_locomotion.yaml");
+class FeasibleScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FeasibleScenario, PlansCollisionFreeWithTableIClearances) {
+  const Scenario scenario = load_scenario(kSource + "/scenarios/" + GetParam() + ".yaml");
   const std::unique_ptr<Robot> robot = load_robot(scenario);
   Planner planner(*robot);
   const PlanResult r = planner.plan(*scenario.task);
@@ -156,7 +158,13 @@ TEST(Planner, GraspingDuringLocomotionIsFeasibleUnderFcl) {
   EXPECT_GE(r.validation.min_clearance[static_cast<int>(BodyPart::kArm)], c.arm);
   EXPECT_GE(r.validation.min_clearance[static_cast<int>(BodyPart::kEndEffector)], c.end_effector);
   EXPECT_LE(r.constraints.max_joint_step, 0.2 + 1e-9);
+  EXPECT_LE(r.constraints.max_inequality, 1e-9) << "D <= eps_ew (Eq. 12)";
+  EXPECT_LE(r.constraints.max_joint_speed_ratio, 1.0 + 1e-9);
+  EXPECT_LE(r.constraints.max_base_speed, scenario.task->v_max + 1e-9);
 }
+
+INSTANTIATE_TEST_SUITE_P(Paper, FeasibleScenario,
+                         ::testing::Values("grasping_during_locomotion", "payload_transport"));
 
 // Must-show 2, first part: driving the initial path as it is hits the platform, and the planner says so.
 TEST(Planner, ObstacleAwareGraspingReportsTheInitialPathsCollision) {
