@@ -44,7 +44,9 @@ struct OptDeleter {
 struct NloptWorkspace final : Workspace {
   std::unique_ptr<nlopt_opt_s, OptDeleter> opt;
   std::vector<ResidualBlockShape> shapes;   // the structure this workspace was made for
-  std::vector<double> delta, best_delta;    // chart coordinates: NLopt's x, and the best point it tried
+  std::vector<double> y;                    // NLopt's x: the chart coordinates divided by `scale`
+  std::vector<double> scale;                // Jacobi scaling of the round: 1 / sqrt(diag(J^T J)) at x0
+  std::vector<double> delta, best_delta;    // chart coordinates (scale * y), and the best point tried
   std::vector<double> residuals, jacobian;  // one residual block, sized for the largest
   // State of the current solve, read by the objective callback.
   LeastSquaresProblem* problem = nullptr;
@@ -111,20 +113,23 @@ Status evaluate_cost(NloptWorkspace& ws, const double* delta, double* gradient, 
 
 // NLopt's objective: f(x0 (+) delta). Called from C, so nothing escapes it; a failed evaluation stops the
 // round (NLopt has no notion of an evaluation error) and the solve reports it.
-double objective(unsigned n, const double* delta, double* gradient, void* data) {
+double objective(unsigned n, const double* y, double* gradient, void* data) {
   auto& ws = *static_cast<NloptWorkspace*>(data);
   if (ws.failure == Status::kOk) {
     try {
+      for (unsigned i = 0; i < n; ++i) ws.delta[i] = ws.scale[i] * y[i];
       ws.problem->restore_state();
-      ws.problem->retract(delta);
+      ws.problem->retract(ws.delta.data());
       double cost = 0.0;
       ++ws.evaluations;
-      ws.failure = evaluate_cost(ws, delta, gradient, cost);
+      ws.failure = evaluate_cost(ws, ws.delta.data(), gradient, cost);
       if (ws.failure == Status::kOk) {
+        if (gradient != nullptr)
+          for (unsigned i = 0; i < n; ++i) gradient[i] *= ws.scale[i];  // d f / d y
         // Tracked here rather than trusting NLopt's final x: on a forced stop that is the failed trial point.
         if (cost < ws.best_cost) {
           ws.best_cost = cost;
-          std::copy(delta, delta + n, ws.best_delta.begin());
+          std::copy(ws.delta.begin(), ws.delta.end(), ws.best_delta.begin());
         }
         return cost;
       }
@@ -135,6 +140,30 @@ double objective(unsigned n, const double* delta, double* gradient, void* data) 
   }
   if (gradient != nullptr) std::fill(gradient, gradient + n, 0.0);
   return HUGE_VAL;
+}
+
+// Jacobi scaling at the round's start: the path problem mixes metres, radians and weights from 1e2 to 1e7 in
+// the curvature, and L-BFGS on the raw chart fails its first line searches (NLopt's Luksan line search on
+// badly scaled problems, stevengj/nlopt#40). In y = delta / scale the diagonal of J^T J is 1.
+Status compute_scale(NloptWorkspace& ws) {
+  LeastSquaresProblem& p = *ws.problem;
+  const int dim = p.block_dim();
+  std::fill(ws.scale.begin(), ws.scale.end(), 0.0);
+  for (std::size_t r = 0; r < ws.shapes.size(); ++r) {
+    const ResidualBlockShape& s = ws.shapes[r];
+    const Status status = p.evaluate(static_cast<int>(r), ws.residuals.data(), ws.jacobian.data());
+    if (status != Status::kOk) return status;
+    const int cols = s.block_span * dim;
+    for (int c = 0; c < cols; ++c)
+      for (int k = 0; k < s.rows; ++k) {
+        const double j = ws.jacobian[k * cols + c];
+        ws.scale[s.first_block * dim + c] += j * j;
+      }
+  }
+  double largest = 0.0;
+  for (double d : ws.scale) largest = std::max(largest, d);
+  for (double& d : ws.scale) d = 1.0 / std::sqrt(std::max(d, 1e-12 * largest + 1e-300));
+  return Status::kOk;
 }
 
 const char* reason(nlopt_result r) {
@@ -231,6 +260,8 @@ class NloptSolver final : public Solver {
     }
     ws->delta.assign(n, 0.0);
     ws->best_delta.assign(n, 0.0);
+    ws->y.assign(n, 0.0);
+    ws->scale.assign(n, 1.0);
     ws->residuals.assign(max_rows, 0.0);
     ws->jacobian.assign(max_jacobian, 0.0);
     // The optimiser lives in the workspace, so a solve only points it at the problem.
@@ -293,12 +324,18 @@ class NloptSolver final : public Solver {
         return;
       }
       if (round == 0) report.initial_cost = start_cost;
+      ws.failure = compute_scale(ws);
+      if (ws.failure != Status::kOk) {
+        report.status = ws.failure;
+        report.stop_reason = reason(NLOPT_FORCED_STOP);
+        return;
+      }
       ws.best_cost = start_cost;
       std::fill(ws.best_delta.begin(), ws.best_delta.end(), 0.0);
-      std::fill(ws.delta.begin(), ws.delta.end(), 0.0);
+      std::fill(ws.y.begin(), ws.y.end(), 0.0);
       nlopt_set_maxeval(opt, budget);
       double minimum = 0.0;
-      const nlopt_result result = nlopt_optimize(opt, ws.delta.data(), &minimum);
+      const nlopt_result result = nlopt_optimize(opt, ws.y.data(), &minimum);
       problem.restore_state();
       problem.retract(ws.best_delta.data());
       report.final_cost = ws.best_cost;

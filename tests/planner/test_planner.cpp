@@ -29,7 +29,10 @@ Path wavy_path(const RobotModel& model, int n) {
   return path;
 }
 
-// All smooth terms; `barriers` false leaves out the manipulability barrier and the workspace active set.
+// All smooth terms; `barriers` false leaves out the workspace term (its Eq. 15 multipliers change the
+// function between iterations, so each backend follows its own sequence of functions) and the manipulability
+// barrier (a large-residual term: LM, Gauss-Newton's model, stays 8.5e-6 above L-BFGS's optimum after 20,000
+// iterations on this path, so agreement to 1e-6 would test patience, not correctness).
 std::vector<CostTerm> smooth_terms(const Robot& robot, bool barriers = true) {
   std::vector<CostTerm> terms;
   for (const char* name : {"manipulability", "ee_acceleration", "ee_curvature", "base_heading",

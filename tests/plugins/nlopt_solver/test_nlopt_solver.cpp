@@ -279,7 +279,7 @@ TEST(NloptSolver, ChainedRosenbrockOverFiftyBlocksReachesTheMinimum) {
 
 TEST(NloptSolver, FixedComponentsDoNotMoveAndTheFreeOnesAreStationary) {
   // A tight tolerance, so that "stationary" tests the masked gradient rather than where the default stops.
-  Loaded l({param("ftol_rel", "1e-12")});
+  Loaded l({param("ftol_rel", "1e-15"), param("xtol_rel", "1e-15")});
   RosenbrockChain problem(rosenbrock_start(150));
   // The first waypoint, and every seventh component elsewhere, held at their start values.
   for (std::size_t i = 0; i < problem.x.size(); ++i) problem.mask[i] = (i < 3 || i % 7 == 0) ? 0 : 1;
