@@ -20,7 +20,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev
   libgtest-dev googletest libbenchmark-dev
   libnlopt-cxx-dev
-  liborocos-kdl-dev
+  liborocos-kdl-dev libceres-dev
 )
 
 install_missing() {

@@ -23,3 +23,13 @@ target_link_libraries(bench_world PRIVATE octomap dynamicedt3d)
 add_dependencies(bench_world esdf)
 emma_add_benchmark(bench_planner bench_planner.cpp)
 add_dependencies(bench_planner ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver nullspace_interpolator)
+# lm_sparse against NLopt and Ceres on the same path problem. Ceres (libceres-dev) is benchmark-only, the
+# reference the backend is timed against: without it the binary has the lm_sparse and NLopt cases only.
+find_package(Ceres CONFIG QUIET)
+emma_add_benchmark(bench_solvers bench_solvers.cpp)
+add_dependencies(bench_solvers ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver
+                 nullspace_interpolator)
+if(Ceres_FOUND)
+  target_compile_definitions(bench_solvers PRIVATE EMMA_WITH_CERES=1)
+  target_link_libraries(bench_solvers PRIVATE Ceres::ceres)
+endif()
