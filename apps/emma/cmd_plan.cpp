@@ -141,8 +141,9 @@ Json plan_json(const Scenario& scenario, const Robot& robot, const PlanTask& tas
       {"max_joint_speed_over_limit", k.max_joint_speed_ratio},
       {"max_base_speed_m_per_s", k.max_base_speed},
       {"joint_limit_violations", k.joint_limit_violations}};
-  j["validation_initial_path"] = validation_json(r.initial_validation);
-  j["validation"] = validation_json(r.validation);
+  // null when the scenario has no world: nothing was checked.
+  j["validation_initial_path"] = r.validated ? validation_json(r.initial_validation) : Json(nullptr);
+  j["validation"] = r.validated ? validation_json(r.validation) : Json(nullptr);
   j["waypoints"] = r.path.size();
   j["duration_s"] = r.path.empty() ? 0.0 : r.path.back().t;
   return j;
@@ -170,10 +171,14 @@ void run_plan(const PlanOptions& o) {
   };
   fmt::print("scenario    {} ({} initial waypoints, {} planned)\n", scenario.name, task.base_path.size(),
              r.path.size());
-  fmt::print("initial     {}\n", r.initial_validation.first_violation < 0
-                                     ? "collision-free"
-                                     : "waypoint " + std::to_string(r.initial_validation.first_violation) +
-                                           ": " + r.initial_validation.first_violation_reason);
+  if (r.validated) {
+    fmt::print("initial     {}\n", r.initial_validation.first_violation < 0
+                                       ? "collision-free"
+                                       : "waypoint " + std::to_string(r.initial_validation.first_violation) +
+                                             ": " + r.initial_validation.first_violation_reason);
+  } else {
+    fmt::print("initial     not validated (the scenario has no world)\n");
+  }
   fmt::print("alg. 1      {} all safe, {} partly safe, {} unsafe, {} unreachable, {} marked\n",
              r.avoidance.all_safe, r.avoidance.partly_safe, r.avoidance.unsafe, r.avoidance.unreachable,
              r.avoidance.marked);
@@ -182,9 +187,11 @@ void run_plan(const PlanOptions& o) {
              r.solver.final_cost, r.solver.stop_reason);
   fmt::print("alg. 2      {} segments refined, {} waypoints inserted\n", r.interpolation.segments_refined,
              r.interpolation.waypoints_inserted);
-  fmt::print("clearance   EE {:.3f} m, arm {:.3f} m, base {:.3f} m (FCL)\n",
-             clearance(r.validation, BodyPart::kEndEffector), clearance(r.validation, BodyPart::kArm),
-             clearance(r.validation, BodyPart::kBase));
+  if (r.validated) {
+    fmt::print("clearance   EE {:.3f} m, arm {:.3f} m, base {:.3f} m (FCL)\n",
+               clearance(r.validation, BodyPart::kEndEffector), clearance(r.validation, BodyPart::kArm),
+               clearance(r.validation, BodyPart::kBase));
+  }
   fmt::print("path        {:.2f} s at v_max {} m/s; max joint step {:.3f} rad\n", r.path.back().t, task.v_max,
              r.constraints.max_joint_step);
   fmt::print("time        {:.2f} ms planning ({:.2f} ms optimisation), {:.2f} ms validation\n",

@@ -51,7 +51,8 @@ struct Planner::Impl {
     envelope = robot.find<CollisionEnvelope>(options.envelope);
     if (envelope == nullptr)
       throw Error("planner: the manifest has no enabled collision_envelope named '" + options.envelope + "'");
-    field = robot.find<DistanceField>(options.field);
+    // Without a world there is nothing to avoid: a field built from no world would call everything occupied.
+    if (robot.world() != nullptr) field = robot.find<DistanceField>(options.field);
     interpolator = robot.find<Interpolator>(options.interpolator);
     ik_ws = ik->make_workspace();
     envelope_ws = envelope->make_workspace();
@@ -294,7 +295,10 @@ struct Planner::Impl {
     time_path(path, task);
     r.times.timing = seconds_since(t0);
     t0 = Clock::now();
-    if (validate && validator != nullptr) r.validation = validator->validate(path);
+    if (validate && validator != nullptr) {
+      r.validation = validator->validate(path);
+      r.validated = true;
+    }
     r.times.validation = seconds_since(t0);
     check(r, task);
     r.times.total = seconds_since(start);

@@ -286,3 +286,15 @@ TEST(Cli, PlanThroughAWallIsInfeasibleWithExitFiveAndStillWritesThePath) {
   EXPECT_NE(r.err.find("wall"), std::string::npos) << r.err;
   EXPECT_GT(read_lines(dir + "/path.csv").size(), 10u);
 }
+
+TEST(Cli, PlanWithoutAWorldAvoidsNothingAndSaysItDidNotValidate) {
+  const std::string dir = ::testing::TempDir() + "emma_cli_noworld_" + std::to_string(getpid());
+  const Result r = run("plan " + kUr5e + " " + kSource + "/tests/data/good/plan_no_world.yaml -o " + dir);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("not validated"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0 unsafe"), std::string::npos) << r.out;
+  std::ifstream json(dir + "/plan.json");
+  const nlohmann::json plan = nlohmann::json::parse(json);
+  EXPECT_TRUE(plan["validation"].is_null());
+  EXPECT_EQ(plan["algorithm1"]["marked"], 0);
+}

@@ -72,6 +72,7 @@ struct PlanResult {
   Path path;
   bool feasible = false;                // collision-free with clearances, every constraint met
   std::vector<std::string> violations;  // what is violated when not feasible
+  bool validated = false;               // FCL ran: the robot has a world and validation was asked for
   PathValidation initial_validation;    // FCL on the initial path (with its uniform posture)
   PathValidation validation;            // FCL on the planned path
   SolverReport solver;                  // the last optimisation round
