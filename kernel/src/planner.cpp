@@ -153,6 +153,7 @@ struct Planner::Impl {
           break;
         case Safety::kUnsafe:
           ++counts.unsafe;
+          if (!(x.flags & kWaypointMarked)) ++counts.newly_marked;
           x.flags |= kWaypointMarked;
           break;
         case Safety::kUnreachable:
@@ -278,9 +279,9 @@ struct Planner::Impl {
       auto t0 = Clock::now();
       r.avoidance = avoid(path);
       r.times.avoidance += seconds_since(t0);
-      if (round == options.avoidance_rounds ||
-          (round > 0 && r.avoidance.unsafe + r.avoidance.unreachable == 0))
-        break;
+      // Another round only when Algorithm 1 marked new waypoints: with the same marks the problem is the one
+      // just solved, and solving it again from its optimum changes nothing.
+      if (round == options.avoidance_rounds || (round > 0 && r.avoidance.newly_marked == 0)) break;
       t0 = Clock::now();
       r.solver = optimise(path, task, r.dt_nominal, round == 0, r);
       r.times.optimisation += seconds_since(t0);

@@ -4,7 +4,7 @@
 //      Table I clearances; unsafe waypoints are marked for the obstacle terms, partly safe ones take the
 //      branch whose elbow midline n_k best follows the field gradient n_o;
 //   3. the coordinated optimisation of Eq. (1)/(a) over [EE SE(3) | base SE(2)] with the manifest's costs and
-//      weights, by the manifest's Solver; 2 and 3 repeat while some waypoint has no safe branch;
+//      weights, by the manifest's Solver; 2 and 3 repeat while Algorithm 1 marks new waypoints;
 //   4. the joint path derived by Algorithm 1 on the optimised poses, then Algorithm 2 (the Interpolator);
 //   5. timing at the speed limits, FCL validation against the world, and the constraint checks.
 // plan() starts from the task; replan() is the warm start of a running robot.
@@ -51,6 +51,7 @@ struct AvoidanceCounts {  // Algorithm 1 on the final path
   int unsafe = 0;         // no safe branch (Lines 9-11)
   int unreachable = 0;    // no IK solution at all
   int marked = 0;         // waypoints carrying the obstacle terms
+  int newly_marked = 0;   // of those, marked by this pass
 };
 
 struct ConstraintReport {
