@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One-step set-up for a fresh Debian 12 machine: installs the missing packages, builds, and runs a job.
 #
-#   ./setup.sh          install + build (Release, build/) + run the main job on the default robot
+#   ./setup.sh          install + build (Release, build/) + the main job: the default robot, then a plan of the
+#                       default scenario into out/
 #   ./setup.sh test     install + build with warnings as errors + run the whole test suite (ctest)
 #   ./setup.sh asan     install + build under AddressSanitizer/UBSan (build-asan/) + run the test suite
 #
@@ -48,6 +49,8 @@ case "$mode" in
   demo)
     build build -DCMAKE_BUILD_TYPE=Release
     ./build/bin/emma info robots/raigor_ur5e/manifest.yaml
+    # The main job so far: plan the default scenario (paper Sec. IV-B) into out/ (path.csv, plan.json).
+    ./build/bin/emma plan robots/raigor_ur5e/manifest.yaml scenarios/grasping_during_locomotion.yaml -o out
     ;;
   test)
     build build -DCMAKE_BUILD_TYPE=Release -DEMMA_WARNINGS_AS_ERRORS=ON
