@@ -194,18 +194,23 @@ struct Planner::Impl {
   }
 
   // Times each segment at the slowest of: the base at v_max, its yaw at omega_max, every joint at its URDF
-  // speed limit (PAPER_NOTES 14). The base moves at its limit wherever the arm allows.
-  void time_path(Path& path, const PlanTask& task) const {
+  // speed limit (PAPER_NOTES 14), and, between two of the task's waypoints, the nominal step / v_max the
+  // optimisation assumed (Eq. 9). Where the optimum brings the base waypoints closer (the base slows while
+  // the EE is held, Eq. 13), the window keeps its duration instead of shrinking with the base's steps.
+  // Waypoints Algorithm 2 inserted take only the speed limits: they subdivide one nominal step.
+  void time_path(Path& path, const PlanTask& task, double dt_nominal) const {
     const JointVector& limits = model.velocity_limits();
     path.front().t = 0.0;
     for (std::size_t i = 1; i < path.size(); ++i) {
       const Waypoint& a = path[i - 1];
       Waypoint& b = path[i];
-      double dt = std::hypot(b.base.x - a.base.x, b.base.y - a.base.y) / task.v_max;
+      const bool nominal = !(a.flags & kWaypointInserted) && !(b.flags & kWaypointInserted);
+      double dt = nominal ? dt_nominal : 1e-6;
+      dt = std::max(dt, std::hypot(b.base.x - a.base.x, b.base.y - a.base.y) / task.v_max);
       dt = std::max(dt, std::abs(wrap_angle(b.base.yaw - a.base.yaw)) / task.omega_max);
       for (int j = 0; j < model.dof(); ++j)
         if (limits[j] > 0.0) dt = std::max(dt, std::abs(b.q[j] - a.q[j]) / limits[j]);
-      b.t = a.t + std::max(dt, 1e-6);
+      b.t = a.t + dt;
     }
   }
 
@@ -293,7 +298,7 @@ struct Planner::Impl {
     if (interpolator != nullptr) r.interpolation = interpolator->interpolate(path);
     r.times.interpolation = seconds_since(t0);
     t0 = Clock::now();
-    time_path(path, task);
+    time_path(path, task, r.dt_nominal);
     r.times.timing = seconds_since(t0);
     t0 = Clock::now();
     if (validate && validator != nullptr) {

@@ -140,6 +140,9 @@ TEST(Planner, GraspingDuringLocomotionHoldsTheEeExactlyWhileTheBaseMoves) {
   const double covered =
       std::hypot(window_end->base.x - window_start->base.x, window_end->base.y - window_start->base.y);
   EXPECT_GT(covered, 0.1);
+  // The grasp is held for the window's nominal duration (step / v_max per waypoint), however slow the base.
+  EXPECT_GE(window_end->t - window_start->t,
+            (window.last - window.first) * scenario.task->step / scenario.task->v_max - 1e-9);
   EXPECT_LT(r.constraints.max_ee_consistency_error, 1e-6);
   EXPECT_LE(r.constraints.max_inequality, 1e-9) << "D <= eps_ew (Eq. 12) everywhere";
   EXPECT_LE(r.constraints.max_joint_speed_ratio, 1.0 + 1e-9);
