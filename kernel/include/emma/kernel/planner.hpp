@@ -88,6 +88,7 @@ struct PlanResult {
   double dt_nominal = 0.0;  // s, step / v_max, the t of Eq. (9)
 };
 
+// One planner per thread: it owns the IK and envelope scratch it plans with.
 class EMMA_API Planner {
  public:
   // Finds the instances (throws emma::Error naming a missing one). The robot (and its world) must outlive
