@@ -8,6 +8,7 @@
 
 #include "emma/kernel/errors.hpp"
 #include "emma/kernel/robot.hpp"
+#include "emma/kernel/planner.hpp"
 #include "emma/kernel/scenario.hpp"
 
 namespace emma {
@@ -52,7 +53,10 @@ TEST_P(BadConfig, FailsWithFileLineAndField) {
   ASSERT_GT(expected.line, 0) << file << " lacks a '# expect:' first line";
   try {
     if (file.filename().string().rfind("scenario_", 0) == 0) {
-      load_robot(load_scenario(file.string()));
+      const Scenario scenario = load_scenario(file.string());
+      const std::unique_ptr<Robot> robot = load_robot(scenario);
+      // A task that does not fit the robot is found before any planning work.
+      if (scenario.task) Planner(*robot).plan(*scenario.task, false);
     } else {
       Robot::load(file.string());
     }
