@@ -125,6 +125,7 @@ Json plan_json(const Scenario& scenario, const Robot& robot, const PlanTask& tas
                      {"partly_safe", a.partly_safe},
                      {"unsafe", a.unsafe},
                      {"unreachable", a.unreachable},
+                     {"first_unreachable", a.first_unreachable},
                      {"marked", a.marked}};
   j["algorithm2"] = {{"status", to_string(r.interpolation.status)},
                      {"segments_refined", r.interpolation.segments_refined},

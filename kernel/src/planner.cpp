@@ -157,7 +157,7 @@ struct Planner::Impl {
           x.flags |= kWaypointMarked;
           break;
         case Safety::kUnreachable:
-          ++counts.unreachable;
+          if (counts.unreachable++ == 0) counts.first_unreachable = static_cast<int>(&x - path.data());
           break;
       }
       x.q = chosen;
@@ -256,7 +256,8 @@ struct Planner::Impl {
     std::vector<std::string>& v = r.violations;
     if (r.validation.first_violation >= 0) v.push_back(r.validation.first_violation_reason);
     if (r.avoidance.unreachable > 0)
-      v.push_back(std::to_string(r.avoidance.unreachable) + " waypoints have no IK solution");
+      v.push_back(std::to_string(r.avoidance.unreachable) + " waypoints have no IK solution (the first: " +
+                  std::to_string(r.avoidance.first_unreachable) + "; their joints are left as they were)");
     if (c.max_inequality > 1e-9)
       v.push_back(c.max_inequality_name + " is violated: max h = " + std::to_string(c.max_inequality));
     if (c.max_fixed_position_error > 1e-9 || c.max_fixed_rotation_error > 1e-9)

@@ -45,13 +45,14 @@ struct TermCost {
   double initial = 0.0, final = 0.0;  // sum of e^T Omega e
 };
 
-struct AvoidanceCounts {  // Algorithm 1 on the final path
-  int all_safe = 0;       // every branch safe (Lines 12-13)
-  int partly_safe = 0;    // best branch chosen (Lines 14-15)
-  int unsafe = 0;         // no safe branch (Lines 9-11)
-  int unreachable = 0;    // no IK solution at all
-  int marked = 0;         // waypoints carrying the obstacle terms
-  int newly_marked = 0;   // of those, marked by this pass
+struct AvoidanceCounts {       // Algorithm 1 on the final path
+  int all_safe = 0;            // every branch safe (Lines 12-13)
+  int partly_safe = 0;         // best branch chosen (Lines 14-15)
+  int unsafe = 0;              // no safe branch (Lines 9-11)
+  int unreachable = 0;         // no IK solution at all
+  int first_unreachable = -1;  // its waypoint index
+  int marked = 0;              // waypoints carrying the obstacle terms
+  int newly_marked = 0;        // of those, marked by this pass
 };
 
 struct ConstraintReport {
