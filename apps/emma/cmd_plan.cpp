@@ -215,11 +215,15 @@ void add_plan_command(CLI::App& app) {
                                      "Plan a scenario's task with EMMa (Algorithm 1, Eq. 1 optimisation, "
                                      "Algorithm 2); exit 5 if infeasible");
   auto o = std::make_shared<PlanOptions>();
-  cmd->add_option("MANIFEST", o->manifest, "robot manifest (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("MANIFEST", o->manifest,
+                  "robot manifest (YAML); it runs the scenario in place of the scenario's robot")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("SCENARIO", o->scenario, "scenario (YAML) with world and task sections")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", o->output, "output folder (created): path.csv, initial_path.csv, plan.json")
+  cmd->add_option("-o,--output", o->output,
+                  "output folder (created): path.csv, initial_path.csv, optimised_path.csv, plan.json")
       ->required();
   cmd->add_option("--solver", o->solver,
                   "solver instance of the manifest (default: the task's, else 'solver')");
