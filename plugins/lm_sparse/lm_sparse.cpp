@@ -38,6 +38,7 @@ constexpr double kMaxDiagonal = 1e32;
 struct LmWorkspace final : Workspace {
   int n = 0;                    // unknowns
   int band = 0;                 // half-bandwidth b: H(i, j) == 0 for |i - j| > b
+  int used_band = 0;            // the half-bandwidth the non-zero Jacobian columns give (<= band)
   std::vector<double> hessian;  // lower band, row i holds H(i, i-b .. i) at [i * (b+1) + (j - i + b)]
   std::vector<double> factor;   // the damped copy, overwritten by its Cholesky factor
   std::vector<double> gradient, delta, diagonal, inverse_diagonal;
@@ -175,6 +176,7 @@ class LmSparse final : public Solver {
     const int b = ws.band, stride = b + 1, dim = problem.block_dim();
     std::fill(ws.hessian.begin(), ws.hessian.end(), 0.0);
     std::fill(ws.gradient.begin(), ws.gradient.end(), 0.0);
+    ws.used_band = 0;
     for (int r = 0; r < problem.residual_block_count(); ++r) {
       const ResidualBlockShape s = problem.residual_block(r);
       if (problem.evaluate(r, ws.residuals.data(), ws.jacobian.data()) != Status::kOk) return false;
@@ -191,6 +193,8 @@ class LmSparse final : public Solver {
         }
         if (nonzero) ws.column_index[used++] = a;
       }
+      // E.g. EE-only terms over three waypoints reach 23 columns, not the 26 the span allows.
+      if (used > 0) ws.used_band = std::max(ws.used_band, ws.column_index[used - 1] - ws.column_index[0]);
       for (int u = 0; u < used; ++u) {
         const double* ja = ws.columns.data() + u * s.rows;
         const int a = ws.column_index[u];
@@ -225,6 +229,7 @@ class LmSparse final : public Solver {
   // (H + mu D) delta = -g by banded Cholesky (lower, LL^T); false when not positive definite.
   static bool solve_damped(LmWorkspace& ws, double mu) {
     const int n = ws.n, b = ws.band, stride = b + 1;
+    const int w = ws.used_band;  // loops run over the occupied band; storage keeps the stride of b
     double* L = ws.factor.data();
     double* inverse = ws.inverse_diagonal.data();  // 1 / L(i, i)
     std::copy(ws.hessian.begin(), ws.hessian.end(), ws.factor.begin());
@@ -239,7 +244,7 @@ class LmSparse final : public Solver {
       if (!(d > 0.0) || !std::isfinite(d)) return false;
       row_j[b] = std::sqrt(d);
       inverse[j] = 1.0 / row_j[b];
-      const int last = std::min(n - 1, j + b);
+      const int last = std::min(n - 1, j + w);
       for (int i = j + 1; i <= last; ++i) {
         double& l = L[static_cast<std::size_t>(i) * stride + (j - i + b)];
         l *= inverse[j];
@@ -255,12 +260,12 @@ class LmSparse final : public Solver {
     for (int i = 0; i < n; ++i) {  // L y = -g
       const double* row = L + static_cast<std::size_t>(i) * stride;
       double s = -ws.gradient[i];
-      for (int k = std::max(0, i - b); k < i; ++k) s -= row[k - i + b] * y[k];
+      for (int k = std::max(0, i - w); k < i; ++k) s -= row[k - i + b] * y[k];
       y[i] = s * inverse[i];
     }
     for (int i = n - 1; i >= 0; --i) {  // L^T delta = y
       double s = y[i];
-      for (int k = i + 1; k <= std::min(n - 1, i + b); ++k)
+      for (int k = i + 1; k <= std::min(n - 1, i + w); ++k)
         s -= L[static_cast<std::size_t>(k) * stride + (i - k + b)] * y[k];
       y[i] = s * inverse[i];
     }
