@@ -91,19 +91,35 @@ struct Planner::Impl {
   // Algorithm 1 at one waypoint: every IK branch (Line 2), its envelope points against the field with the
   // Table I clearances (Lines 3-8). `chosen` gets the branch to use: nearest the reference when all or none
   // are safe, else the safe branch whose elbow midline n_k is best aligned with the gradient n_o (Fig. 4).
-  Safety classify(const Waypoint& x, const JointVector& reference, JointVector& chosen) {
+  // `branch` is the reference's branch label on input (kBranchUnknown: none yet) and the chosen one's on
+  // output.
+  Safety classify(const Waypoint& x, const JointVector& reference, JointVector& chosen,
+                  std::uint32_t& branch) {
     const IkRequest request{world_T_arm_base(x.base).inverse() * x.ee, &reference};
     if (ik->solve(request, solutions, *ik_ws) != Status::kOk || solutions.count == 0)
       return Safety::kUnreachable;
-    chosen = solutions.items[0].q;  // ur_ik sorts by distance to the seed
+    // The path stays on its branch where it can (ur_ik sorts by distance to the seed, so the first of a
+    // branch is its representative nearest the reference); the nearest solution of another branch only
+    // when the path's branch has no solution here.
+    int kept = 0;
+    if (branch != kBranchUnknown) {
+      for (int j = 0; j < solutions.count; ++j) {
+        if (solutions.items[j].branch == branch) {
+          kept = j;
+          break;
+        }
+      }
+    }
+    chosen = solutions.items[kept].q;
+    branch = solutions.items[kept].branch;
     if (field == nullptr) return Safety::kAllSafe;
     const Eigen::Isometry3d world_T_chassis = to_isometry(x.base);
     // getBestCfg (Line 14) compares elbow triangles (Fig. 4): it chooses elbow up or down. Among the safe
-    // branches, those keeping the shoulder and wrist of the branch nearest the reference are preferred;
+    // branches, those keeping the shoulder and wrist of the path's branch are preferred;
     // another shoulder or wrist is taken only when no such branch is safe, so the path does not swing the
     // whole arm around (a pi jump in q1 or q5) for a marginally better aligned elbow.
     constexpr std::uint32_t kKeep = kBranchShoulderLeft | kBranchWristFlip;
-    const std::uint32_t reference_branch = solutions.items[0].branch & kKeep;
+    const std::uint32_t reference_branch = branch & kKeep;
     int safe = 0, best = -1;
     bool best_keeps = false;
     double best_alignment = -std::numeric_limits<double>::infinity();
@@ -132,6 +148,7 @@ struct Planner::Impl {
     if (safe == 0) return Safety::kUnsafe;
     if (safe == solutions.count) return Safety::kAllSafe;
     chosen = solutions.items[best].q;
+    branch = solutions.items[best].branch;
     return Safety::kPartlySafe;
   }
 
@@ -142,9 +159,10 @@ struct Planner::Impl {
   AvoidanceCounts avoid(Path& path) {
     AvoidanceCounts counts;
     JointVector reference = path.front().q;
+    std::uint32_t branch = kBranchUnknown;
     for (Waypoint& x : path) {
       JointVector chosen = x.q;
-      switch (classify(x, reference, chosen)) {
+      switch (classify(x, reference, chosen, branch)) {
         case Safety::kAllSafe:
           ++counts.all_safe;
           break;

@@ -170,7 +170,8 @@ TEST_P(FeasibleScenario, PlansCollisionFreeWithTableIClearances) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, FeasibleScenario,
-                         ::testing::Values("grasping_during_locomotion", "payload_transport"));
+                         ::testing::Values("grasping_during_locomotion", "inspection_during_locomotion",
+                                           "payload_transport"));
 
 // Must-show 2, first part: driving the initial path as it is hits the platform, and the planner says so.
 TEST(Planner, ObstacleAwareGraspingReportsTheInitialPathsCollision) {

@@ -422,3 +422,106 @@ TEST(NullspaceInterpolator, NanInputIsRejectedAndThePathKept) {
 
 }  // namespace
 }  // namespace emma
+// Diagnostic appended temporarily.
+namespace emma { namespace {
+struct FlipCase { Path path; std::uint32_t branch_a = 0, branch_b = 0; };
+
+bool planner_flip(const Loaded& l, bool fixed_ee, FlipCase& out) {
+  const RobotModel& m = l.robot->model();
+  Waypoint a, b;
+  a.ee = make_pose({2.896755097, -0.164368698, 0.544212091}, {-3.141538552, 0.000031720, -0.000029086});
+  a.base = Pose2{2.581985363, -0.722742846, -0.414261083};
+  a.q = joints({-1.084233594, -3.732940873, 1.631352686, -2.610744542, 1.570824054, 0.072330738});
+  a.t = 0.0;
+  b.ee = make_pose({3.284655253, 0.039113648, 0.601004539}, {-3.141572616, 0.000011749, -0.000010774});
+  b.base = Pose2{2.826517668, -0.542742943, -0.178574753};
+  b.t = 1.0;
+  if (fixed_ee) { b.ee = a.ee; b.base = a.base; }
+  auto ws = l.ik->make_workspace();
+  const auto solve = [&](const Waypoint& w, IkSolutions& s) {
+    IkRequest r;
+    r.target = (to_isometry(w.base) * m.chassis_T_arm_base()).inverse(Eigen::Isometry) * w.ee;
+    r.seed = &a.q;
+    return l.ik->solve(r, s, *ws);
+  };
+  IkSolutions sa, sb;
+  if (solve(a, sa) != Status::kOk) return false;
+  out.branch_a = sa.items[0].branch;
+  if (solve(b, sb) != Status::kOk) return false;
+  bool found = false;
+  for (int s = 0; s < sb.count; ++s) {
+    if (sb.items[s].branch != (out.branch_a ^ kBranchElbowUp)) continue;
+    b.q = sb.items[s].q; out.branch_b = sb.items[s].branch; found = true; break;
+  }
+  if (!found) return false;
+  out.path = {a, b};
+  return true;
+}
+
+void geometry(const RobotModel& m, const Waypoint& w, double& d, double& r, double& h) {
+  int sh = -1, w1 = -1;
+  for (int k = 0; k < m.link_count(); ++k) { if (m.links()[k].chain_joint == 1) sh = k; if (m.links()[k].chain_joint == 3) w1 = k; }
+  const Eigen::Vector3d ps = m.link_pose(sh, JointVector::Zero(6)).translation();
+  const Eigen::Isometry3d c = m.chassis_T_arm_base() * m.fk(w.q);
+  d = (c.translation() - ps).norm();
+  const Eigen::Vector3d pw = m.link_pose(w1, w.q).translation();
+  // distance in the arm plane: remove the component along the q2 axis (horizontal, perpendicular to the arm plane)
+  const Eigen::Isometry3d lsh = m.link_pose(sh, w.q);
+  const Eigen::Vector3d axis = lsh.linear().col(2);
+  Eigen::Vector3d rel = pw - lsh.translation();
+  rel -= axis * axis.dot(rel);
+  r = rel.norm();
+  h = pw.z() - ps.z();
+}
+
+void run(const char* label, const Path& input, int max_passes) {
+  RobotLoadOptions o;
+  o.overrides.push_back({"interpolator", RawParameter{"max_passes", std::to_string(max_passes), "test", {}}});
+  const Loaded l = load(o);
+  const RobotModel& m = l.robot->model();
+  Path p = input;
+  const InterpolationReport rep = l.interpolator->interpolate(p);
+  double worst = 0; std::size_t at = 0; int joint = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    int j; const double s = (p[i].q - p[i-1].q).cwiseAbs().maxCoeff(&j);
+    if (s > worst) { worst = s; at = i; joint = j; }
+  }
+  double dmax = 0, bmax = 0, min_q3 = HUGE_VAL;
+  for (const Waypoint& w : p) {
+    double d, r, h; geometry(m, w, d, r, h);
+    dmax = std::max(dmax, d);
+    bmax = std::max(bmax, std::hypot(w.base.x - p.front().base.x, w.base.y - p.front().base.y));
+    min_q3 = std::min(min_q3, std::abs(w.q[2]));
+  }
+  std::printf("%s passes %d: %s, refined %d, size %zu, worst step %.4f at %zu (joint %d) q3 %.4f -> %.4f; D max %.3f; base max %.3f; min|q3| %.3f\n",
+              label, max_passes, to_string(rep.status), rep.segments_refined, p.size(), worst, at, joint, p[at-1].q[2], p[at].q[2], dmax, bmax, min_q3);
+  if (max_passes == 8) {
+    for (std::size_t i = 0; i < p.size(); i += (p.size() > 30 ? 4 : 1)) {
+      double d, r, h; geometry(m, p[i], d, r, h);
+      std::printf("   %3zu q3 %7.4f step %.4f D %.3f r_sw %.3f h_sw %.3f base %.3f %.3f %.3f\n", i, p[i].q[2],
+                  i ? (p[i].q - p[i-1].q).cwiseAbs().maxCoeff() : 0.0, d, r, h, p[i].base.x, p[i].base.y, p[i].base.yaw);
+    }
+  }
+}
+
+TEST(Diag, PlannerFlip) {
+  const Loaded l0 = load();
+  const RobotModel& m = l0.robot->model();
+  for (int fixed = 0; fixed < 2; ++fixed) {
+    FlipCase fc;
+    ASSERT_TRUE(planner_flip(l0, fixed, fc));
+    const char* name = fixed ? "fixed" : "planner";
+    std::printf("=== %s: branch %u -> %u qb", name, fc.branch_a, fc.branch_b);
+    for (int j = 0; j < 6; ++j) std::printf(" %.4f", fc.path[1].q[j]);
+    double d, r, h; geometry(m, fc.path[0], d, r, h);
+    std::printf("\n A: D %.3f r_sw %.3f h_sw %.3f\n", d, r, h);
+    geometry(m, fc.path[1], d, r, h);
+    std::printf(" B: D %.3f r_sw %.3f h_sw %.3f\n", d, r, h);
+    for (int p : {1, 2, 4, 8}) run(name, fc.path, p);
+    Path wrapped = fc.path;
+    wrapped[1].q[2] -= 2 * M_PI;
+    std::printf(" wrapped B q3 %.4f, |fk diff| %.2e\n", wrapped[1].q[2], pose_distance(m.fk(wrapped[1].q), m.fk(fc.path[1].q)));
+    for (int p : {1, 2, 4, 8}) run((std::string(name) + "-wrapped").c_str(), wrapped, p);
+  }
+}
+}}
