@@ -18,6 +18,13 @@
 //    step a few Gauss-Newton steps along sJ^+ (orthogonal to the null space, so they do not undo it) bring
 //    z, roll, pitch of world_T_chassis back to zero, so every inserted waypoint satisfies
 //    EE = base (+) FK(q) exactly. correction_iterations = 0 gives the paper's first-order step alone.
+//  * Dead ends: the projected stepping is a descent on |q - q_i+1| restricted to the configurations that hold
+//    the EE with a planar base. When q_i+1 cannot be reached on that set from q_i (e.g. an elbow target
+//    shifted by 2 pi, whose joint path must fold the elbow through pi, which needs the wrist within
+//    |l2 - l3| of the shoulder while a level chassis keeps it higher or lower), the steps die out at the
+//    point of the set nearest q_i+1 and every further pass inserts waypoints ever closer to it while the last
+//    jump stays. A segment whose last gap shrinks by less than half of what the stepping aims at is therefore
+//    reported kUnreachable and left as it was, and a failed segment is not retried by later passes.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -88,35 +95,51 @@ class NullspaceInterpolator final : public Interpolator {
     for (std::size_t i = 0; i < path.size(); ++i)
       norms[i] = model_->jacobian(path[i].q, JacobianFrame::kChassis).norm();
 
+    // failed[i]: the segment from waypoint i to i + 1 could not be refined. Its cause (limits, dead end)
+    // does not change between passes, so retrying it would only count it again.
+    std::vector<char> failed(path.size(), 0);
+    const auto pending = [&](const Path& p, const std::vector<double>& n, const std::vector<char>& f,
+                             std::size_t i) {
+      return f[i] == 0 && needs_refinement(p[i], p[i + 1], n[i], n[i + 1]);
+    };
+
     Path work = path;
     Path next;
     std::vector<double> next_norms;
+    std::vector<char> next_failed;
     for (int pass = 0;; ++pass) {
       bool triggered = false;
       for (std::size_t i = 0; i + 1 < work.size() && !triggered; ++i)
-        triggered = needs_refinement(work[i], work[i + 1], norms[i], norms[i + 1]);
+        triggered = pending(work, norms, failed, i);
       if (!triggered) break;
       if (pass == max_passes_) {
-        // Passes ran out with a segment still jumping: the path is valid but not as smooth as asked.
-        report.status = Status::kNotConverged;
+        // Passes ran out with a segment still jumping: the path is valid but not as smooth as asked. An
+        // earlier segment failure stays the status: it is the more specific diagnosis.
+        fail(report, Status::kNotConverged);
         break;
       }
       next.clear();
       next_norms.clear();
+      next_failed.clear();
       next.reserve(work.size() * 2);
       next_norms.reserve(work.size() * 2);
+      next_failed.reserve(work.size() * 2);
       for (std::size_t i = 0; i < work.size(); ++i) {
         next.push_back(work[i]);
         next_norms.push_back(norms[i]);
-        if (i + 1 == work.size() || !needs_refinement(work[i], work[i + 1], norms[i], norms[i + 1])) continue;
-        // A segment that cannot be refined (joint limits, no planar base) stays as it is and is reported;
-        // the others are still refined, so the path returned is the best this stage can give.
+        next_failed.push_back(failed[i]);
+        if (i + 1 == work.size() || !pending(work, norms, failed, i)) continue;
+        // A segment that cannot be refined (joint limits, no planar base, dead end) stays as it is and is
+        // reported; the others are still refined, so the path returned is the best this stage can give.
         const std::size_t kept = next.size();
         InterpolationReport segment;
         refine_segment(work[i], work[i + 1], next, next_norms, segment);
+        next_failed.resize(next.size(), 0);
         if (segment.status != Status::kOk) {
           next.resize(kept);
           next_norms.resize(kept);
+          next_failed.resize(kept);
+          next_failed.back() = 1;
           fail(report, segment.status);
           ++report.segments_failed;
           continue;
@@ -126,6 +149,7 @@ class NullspaceInterpolator final : public Interpolator {
       }
       work.swap(next);
       norms.swap(next_norms);
+      failed.swap(next_failed);
     }
     path.swap(work);
     return report;
@@ -203,6 +227,19 @@ class NullspaceInterpolator final : public Interpolator {
       q = q_new;
       yaw_previous = w.base.yaw;
     }
+
+    // Dead end (see the file comment). Were nothing projected away, the stepping would leave 1/(n+1) of
+    // the jump to the last segment; a gap that has not come down by half of that reduction means the
+    // projection is removing (nearly) all of (q_i+1 - q): q is closing in on the point of the constraint
+    // set nearest q_i+1, not on q_i+1. Segments whose last gap is already small enough are fine either way.
+    // Only with the planar correction: the first-order step alone is not confined to that set (its base
+    // leaves the plane), and that mode is kept as the paper prints it, passes running out included.
+    const double gap_before = (b.q - a.q).cwiseAbs().maxCoeff();
+    const double gap_after = (b.q - q).cwiseAbs().maxCoeff();
+    const double aimed = 1.0 / (n + 1);
+    if (correction_iterations_ > 0 && gap_after > max_joint_step_ &&
+        gap_after > 0.5 * (1.0 + aimed) * gap_before)
+      return fail(report, Status::kUnreachable);
   }
 
   const RobotModel* model_;

@@ -26,7 +26,7 @@ const ParamSpec kParams[] = {
     {"refine_iterations", ParamType::kInt, "3", 0, 50, 0, nullptr, "",
      "Newton steps for a branch whose closed-form error exceeds tolerance"},
     {"shift_to_seed", ParamType::kBool, "true", -HUGE_VAL, HUGE_VAL, 0, nullptr, "",
-     "move each joint by a multiple of 2 pi to the value nearest the seed that lies in the limits"},
+     "move each joint but the elbow by a multiple of 2 pi to the value nearest the seed in the limits"},
     {"check_against_robot", ParamType::kBool, "true", -HUGE_VAL, HUGE_VAL, 0, nullptr, "",
      "at creation, require the DH table to reproduce the robot's URDF chain to 1e-9 m"},
 };
@@ -153,10 +153,14 @@ class UrIk final : public IkSolver {
   }
 
   // Chooses for each joint the 2 pi multiple nearest the seed (or the principal value) inside the limits.
+  // Not the elbow: q3 and q3 + 2 pi are the same pose, but the arm cannot move from one to the other without
+  // folding the forearm through the upper arm (q3 = pi); the closed form's q3 in [-pi, pi] is the one a
+  // motion can reach. (A seed-shifted elbow made Algorithm 2's elbow flips impossible.)
   bool place_in_limits(ur::Joints& q, const JointVector* seed) const {
+    constexpr int kElbow = 2;
     for (int i = 0; i < 6; ++i) {
       double value = q[i];
-      if (shift_to_seed_ && seed != nullptr)
+      if (shift_to_seed_ && seed != nullptr && i != kElbow)
         value += 2.0 * M_PI * std::round(((*seed)[i] - value) / (2.0 * M_PI));
       if (value < lower_[i] || value > upper_[i]) {
         // The nearest representative is outside: try the neighbours on the side of the limits.

@@ -328,6 +328,122 @@ TEST_P(ElbowFlip, BranchSwitchAtAFixedEeIsRefined) {
 
 INSTANTIATE_TEST_SUITE_P(Robots, ElbowFlip, ::testing::Values("raigor_ur5e", "raigor_ur10e"));
 
+// (3b) The planner's elbow flip: the EE barely moves (0.45 m, 0.06 m up) while the arm switches from elbow
+// down to elbow up (same shoulder and wrist labels), and the same flip with the EE and base held. ur_ik's
+// shift_to_seed puts the other elbow's q3 at -1.63 + 2 pi = 4.65 (nearer A's 1.63 than -1.63 is), so the
+// straight joint path folds the elbow through q3 = pi. There the wrist-1 point would be |l2 - l3| = 0.033 m
+// from the shoulder in the arm plane, yet with the EE held and the chassis level it stays 0.10-0.16 m above
+// or below it: no planar-base path exists, the projected steps die out at q3 ~ 2.3 (sJ is well conditioned
+// there, P (q_B - q) -> 0) and more passes only pile waypoints onto that point. The refinement reports it
+// as a dead end. The same pose with q3 in (-pi, pi] flips through full extension and is refined smoothly.
+struct PlannerFlip {
+  Waypoint a, b;
+};
+
+PlannerFlip planner_flip(const Loaded& l, bool hold_ee) {
+  const RobotModel& m = l.robot->model();
+  PlannerFlip f;
+  f.a.ee = make_pose({2.896755097, -0.164368698, 0.544212091}, {-3.141538552, 0.000031720, -0.000029086});
+  f.a.base = Pose2{2.581985363, -0.722742846, -0.414261083};
+  f.a.q = joints({-1.084233594, -3.732940873, 1.631352686, -2.610744542, 1.570824054, 0.072330738});
+  f.b.ee = make_pose({3.284655253, 0.039113648, 0.601004539}, {-3.141572616, 0.000011749, -0.000010774});
+  f.b.base = Pose2{2.826517668, -0.542742943, -0.178574753};
+  f.b.t = 1.0;
+  if (hold_ee) {
+    f.b.ee = f.a.ee;
+    f.b.base = f.a.base;
+  }
+  auto ws = l.ik->make_workspace();
+  const auto solve = [&](const Waypoint& w, IkSolutions& out) {
+    IkRequest request;
+    request.target = (to_isometry(w.base) * m.chassis_T_arm_base()).inverse(Eigen::Isometry) * w.ee;
+    request.seed = &f.a.q;
+    return l.ik->solve(request, out, *ws);
+  };
+  IkSolutions at_a, at_b;
+  EXPECT_EQ(solve(f.a, at_a), Status::kOk);
+  EXPECT_LE((at_a.items[0].q - f.a.q).cwiseAbs().maxCoeff(), 1e-6);
+  const std::uint32_t branch = at_a.items[0].branch ^ kBranchElbowUp;
+  EXPECT_EQ(solve(f.b, at_b), Status::kOk);
+  bool found = false;
+  for (int s = 0; s < at_b.count && !found; ++s) {
+    if (at_b.items[s].branch != branch) continue;
+    f.b.q = at_b.items[s].q;
+    found = true;
+  }
+  EXPECT_TRUE(found);
+  return f;
+}
+
+Eigen::Vector3d shoulder_point(const RobotModel& m) {
+  // As emma_costs' shoulder_of(): the origin of the link the second chain joint moves, at q = 0.
+  for (int l = 0; l < m.link_count(); ++l)
+    if (m.links()[l].chain_joint == 1) return m.link_pose(l, JointVector::Zero(m.dof())).translation();
+  ADD_FAILURE() << "no link is moved by the second chain joint";
+  return Eigen::Vector3d::Zero();
+}
+
+class PlannerElbowFlip : public ::testing::TestWithParam<bool> {};
+
+TEST_P(PlannerElbowFlip, FoldingTargetIsReportedAndExtendingOneIsRefined) {
+  const bool hold_ee = GetParam();
+  RobotLoadOptions options;
+  options.overrides.push_back({"interpolator", RawParameter{"max_passes", "8", "test", {}}});
+  const Loaded l = load(options);
+  ASSERT_NE(l.interpolator, nullptr);
+  ASSERT_NE(l.ik, nullptr);
+  const RobotModel& m = l.robot->model();
+  const PlannerFlip f = planner_flip(l, hold_ee);
+  ASSERT_FALSE(HasFailure());
+  // ur_ik keeps the elbow in [-pi, pi] (it does not seed-shift it): the flip it hands over can be made.
+  ASSERT_LE(std::abs(f.b.q[2]), M_PI) << "ur_ik shifted the elbow";
+  const char* name = hold_ee ? "fixed-EE" : "planner";
+
+  // The same pose with the elbow 2 pi away (what a seed-shifted elbow gave before): reaching it means
+  // folding the forearm through the upper arm. A dead end, reported at once, the segment left as it was.
+  Waypoint folded = f.b;
+  folded.q[2] += f.b.q[2] < 0.0 ? 2.0 * M_PI : -2.0 * M_PI;
+  ASSERT_LE(pose_distance(m.fk(folded.q), m.fk(f.b.q)), 1e-12);
+  Path folding = {f.a, folded};
+  const InterpolationReport dead = l.interpolator->interpolate(folding);
+  EXPECT_EQ(dead.status, Status::kUnreachable) << to_string(dead.status);
+  EXPECT_EQ(dead.segments_failed, 1);
+  EXPECT_EQ(dead.waypoints_inserted, 0);
+  ASSERT_EQ(folding.size(), 2u);
+  EXPECT_EQ(folding[1].q, folded.q);
+
+  // As the IK gives it, q3 in [-pi, pi]: the elbow flips through full extension.
+  const Waypoint b = f.b;
+  Path path = {f.a, b};
+  const double jump = max_step(path[0], path[1]);
+  const InterpolationReport report = l.interpolator->interpolate(path);
+  ASSERT_EQ(report.status, Status::kOk) << to_string(report.status);
+  ASSERT_EQ(path.size(), 2u + report.waypoints_inserted);
+  const Consistency c = measure(m, path);
+  EXPECT_LE(c.joint_step, 0.2);
+  EXPECT_LE(c.plane, 1e-9);
+  EXPECT_LE(c.ee_vs_base, 1e-9);
+  const Eigen::Vector3d shoulder = shoulder_point(m);
+  double worst_ee = 0.0, min_elbow = HUGE_VAL, max_reach = 0.0;
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+    const Waypoint& w = path[i];
+    worst_ee = std::max(worst_ee, pose_distance(w.ee, se3_interpolate(f.a.ee, b.ee, w.t)));
+    min_elbow = std::min(min_elbow, std::abs(w.q[2]));
+    max_reach = std::max(max_reach, (chassis_T_ee(m, w.q).translation() - shoulder).norm());
+  }
+  EXPECT_LE(worst_ee, 1e-9);
+  std::printf(
+      "%s elbow flip (jump %.3f rad): with q3 = %.3f %s, %d segments failed; with q3 = %.3f %s, %d refined, "
+      "%d inserted, max joint step %.3f rad, EE off its interpolation %.1e, base z/roll/pitch %.1e, base "
+      "up to %.3f m / %.3f rad from A (B is %.3f m from A), closest to extension |q3| = %.3f, shoulder-EE "
+      "distance up to %.3f m\n",
+      name, jump, folded.q[2], to_string(dead.status), dead.segments_failed, b.q[2], to_string(report.status),
+      report.segments_refined, report.waypoints_inserted, c.joint_step, worst_ee, c.plane, c.base_offset,
+      c.yaw_offset, std::hypot(b.base.x - f.a.base.x, b.base.y - f.a.base.y), min_elbow, max_reach);
+}
+
+INSTANTIATE_TEST_SUITE_P(EeMovingOrHeld, PlannerElbowFlip, ::testing::Bool());
+
 // (4) A smooth path (joint steps 0.03 rad, no Jacobian jump) is left exactly as it was.
 TEST(NullspaceInterpolator, SmoothPathIsUntouched) {
   const Loaded l = load();
@@ -422,106 +538,3 @@ TEST(NullspaceInterpolator, NanInputIsRejectedAndThePathKept) {
 
 }  // namespace
 }  // namespace emma
-// Diagnostic appended temporarily.
-namespace emma { namespace {
-struct FlipCase { Path path; std::uint32_t branch_a = 0, branch_b = 0; };
-
-bool planner_flip(const Loaded& l, bool fixed_ee, FlipCase& out) {
-  const RobotModel& m = l.robot->model();
-  Waypoint a, b;
-  a.ee = make_pose({2.896755097, -0.164368698, 0.544212091}, {-3.141538552, 0.000031720, -0.000029086});
-  a.base = Pose2{2.581985363, -0.722742846, -0.414261083};
-  a.q = joints({-1.084233594, -3.732940873, 1.631352686, -2.610744542, 1.570824054, 0.072330738});
-  a.t = 0.0;
-  b.ee = make_pose({3.284655253, 0.039113648, 0.601004539}, {-3.141572616, 0.000011749, -0.000010774});
-  b.base = Pose2{2.826517668, -0.542742943, -0.178574753};
-  b.t = 1.0;
-  if (fixed_ee) { b.ee = a.ee; b.base = a.base; }
-  auto ws = l.ik->make_workspace();
-  const auto solve = [&](const Waypoint& w, IkSolutions& s) {
-    IkRequest r;
-    r.target = (to_isometry(w.base) * m.chassis_T_arm_base()).inverse(Eigen::Isometry) * w.ee;
-    r.seed = &a.q;
-    return l.ik->solve(r, s, *ws);
-  };
-  IkSolutions sa, sb;
-  if (solve(a, sa) != Status::kOk) return false;
-  out.branch_a = sa.items[0].branch;
-  if (solve(b, sb) != Status::kOk) return false;
-  bool found = false;
-  for (int s = 0; s < sb.count; ++s) {
-    if (sb.items[s].branch != (out.branch_a ^ kBranchElbowUp)) continue;
-    b.q = sb.items[s].q; out.branch_b = sb.items[s].branch; found = true; break;
-  }
-  if (!found) return false;
-  out.path = {a, b};
-  return true;
-}
-
-void geometry(const RobotModel& m, const Waypoint& w, double& d, double& r, double& h) {
-  int sh = -1, w1 = -1;
-  for (int k = 0; k < m.link_count(); ++k) { if (m.links()[k].chain_joint == 1) sh = k; if (m.links()[k].chain_joint == 3) w1 = k; }
-  const Eigen::Vector3d ps = m.link_pose(sh, JointVector::Zero(6)).translation();
-  const Eigen::Isometry3d c = m.chassis_T_arm_base() * m.fk(w.q);
-  d = (c.translation() - ps).norm();
-  const Eigen::Vector3d pw = m.link_pose(w1, w.q).translation();
-  // distance in the arm plane: remove the component along the q2 axis (horizontal, perpendicular to the arm plane)
-  const Eigen::Isometry3d lsh = m.link_pose(sh, w.q);
-  const Eigen::Vector3d axis = lsh.linear().col(2);
-  Eigen::Vector3d rel = pw - lsh.translation();
-  rel -= axis * axis.dot(rel);
-  r = rel.norm();
-  h = pw.z() - ps.z();
-}
-
-void run(const char* label, const Path& input, int max_passes) {
-  RobotLoadOptions o;
-  o.overrides.push_back({"interpolator", RawParameter{"max_passes", std::to_string(max_passes), "test", {}}});
-  const Loaded l = load(o);
-  const RobotModel& m = l.robot->model();
-  Path p = input;
-  const InterpolationReport rep = l.interpolator->interpolate(p);
-  double worst = 0; std::size_t at = 0; int joint = 0;
-  for (std::size_t i = 1; i < p.size(); ++i) {
-    int j; const double s = (p[i].q - p[i-1].q).cwiseAbs().maxCoeff(&j);
-    if (s > worst) { worst = s; at = i; joint = j; }
-  }
-  double dmax = 0, bmax = 0, min_q3 = HUGE_VAL;
-  for (const Waypoint& w : p) {
-    double d, r, h; geometry(m, w, d, r, h);
-    dmax = std::max(dmax, d);
-    bmax = std::max(bmax, std::hypot(w.base.x - p.front().base.x, w.base.y - p.front().base.y));
-    min_q3 = std::min(min_q3, std::abs(w.q[2]));
-  }
-  std::printf("%s passes %d: %s, refined %d, size %zu, worst step %.4f at %zu (joint %d) q3 %.4f -> %.4f; D max %.3f; base max %.3f; min|q3| %.3f\n",
-              label, max_passes, to_string(rep.status), rep.segments_refined, p.size(), worst, at, joint, p[at-1].q[2], p[at].q[2], dmax, bmax, min_q3);
-  if (max_passes == 8) {
-    for (std::size_t i = 0; i < p.size(); i += (p.size() > 30 ? 4 : 1)) {
-      double d, r, h; geometry(m, p[i], d, r, h);
-      std::printf("   %3zu q3 %7.4f step %.4f D %.3f r_sw %.3f h_sw %.3f base %.3f %.3f %.3f\n", i, p[i].q[2],
-                  i ? (p[i].q - p[i-1].q).cwiseAbs().maxCoeff() : 0.0, d, r, h, p[i].base.x, p[i].base.y, p[i].base.yaw);
-    }
-  }
-}
-
-TEST(Diag, PlannerFlip) {
-  const Loaded l0 = load();
-  const RobotModel& m = l0.robot->model();
-  for (int fixed = 0; fixed < 2; ++fixed) {
-    FlipCase fc;
-    ASSERT_TRUE(planner_flip(l0, fixed, fc));
-    const char* name = fixed ? "fixed" : "planner";
-    std::printf("=== %s: branch %u -> %u qb", name, fc.branch_a, fc.branch_b);
-    for (int j = 0; j < 6; ++j) std::printf(" %.4f", fc.path[1].q[j]);
-    double d, r, h; geometry(m, fc.path[0], d, r, h);
-    std::printf("\n A: D %.3f r_sw %.3f h_sw %.3f\n", d, r, h);
-    geometry(m, fc.path[1], d, r, h);
-    std::printf(" B: D %.3f r_sw %.3f h_sw %.3f\n", d, r, h);
-    for (int p : {1, 2, 4, 8}) run(name, fc.path, p);
-    Path wrapped = fc.path;
-    wrapped[1].q[2] -= 2 * M_PI;
-    std::printf(" wrapped B q3 %.4f, |fk diff| %.2e\n", wrapped[1].q[2], pose_distance(m.fk(wrapped[1].q), m.fk(fc.path[1].q)));
-    for (int p : {1, 2, 4, 8}) run((std::string(name) + "-wrapped").c_str(), wrapped, p);
-  }
-}
-}}
