@@ -20,7 +20,7 @@ inline Path wavy_path(const RobotModel& model, int n) {
     Waypoint x;
     x.base = Pose2{0.1 * i, 0.02 * std::sin(0.5 * i), 0.01 * std::sin(0.3 * i)};
     x.q = q;
-    x.ee = to_isometry(x.base) * model.chassis_T_arm_base() * model.fk(q);
+    x.ee = model.ee_pose_world(to_isometry(x.base), q);
     x.ee.translation().z() += 0.03 * std::sin(0.7 * i);
     path.push_back(x);
   }

@@ -193,9 +193,10 @@ struct Planner::Impl {
     o.hold_last = task.hold_last;
     PathProblem problem(path, terms, o);
     const Solver& s = solver(task);
-    const std::vector<double> before = problem.term_costs();
-    if (first) {
-      const std::vector<int> counts = problem.term_block_counts();
+    // The residual structure is fixed for the problem's life: one count serves before and after.
+    const std::vector<int> counts = problem.term_block_counts();
+    if (first) {  // the initial costs are those of the task's path, before any round
+      const std::vector<double> before = problem.term_costs();
       result.terms.clear();
       for (std::size_t t = 0; t < terms.size(); ++t)
         result.terms.push_back(TermCost{terms[t].name, terms[t].weight, counts[t], before[t], before[t]});
@@ -203,7 +204,6 @@ struct Planner::Impl {
     const std::unique_ptr<Workspace> ws = s.make_workspace(problem);
     const SolverReport report = s.solve(problem, *ws);
     const std::vector<double> after = problem.term_costs();
-    const std::vector<int> counts = problem.term_block_counts();
     for (std::size_t t = 0; t < terms.size(); ++t) {
       result.terms[t].final = after[t];
       result.terms[t].waypoints = counts[t];
@@ -238,7 +238,7 @@ struct Planner::Impl {
     const JointVector& limits = model.velocity_limits();
     for (std::size_t i = 0; i < path.size(); ++i) {
       const Waypoint& x = path[i];
-      const Eigen::Isometry3d fk = world_T_arm_base(x.base) * model.fk(x.q);
+      const Eigen::Isometry3d fk = model.ee_pose_world(to_isometry(x.base), x.q);
       c.max_ee_consistency_error =
           std::max(c.max_ee_consistency_error, (fk.translation() - x.ee.translation()).norm());
       if (model.first_limit_violation(x.q) >= 0) ++c.joint_limit_violations;
@@ -354,7 +354,7 @@ PlanResult Planner::plan(const PlanTask& task, bool validate) {
     Waypoint x;
     x.base = base;
     x.q = q;
-    x.ee = impl_->world_T_arm_base(base) * impl_->model.fk(q);
+    x.ee = impl_->model.ee_pose_world(to_isometry(base), q);
     r.path.push_back(x);
   }
   // Eq. (13): the EE vertices of each window are the desired pose, and held there.
@@ -395,7 +395,7 @@ PlanResult Planner::replan(const PlanTask& task, const Path& previous, const Pos
   Waypoint& now = r.path.front();
   now.base = base;
   now.q = q;
-  now.ee = impl_->world_T_arm_base(base) * impl_->model.fk(q);
+  now.ee = impl_->model.ee_pose_world(to_isometry(base), q);
   now.flags &= static_cast<std::uint8_t>(~kWaypointFixed);
   r.initial_path = r.path;
   r.times.initial = seconds_since(start);
