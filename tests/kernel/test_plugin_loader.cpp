@@ -7,6 +7,7 @@
 #include "emma/kernel/errors.hpp"
 #include "emma/kernel/plugin_loader.hpp"
 #include "emma/kernel/robot.hpp"
+#include "standalone_context.hpp"
 
 namespace emma {
 namespace {
@@ -17,21 +18,7 @@ std::string fixture(const std::string& name) {
   return kFixtures + "/fixture_" + name + ".so";
 }
 
-// A minimal context for creating instances directly through the loader.
-class TestContext final : public PluginContext {
- public:
-  explicit TestContext(ParameterSet p) : params_(std::move(p)) {}
-  const std::string& instance_name() const noexcept override { return name_; }
-  const ParameterSet& parameters() const noexcept override { return params_; }
-  const RobotModel* robot() const noexcept override { return nullptr; }
-  const World* world() const noexcept override { return nullptr; }
-  Plugin* find_instance(PluginKind, std::string_view) const noexcept override { return nullptr; }
-  std::string resolve_path(std::string_view p) const override { return std::string(p); }
-
- private:
-  std::string name_ = "under_test";
-  ParameterSet params_;
-};
+using TestContext = test_support::StandaloneContext;
 
 ParameterSet good_ik_params() {
   ParameterSet p;

@@ -7,27 +7,14 @@
 #include "emma/kernel/path_problem.hpp"
 #include "emma/kernel/planner.hpp"
 #include "emma/kernel/scenario.hpp"
+#include "path_problems.hpp"
 
 namespace emma {
 namespace {
 
 const std::string kSource = EMMA_SOURCE_DIR;
 
-// A short straight path with a gentle EE wave: every smooth term is active and nothing is at a minimum.
-Path wavy_path(const RobotModel& model, int n) {
-  JointVector q(6);
-  q << 1.957, -1.821, -1.46, -1.431, 1.571, -2.756;  // elbow-up, EE on the right
-  Path path;
-  for (int i = 0; i < n; ++i) {
-    Waypoint x;
-    x.base = Pose2{0.1 * i, 0.02 * std::sin(0.5 * i), 0.01 * i};
-    x.q = q;
-    x.ee = to_isometry(x.base) * model.chassis_T_arm_base() * model.fk(q);
-    x.ee.translation().z() += 0.03 * std::sin(0.7 * i);
-    path.push_back(x);
-  }
-  return path;
-}
+using bench::wavy_path;  // the solver benchmarks' path: every smooth term active, none at a minimum
 
 // All smooth terms; `barriers` false leaves out the workspace term (its Eq. 15 multipliers change the
 // function between iterations, so each backend follows its own sequence of functions) and the manipulability
@@ -35,14 +22,8 @@ Path wavy_path(const RobotModel& model, int n) {
 // iterations on this path, so agreement to 1e-6 would test patience, not correctness).
 std::vector<CostTerm> smooth_terms(const Robot& robot, bool barriers = true) {
   std::vector<CostTerm> terms;
-  for (const char* name : {"manipulability", "ee_acceleration", "ee_curvature", "base_heading",
-                           "base_acceleration", "workspace"}) {
-    if (!barriers && (std::string(name) == "workspace" || std::string(name) == "manipulability")) continue;
-    const PluginEntry* entry = nullptr;
-    for (const PluginEntry& e : robot.manifest().plugins)
-      if (e.instance == name) entry = &e;
-    terms.push_back(CostTerm{robot.find<Cost>(name), name, entry->weight.value_or(1.0)});
-  }
+  for (const CostTerm& term : bench::smooth_terms(robot))
+    if (barriers || (term.name != "workspace" && term.name != "manipulability")) terms.push_back(term);
   return terms;
 }
 
@@ -129,8 +110,7 @@ TEST(Planner, GraspingDuringLocomotionHoldsTheEeExactlyWhileTheBaseMoves) {
     window_end = &x;
     EXPECT_EQ((x.ee.matrix() - window.pose.matrix()).cwiseAbs().maxCoeff(), 0.0);
     // The joint path reaches it: FK of (base, q) is the grasp pose.
-    const Eigen::Isometry3d fk =
-        to_isometry(x.base) * robot->model().chassis_T_arm_base() * robot->model().fk(x.q);
+    const Eigen::Isometry3d fk = robot->model().ee_pose_world(to_isometry(x.base), x.q);
     EXPECT_LT((fk.translation() - window.pose.translation()).norm(), 1e-9);
   }
   EXPECT_GE(fixed, window.last - window.first + 1);

@@ -12,24 +12,12 @@
 #include "emma/kernel/parameters.hpp"
 #include "emma/kernel/plugin_loader.hpp"
 #include "emma/solver.hpp"
+#include "standalone_context.hpp"
 
 namespace emma {
 namespace {
 
-class TestContext final : public PluginContext {
- public:
-  explicit TestContext(ParameterSet p) : params_(std::move(p)) {}
-  const std::string& instance_name() const noexcept override { return name_; }
-  const ParameterSet& parameters() const noexcept override { return params_; }
-  const RobotModel* robot() const noexcept override { return nullptr; }
-  const World* world() const noexcept override { return nullptr; }
-  Plugin* find_instance(PluginKind, std::string_view) const noexcept override { return nullptr; }
-  std::string resolve_path(std::string_view p) const override { return std::string(p); }
-
- private:
-  std::string name_ = "solver";
-  ParameterSet params_;
-};
+using TestContext = test_support::StandaloneContext;
 
 ParameterSet validated(const std::vector<RawParameter>& raw) {
   PluginLoader loader;
@@ -42,7 +30,7 @@ ParameterSet validated(const std::vector<RawParameter>& raw) {
 // against its schema with the defaults filled in.
 struct Loaded {
   explicit Loaded(const std::vector<RawParameter>& raw = {})
-      : context(validated(raw)),
+      : context(validated(raw), "solver"),
         instance(loader.create(loader.load("nlopt_solver"), "nlopt", PluginKind::kSolver, context)) {}
   const Solver& solver() const { return static_cast<const Solver&>(instance->get()); }
 
