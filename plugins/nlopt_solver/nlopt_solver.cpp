@@ -142,17 +142,20 @@ double objective(unsigned n, const double* y, double* gradient, void* data) {
   return HUGE_VAL;
 }
 
-// Jacobi scaling at the round's start: the path problem mixes metres, radians and weights from 1e2 to 1e7 in
-// the curvature, and L-BFGS on the raw chart fails its first line searches (NLopt's Luksan line search on
-// badly scaled problems, stevengj/nlopt#40). In y = delta / scale the diagonal of J^T J is 1.
-Status compute_scale(NloptWorkspace& ws) {
+// At the round's start, in one pass over the residual blocks: f, and the Jacobi scaling. The path problem
+// mixes metres, radians and weights from 1e2 to 1e7 in the curvature, and L-BFGS on the raw chart fails its
+// first line searches (NLopt's Luksan line search on badly scaled problems, stevengj/nlopt#40). In y = delta
+// / scale the diagonal of J^T J is 1.
+Status start_round(NloptWorkspace& ws, double& cost) {
   LeastSquaresProblem& p = *ws.problem;
   const int dim = p.block_dim();
   std::fill(ws.scale.begin(), ws.scale.end(), 0.0);
+  cost = 0.0;
   for (std::size_t r = 0; r < ws.shapes.size(); ++r) {
     const ResidualBlockShape& s = ws.shapes[r];
     const Status status = p.evaluate(static_cast<int>(r), ws.residuals.data(), ws.jacobian.data());
     if (status != Status::kOk) return status;
+    cost += Eigen::Map<const Eigen::VectorXd>(ws.residuals.data(), s.rows).squaredNorm();
     const int cols = s.block_span * dim;
     for (int c = 0; c < cols; ++c)
       for (int k = 0; k < s.rows; ++k) {
@@ -160,6 +163,7 @@ Status compute_scale(NloptWorkspace& ws) {
         ws.scale[s.first_block * dim + c] += j * j;
       }
   }
+  if (!std::isfinite(cost)) return Status::kDiverged;
   double largest = 0.0;
   for (double d : ws.scale) largest = std::max(largest, d);
   for (double& d : ws.scale) d = 1.0 / std::sqrt(std::max(d, 1e-12 * largest + 1e-300));
@@ -317,19 +321,13 @@ class NloptSolver final : public Solver {
       // f at the round's start, under the multipliers just set: the reference for the round's progress (and,
       // in the first round, the initial cost the report gives).
       double start_cost = 0.0;
-      ws.failure = evaluate_cost(ws, nullptr, nullptr, start_cost);
+      ws.failure = start_round(ws, start_cost);
       if (ws.failure != Status::kOk) {
         report.status = ws.failure;
         report.stop_reason = reason(NLOPT_FORCED_STOP);
         return;
       }
       if (round == 0) report.initial_cost = start_cost;
-      ws.failure = compute_scale(ws);
-      if (ws.failure != Status::kOk) {
-        report.status = ws.failure;
-        report.stop_reason = reason(NLOPT_FORCED_STOP);
-        return;
-      }
       ws.best_cost = start_cost;
       std::fill(ws.best_delta.begin(), ws.best_delta.end(), 0.0);
       std::fill(ws.y.begin(), ws.y.end(), 0.0);
