@@ -1,13 +1,16 @@
 add_library(emma_kernel SHARED
   src/collision_validator.cpp
   src/errors.cpp
+  src/execution.cpp
   src/files.cpp
   src/log.cpp
   src/manifest.cpp
+  src/metrics.cpp
   src/parameters.cpp
   src/path_problem.cpp
   src/planner.cpp
   src/plugin_loader.cpp
+  src/reference.cpp
   src/robot.cpp
   src/robot_model.cpp
   src/scenario.cpp

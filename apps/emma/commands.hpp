@@ -10,5 +10,6 @@ void add_fk_command(CLI::App& app);
 void add_ik_command(CLI::App& app);
 void add_world_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
+void add_run_command(CLI::App& app);
 
 }  // namespace emma::cli

@@ -262,12 +262,25 @@ CollisionReport CollisionValidator::check(const Eigen::Isometry3d& world_T_chass
 }
 
 PathValidation CollisionValidator::validate(const Path& path) const {
+  std::vector<Eigen::Isometry3d> chassis;
+  std::vector<JointVector> q;
+  chassis.reserve(path.size());
+  q.reserve(path.size());
+  for (const Waypoint& w : path) {
+    chassis.push_back(to_isometry(w.base));
+    q.push_back(w.q);
+  }
+  return validate_states(chassis, q);
+}
+
+PathValidation CollisionValidator::validate_states(const std::vector<Eigen::Isometry3d>& chassis,
+                                                   const std::vector<JointVector>& q) const {
   PathValidation v;
   v.min_clearance.fill(std::numeric_limits<double>::infinity());
   v.min_clearance_at.fill(-1);
   const double required[3] = {impl_->clearances.base, impl_->clearances.arm, impl_->clearances.end_effector};
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const CollisionReport r = check(to_isometry(path[i].base), path[i].q);
+  for (std::size_t i = 0; i < chassis.size(); ++i) {
+    const CollisionReport r = check(chassis[i], q[i]);
     std::string reason;
     if (r.collision) {
       v.collision_free = false;

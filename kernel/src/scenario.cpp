@@ -89,6 +89,95 @@ std::shared_ptr<const PlanTask> parse_task(const yaml::Field& f) {
   return task;
 }
 
+// execution: the closed-loop run (README, "Closed-loop runs").
+std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
+  f.expect_map();
+  f.check_keys({"plant", "base_controller", "arm_controller", "control_rate_hz", "settle_s", "twist_filter_s",
+                "metrics_rate_hz", "speed_floor", "collision_check_rate_hz", "position_tolerance",
+                "orientation_tolerance", "reference", "swing", "variants", "sensor_fault"});
+  auto e = std::make_shared<ExecutionSettings>();
+  e->where = f.where();
+  if (f.has("plant")) e->plant = f.child("plant").as_string();
+  if (f.has("base_controller")) e->base_controller = f.child("base_controller").as_string();
+  if (f.has("arm_controller")) e->arm_controller = f.child("arm_controller").as_string();
+  const auto positive = [&f](const char* key, double& value) {
+    if (f.has(key)) value = yaml::read_positive(f.child(key), key);
+  };
+  positive("control_rate_hz", e->control_rate);
+  positive("twist_filter_s", e->twist_filter);
+  positive("metrics_rate_hz", e->metrics_rate);
+  positive("speed_floor", e->speed_floor);
+  positive("collision_check_rate_hz", e->collision_check_rate);
+  positive("position_tolerance", e->position_tolerance);
+  positive("orientation_tolerance", e->orientation_tolerance);
+  if (f.has("settle_s")) {
+    e->settle = f.child("settle_s").as_double();
+    if (!(e->settle >= 0.0)) f.child("settle_s").fail("settle_s must be >= 0");
+  }
+  if (f.has("reference")) {
+    const std::string kind = f.child("reference").as_string();
+    if (kind != "plan" && kind != "swing") f.child("reference").fail("reference must be plan or swing");
+    e->swing = kind == "swing";
+  }
+  if (e->swing != f.has("swing")) f.fail("a `swing:` section goes with, and only with, reference: swing");
+  if (e->swing) {
+    const yaml::Field s = f.child("swing");
+    s.expect_map();
+    s.check_keys({"base", "arm_posture", "omega_max", "period_s", "duration_s", "step_s"});
+    SwingReference& r = e->swing_reference;
+    const Eigen::Vector3d base = yaml::read_vector3(s.child("base"));
+    r.base = Pose2{base.x(), base.y(), base.z()};
+    const yaml::Field posture = s.child("arm_posture");
+    posture.expect_sequence();
+    for (std::size_t j = 0; j < posture.node.size(); ++j)
+      r.arm_posture.push_back(posture.element(j).as_double());
+    if (s.has("omega_max")) r.omega_max = yaml::read_positive(s.child("omega_max"), "omega_max");
+    if (s.has("period_s")) r.period = yaml::read_positive(s.child("period_s"), "period_s");
+    if (s.has("duration_s")) r.duration = yaml::read_positive(s.child("duration_s"), "duration_s");
+    if (s.has("step_s")) r.step = yaml::read_positive(s.child("step_s"), "step_s");
+  }
+  if (f.has("variants")) {
+    const yaml::Field list = f.child("variants");
+    list.expect_sequence();
+    for (std::size_t k = 0; k < list.node.size(); ++k) {
+      const yaml::Field v = list.element(k);
+      v.expect_map();
+      v.check_keys({"name", "arm_controller", "params"});
+      ExecutionVariant variant;
+      variant.where = v.where();
+      variant.name = v.child("name").as_string();
+      variant.arm_controller =
+          v.has("arm_controller") ? v.child("arm_controller").as_string() : e->arm_controller;
+      if (v.has("params")) {
+        const yaml::Field params = v.child("params");
+        params.expect_map();
+        for (const auto& kv : params.node) {
+          const std::string key = kv.first.as<std::string>();
+          const yaml::Field value{kv.second, f.file, params.path + "." + key};
+          variant.overrides.push_back(RawParameter{key, YAML::Dump(kv.second), value.path, value.where()});
+        }
+      }
+      for (const ExecutionVariant& other : e->variants)
+        if (other.name == variant.name) v.child("name").fail("variant name '" + variant.name + "' repeats");
+      e->variants.push_back(std::move(variant));
+    }
+  }
+  if (f.has("sensor_fault")) {
+    const yaml::Field s = f.child("sensor_fault");
+    s.expect_map();
+    s.check_keys({"signal", "at_s"});
+    const std::string signal = s.child("signal").as_string();
+    if (signal == "base_pose")
+      e->fault.signal = SensorFault::Signal::kBasePose;
+    else if (signal == "joints")
+      e->fault.signal = SensorFault::Signal::kJoints;
+    else
+      s.child("signal").fail("signal must be base_pose or joints");
+    e->fault.at = s.child("at_s").as_double();
+  }
+  return e;
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
@@ -125,12 +214,7 @@ Scenario load_scenario(const std::string& path) {
   }
   if (root.has("world")) s.world = parse_world(root.child("world"), s.directory);
   if (root.has("task")) s.task = parse_task(root.child("task"));
-  for (const char* section : {"execution"}) {
-    if (root.has(section)) {
-      root.child(section).expect_map();
-      s.sections_present.emplace_back(section);
-    }
-  }
+  if (root.has("execution")) s.execution = parse_execution(root.child("execution"));
   return s;
 }
 

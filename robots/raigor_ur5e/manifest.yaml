@@ -104,9 +104,13 @@ plugins:
     plugin: nullspace_interpolator
     kind: interpolator
     params: {delta_j: 3.0, steps: 7}
-  - name: f3b                   # issue 6: Eq. (22)-(26), Kp 3.0, Kd 0.1, N0 -0.3
+  - name: f3b                   # Sec. III-D, Eq. (22)-(26): Kp 3.0, Kd 0.1, N0 -0.3 (Table I)
     plugin: f3b
     library: f3b_controller
     kind: controller
-    enabled: false
-    params: {kp: 3.0, kd: 0.1, n0: -0.3}
+    params: {kp: 3.0, kd: 0.1, n0: -0.3, ik: iterative_ik}
+  - name: fb                    # the ablation's feedback-only arm controller (Sec. V-C): F3B without feedforward
+    plugin: f3b
+    library: f3b_controller
+    kind: controller
+    params: {kp: 3.0, kd: 0.1, feedforward: false, ik: iterative_ik}

@@ -63,6 +63,10 @@ class EMMA_API CollisionValidator {
   CollisionReport check(const Eigen::Isometry3d& world_T_chassis, const JointVector& q) const;
   // Each waypoint with its planar base pose lifted to SE(3).
   PathValidation validate(const Path& path) const;
+  // The same on full SE(3) chassis poses (an executed run), index-aligned with the joint vectors; the
+  // indices reported are theirs.
+  PathValidation validate_states(const std::vector<Eigen::Isometry3d>& chassis,
+                                 const std::vector<JointVector>& q) const;
 
  private:
   struct Impl;

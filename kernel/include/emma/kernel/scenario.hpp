@@ -1,11 +1,12 @@
-// A scenario (YAML): which robot, the seed, per-run overrides of plugin parameters, the world and the planning
-// task. The execution section is parsed by the execution loop.
+// A scenario (YAML): which robot, the seed, per-run overrides of plugin parameters, the world, the planning
+// task and the closed-loop execution.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <string>
 
+#include "emma/kernel/execution.hpp"
 #include "emma/kernel/export.hpp"
 #include "emma/kernel/robot.hpp"
 #include "emma/kernel/task.hpp"
@@ -21,10 +22,10 @@ struct Scenario {
   std::string robot_manifest;  // resolved path
   SourceLocation robot_where;
   std::uint64_t seed = 0;
-  RobotLoadOptions robot_options;             // the plugins: overrides
-  std::shared_ptr<const World> world;         // null when the scenario has no world section
-  std::shared_ptr<const PlanTask> task;       // null when the scenario has no task section
-  std::vector<std::string> sections_present;  // execution, as written (parsed by the execution loop)
+  RobotLoadOptions robot_options;                      // the plugins: overrides
+  std::shared_ptr<const World> world;                  // null when the scenario has no world section
+  std::shared_ptr<const PlanTask> task;                // null when the scenario has no task section
+  std::shared_ptr<const ExecutionSettings> execution;  // null when the scenario has no execution section
 };
 
 // Parses and validates the structure; throws ConfigError naming file, line and field.

@@ -1,0 +1,109 @@
+// The execution loop of the isolated holistic control (paper Sec. III-D): the plant (a Plant plugin) runs at
+// its own rate; at the control rate the loop measures, estimates the chassis twist, ticks the base controller
+// (MPC on the planned base path) and the arm controller (F3B on the planned EE path) and logs the true state.
+// Everything the loop uses is in the scenario's `execution:` section (README, "Closed-loop runs").
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "emma/controller.hpp"
+#include "emma/kernel/errors.hpp"
+#include "emma/kernel/export.hpp"
+#include "emma/kernel/parameters.hpp"
+#include "emma/kernel/robot.hpp"
+#include "emma/path.hpp"
+#include "emma/plant.hpp"
+
+namespace emma {
+
+// The ablation's reference (Sec. V-C): the chassis swings its yaw in place, yaw(t) = yaw0 + A sin(2 pi t / T)
+// with A = omega_max T / (2 pi), while the EE holds the pose of the arm posture at t = 0.
+struct SwingReference {
+  Pose2 base;
+  std::vector<double> arm_posture;  // rad
+  double omega_max = 0.2;           // rad/s, peak yaw rate
+  double period = 10.0;             // s
+  double duration = 15.0;           // s
+  double step = 0.01;               // s between reference waypoints
+};
+
+// One configuration of a multi-run scenario (the ablation's F3B-P3, FB-P1, ...): which arm controller, with
+// which parameter overrides on top of the manifest's.
+struct ExecutionVariant {
+  std::string name;
+  std::string arm_controller;
+  std::vector<RawParameter> overrides;  // parameters of that controller instance
+  SourceLocation where;
+};
+
+// A sensor fault injected on purpose, to show the controllers stop safely (issue 6, "Must show" 3).
+struct SensorFault {
+  enum class Signal { kNone, kBasePose, kJoints };
+  Signal signal = Signal::kNone;
+  double at = 0.0;  // s
+};
+
+struct ExecutionSettings {
+  std::string plant = "plant";  // Plant instance of the manifest
+  std::string base_controller =
+      "base_mpc";                       // Controller instance on the chassis channel; "none" = stand still
+  std::string arm_controller = "f3b";   // Controller instance on the arm channel
+  double control_rate = 1000.0;         // Hz, controller ticks and log rate (a divisor of the plant rate)
+  double settle = 2.0;                  // s run on after the reference ends
+  double twist_filter = 0.02;           // s, time constant of the chassis twist estimate from poses
+  double metrics_rate = 100.0;          // Hz, the EE signal the metrics differentiate
+  double speed_floor = 0.05;            // m/s, curvature only where the EE is at least this fast
+  double collision_check_rate = 20.0;   // Hz, FCL checks along the executed run
+  double position_tolerance = 0.02;     // m, EE error allowed over fixed-pose windows (task success)
+  double orientation_tolerance = 0.05;  // rad
+  bool swing = false;                   // reference: swing (below) instead of the planned path
+  SwingReference swing_reference;
+  std::vector<ExecutionVariant> variants;  // empty: one run with arm_controller
+  SensorFault fault;
+  SourceLocation where;
+};
+
+// One control tick of a run, as logged.
+struct RunSample {
+  double t = 0.0;
+  Eigen::Isometry3d ee = Eigen::Isometry3d::Identity();            // true world_T_ee
+  Eigen::Isometry3d ee_reference = Eigen::Isometry3d::Identity();  // reference world_T_ee at t
+  Eigen::Isometry3d chassis = Eigen::Isometry3d::Identity();       // true world_T_chassis (z, roll, pitch)
+  JointVector q;
+  JointVector qdot_command;
+  double v_command = 0.0, omega_command = 0.0;
+  bool fixed = false;  // the reference is in a fixed-pose window (Eq. 13)
+};
+
+struct ControllerTiming {
+  double mean = 0.0, max = 0.0;  // s per tick (solve_seconds); mean over ticks that reported time
+  long ticks = 0;
+};
+
+struct RunResult {
+  std::vector<RunSample> samples;
+  Status status = Status::kOk;  // kOk: ran to the end; otherwise why it stopped
+  std::string stop_reason;      // empty when it ran to the end
+  double stop_time = -1.0;      // s, -1 when it did not stop early
+  long ik_warnings = 0;         // arm ticks that kept the last q_des (kNotConverged)
+  ControllerTiming base_timing, arm_timing;
+  double wall_seconds = 0.0;
+};
+
+// The timed reference the run tracks when `swing` is set. Needs an IkSolver for the joints (any instance);
+// throws Error if the posture's pose cannot be held at some yaw.
+EMMA_API Path swing_reference_path(const Robot& robot, const SwingReference& swing);
+
+// Runs plant and controllers closed loop on `reference` (timed, t from 0) with the arm controller
+// `arm_controller`. `progress`, when given, is called about once per simulated second with (t, duration).
+// Throws Error for missing or wrong-kind instances (naming them and the manifest); never throws mid-run.
+EMMA_API RunResult run_closed_loop(const Robot& robot, const Path& reference,
+                                   const ExecutionSettings& settings, const std::string& arm_controller,
+                                   std::uint64_t seed,
+                                   const std::function<void(double, double)>& progress = {});
+
+}  // namespace emma

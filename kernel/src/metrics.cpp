@@ -1,0 +1,142 @@
+#include "emma/kernel/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace emma {
+namespace {
+
+Eigen::Vector3d log_rotation(const Eigen::Matrix3d& r) {
+  const Eigen::AngleAxisd a(r);
+  return a.angle() * a.axis();
+}
+
+// Vector standard deviation: sqrt of the mean squared distance to the mean.
+double vector_std(const std::vector<Eigen::Vector3d>& x) {
+  if (x.empty()) return 0.0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& v : x) mean += v;
+  mean /= static_cast<double>(x.size());
+  double sum = 0.0;
+  for (const auto& v : x) sum += (v - mean).squaredNorm();
+  return std::sqrt(sum / static_cast<double>(x.size()));
+}
+
+}  // namespace
+
+RunMetrics compute_metrics(const RunResult& run, const ExecutionSettings& settings,
+                           const CollisionValidator* validator) {
+  RunMetrics m;
+  m.speed_floor = settings.speed_floor;
+  const std::vector<RunSample>& s = run.samples;
+  if (s.size() < 2) {
+    m.failures.push_back("the run has fewer than two samples");
+    return m;
+  }
+  const double dt = s[1].t - s[0].t;
+
+  // Tracking error at every tick.
+  double sum = 0.0, sum2 = 0.0, sum_angle = 0.0;
+  for (const RunSample& x : s) {
+    const double e = (x.ee.translation() - x.ee_reference.translation()).norm();
+    const double angle = Eigen::AngleAxisd(x.ee_reference.linear().transpose() * x.ee.linear()).angle();
+    sum += e;
+    sum2 += e * e;
+    sum_angle += angle;
+    m.position_error_max = std::max(m.position_error_max, e);
+    m.orientation_error_max = std::max(m.orientation_error_max, angle);
+    if (x.fixed) {
+      m.fixed_position_error_max = std::max(m.fixed_position_error_max, e);
+      m.fixed_orientation_error_max = std::max(m.fixed_orientation_error_max, angle);
+    }
+  }
+  const double count = static_cast<double>(s.size());
+  m.position_error_mean = sum / count;
+  m.position_error_rms = std::sqrt(sum2 / count);
+  m.orientation_error_mean = sum_angle / count;
+
+  // The EE signal at metrics_rate: window means of positions and rotations (the anti-alias filter).
+  const int window = std::max(1, static_cast<int>(std::lround(1.0 / (settings.metrics_rate * dt))));
+  const double h = window * dt;
+  m.sample_rate = 1.0 / h;
+  std::vector<Eigen::Vector3d> p;
+  std::vector<Eigen::Matrix3d> r;
+  for (std::size_t start = 0; start + window <= s.size(); start += window) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    const Eigen::Quaterniond first(s[start].ee.linear());
+    Eigen::Vector4d q_sum = Eigen::Vector4d::Zero();
+    for (int i = 0; i < window; ++i) {
+      const RunSample& x = s[start + i];
+      mean += x.ee.translation();
+      Eigen::Quaterniond q(x.ee.linear());
+      if (q.coeffs().dot(first.coeffs()) < 0.0) q.coeffs() *= -1.0;  // one hemisphere
+      q_sum += q.coeffs();
+    }
+    p.push_back(mean / window);
+    r.push_back(Eigen::Quaterniond(q_sum.normalized()).toRotationMatrix());
+  }
+  std::vector<Eigen::Vector3d> acceleration, angular_velocity, angular_acceleration;
+  double v_sum = 0.0, a_sum = 0.0;
+  for (std::size_t k = 1; k + 1 < p.size(); ++k) {
+    const Eigen::Vector3d v = (p[k + 1] - p[k - 1]) / (2.0 * h);
+    const Eigen::Vector3d a = (p[k + 1] - 2.0 * p[k] + p[k - 1]) / (h * h);
+    acceleration.push_back(a);
+    angular_velocity.push_back(log_rotation(r[k + 1] * r[k - 1].transpose()) / (2.0 * h));
+    const double speed = v.norm();
+    v_sum += speed;
+    a_sum += a.norm();
+    m.v_max = std::max(m.v_max, speed);
+    m.a_max = std::max(m.a_max, a.norm());
+    if (speed >= settings.speed_floor)
+      m.kappa_max = std::max(m.kappa_max, v.cross(a).norm() / (speed * speed * speed));
+  }
+  for (std::size_t k = 1; k + 1 < angular_velocity.size(); ++k)
+    angular_acceleration.push_back((angular_velocity[k + 1] - angular_velocity[k - 1]) / (2.0 * h));
+  if (!acceleration.empty()) {
+    m.v_mean = v_sum / static_cast<double>(acceleration.size());
+    m.a_mean = a_sum / static_cast<double>(acceleration.size());
+  }
+  m.sigma_la = vector_std(acceleration);
+  m.sigma_aa = vector_std(angular_acceleration);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j) m.p_max = std::max(m.p_max, (p[i] - p[j]).norm());
+
+  // FCL on the executed states.
+  if (validator != nullptr) {
+    const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (settings.collision_check_rate * dt))));
+    std::vector<Eigen::Isometry3d> chassis;
+    std::vector<JointVector> q;
+    std::vector<double> t;
+    for (std::size_t i = 0; i < s.size(); i += stride) {
+      chassis.push_back(s[i].chassis);
+      q.push_back(s[i].q);
+      t.push_back(s[i].t);
+    }
+    const PathValidation v = validator->validate_states(chassis, q);
+    m.validated = true;
+    m.collision_free = v.collision_free;
+    m.clearances_respected = v.clearances_respected;
+    m.min_clearance = v.min_clearance;
+    if (v.first_violation >= 0) {
+      m.first_collision_t = t[v.first_violation];
+      m.first_collision = v.first_violation_reason;
+    }
+  }
+
+  if (run.stop_time >= 0.0) m.failures.push_back("the run stopped early: " + run.stop_reason);
+  if (!m.collision_free)
+    m.failures.push_back(
+        fmt::format("collision at t = {:.2f} s: {}", m.first_collision_t, m.first_collision));
+  if (m.fixed_position_error_max > settings.position_tolerance)
+    m.failures.push_back(fmt::format("EE {:.4f} m from the fixed pose (tolerance {} m)",
+                                     m.fixed_position_error_max, settings.position_tolerance));
+  if (m.fixed_orientation_error_max > settings.orientation_tolerance)
+    m.failures.push_back(fmt::format("EE {:.4f} rad from the fixed orientation (tolerance {} rad)",
+                                     m.fixed_orientation_error_max, settings.orientation_tolerance));
+  m.success = m.failures.empty();
+  return m;
+}
+
+}  // namespace emma

@@ -1,0 +1,2 @@
+emma_add_plugin(f3b_controller SOURCES f3b_controller.cpp)
+emma_install_plugin(f3b_controller)

@@ -1,0 +1,208 @@
+// Plugin f3b (Controller, arm channel): the feedforward-feedback arm controller of the paper's isolated
+// holistic control (Sec. III-D, Eq. 22-26). Each tick:
+//   q_des   iterative IK (an IkSolver of the manifest, dls_ik by default) of the reference EE pose seen from
+//   the
+//           measured SE(3) chassis pose, seeded by the planned joints q*_r (Sec. III-D);
+//   u_fb    PID on q_err = q_des - q (Eq. 25; Kp, Kd of Table I, Ki 0 by default);
+//   u_ff    minus the joint-space image of the EE velocity the chassis induces (Eq. 22-23), plus the
+//   derivative
+//           term of Eq. (26) with gain N0, plus the joint image of the reference's own EE velocity (see
+//           below);
+//   qdot    u_fb + u_ff (Eq. 24), scaled down as a whole to the joint speed limits.
+// With `feedforward: false` it is the FB controller of the ablation (Sec. V-C): u_fb alone.
+//
+// Choices where the paper is silent (PAPER_NOTES 10-11):
+//  * Sign: v_ind is the EE velocity the base causes; the arm cancels it, so u_ff carries -qdot_ind.
+//  * Eq. (26): u_ff = -qdot_ind + N0 * d(qdot_ind)/dt, i.e. -(qdot_ind + 0.3 s * its derivative) for
+//    N0 = -0.3: a lead of |N0| seconds on the compensation, which makes up for the servo lag, the sensor
+//    latency and the twist filter. The derivative is a filtered difference (derivative_time_constant).
+//  * The paper feeds forward only the base-induced velocity; on a moving reference (EE travelling with the
+//    chassis) that alone would cancel the very motion the plan asks for and leave the feedback to drag the EE
+//    along. So the relative twist is mapped: qdot_ff = J^-1 R^T (v_ref - v_ind). Where the EE is held
+//    (Eq. 13 windows, the ablation) v_ref = 0 and this is the paper's Eq. (23) exactly.
+//  * J^-1 is the damped right pseudo-inverse J^T (J J^T + lambda^2 I)^-1 (exact away from singularities).
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "emma/controller.hpp"
+#include "emma/ik_solver.hpp"
+#include "emma/kernel/reference.hpp"
+#include "emma/kernel/robot_model.hpp"
+#include "emma/plugin_export.hpp"
+
+namespace emma {
+namespace {
+
+const ParamSpec kParams[] = {
+    {"kp", ParamType::kDouble, "3.0", 0.0, 1e4, 0, nullptr, "1/s", "proportional gain on q_err (Table I)"},
+    {"ki", ParamType::kDouble, "0.0", 0.0, 1e4, 0, nullptr, "1/s^2",
+     "integral gain on q_err (the paper's PID; 0 as Table I gives none)"},
+    {"kd", ParamType::kDouble, "0.1", 0.0, 1e3, 0, nullptr, "",
+     "derivative gain on q_err (Table I), on the filtered error rate"},
+    {"n0", ParamType::kDouble, "-0.3", -10.0, 10.0, 0, nullptr, "s",
+     "DFF gain of Eq. (26) (Table I): u_ff = -qdot_ind + n0 * d(qdot_ind)/dt"},
+    {"feedforward", ParamType::kBool, "true", 0, 0, 0, nullptr, "",
+     "false: feedback only (the FB controller of the ablation, Sec. V-C)"},
+    {"ik", ParamType::kString, "iterative_ik", 0, 0, 0, nullptr, "",
+     "IkSolver instance (listed earlier in the manifest) giving q_des from its seed"},
+    {"derivative_time_constant", ParamType::kDouble, "0.02", 0.0, 1.0, 0, nullptr, "s",
+     "first-order filter on the error rate and on d(qdot_ind)/dt (0 = raw differences)"},
+    {"pinv_damping", ParamType::kDouble, "1e-3", 0.0, 1.0, 0, nullptr, "",
+     "lambda of the damped pseudo-inverse of the arm Jacobian"},
+    {"max_joint_error", ParamType::kDouble, "0.5", 1e-3, 10.0, 0, nullptr, "rad",
+     "divergence guard: a joint further than this from q_des stops the arm"},
+};
+
+class F3bWorkspace final : public Workspace {
+ public:
+  std::unique_ptr<Workspace> ik_workspace;
+  IkSolutions solutions;
+  ReferenceCursor cursor;
+  ReferenceSample reference;
+  PathView path;
+  JointVector q_des, error, error_rate, integral, qdot_ind, qdot_ind_rate;
+  double last_t = 0.0;
+  bool started = false;
+};
+
+class F3b final : public Controller {
+ public:
+  explicit F3b(const PluginContext& c)
+      : model_(c.robot()),
+        kp_(c.parameters().get_double("kp")),
+        ki_(c.parameters().get_double("ki")),
+        kd_(c.parameters().get_double("kd")),
+        n0_(c.parameters().get_double("n0")),
+        feedforward_(c.parameters().get_bool("feedforward")),
+        filter_tau_(c.parameters().get_double("derivative_time_constant")),
+        damping_(c.parameters().get_double("pinv_damping")),
+        max_error_(c.parameters().get_double("max_joint_error")) {
+    if (model_ == nullptr) throw std::runtime_error("f3b needs the robot model (load it through a manifest)");
+    const std::string& ik_name = c.parameters().get_string("ik");
+    ik_ = static_cast<const IkSolver*>(c.find_instance(PluginKind::kIkSolver, ik_name));
+    if (ik_ == nullptr)
+      throw std::runtime_error("f3b: no IkSolver instance '" + ik_name +
+                               "' listed before it in the manifest");
+    if (ik_->dof() != model_->dof())
+      throw std::runtime_error("f3b: IkSolver '" + ik_name + "' has another dof");
+  }
+
+  std::uint8_t channels() const noexcept override { return kChannelArm; }
+
+  std::unique_ptr<Workspace> make_workspace() const override {
+    auto w = std::make_unique<F3bWorkspace>();
+    w->ik_workspace = ik_->make_workspace();
+    const int n = model_->dof();
+    for (JointVector* v :
+         {&w->q_des, &w->error, &w->error_rate, &w->integral, &w->qdot_ind, &w->qdot_ind_rate})
+      v->setZero(n);
+    return w;
+  }
+
+  Status reset(const PathView& reference, Workspace& workspace) const override {
+    auto& w = static_cast<F3bWorkspace&>(workspace);
+    if (reference.size < 1) return Status::kInvalidInput;
+    w.path = reference;
+    w.cursor.reset();
+    for (JointVector* v : {&w.error_rate, &w.integral, &w.qdot_ind, &w.qdot_ind_rate}) v->setZero();
+    w.q_des = reference[0].q;
+    w.started = false;
+    return Status::kOk;
+  }
+
+  Status tick(const ControllerInput& in, ControllerOutput& out,
+              Workspace& workspace) const noexcept override {
+    const auto start = std::chrono::steady_clock::now();
+    auto& w = static_cast<F3bWorkspace&>(workspace);
+    const int n = model_->dof();
+    out.channels = kChannelArm;
+    out.qdot_command.setZero(n);
+    // Sensor guard: a NaN or Inf anywhere stops the arm this tick (zero velocity; the servos brake).
+    if (!std::isfinite(in.t) || in.q.size() != n || in.qdot.size() != n || !in.q.allFinite() ||
+        !in.qdot.allFinite() || !in.world_T_chassis.matrix().allFinite() || !in.chassis_twist.allFinite())
+      return Status::kDiverged;
+
+    w.cursor.sample(w.path, in.t, w.reference);
+    const ReferenceSample& r = w.reference;
+    const Eigen::Isometry3d world_T_arm_base = in.world_T_chassis * model_->chassis_T_arm_base();
+
+    // q_des: iterative IK from the reference EE pose and the measured base, seeded by q*_r (Sec. III-D).
+    IkRequest request;
+    request.target = world_T_arm_base.inverse() * r.ee;
+    request.seed = &r.q;
+    Status status = ik_->solve(request, w.solutions, *w.ik_workspace);
+    if (status != Status::kOk) {  // retry from the last q_des; else keep the last q_des and say so
+      request.seed = &w.q_des;
+      status = ik_->solve(request, w.solutions, *w.ik_workspace);
+    }
+    if (status == Status::kOk) w.q_des = w.solutions.items[0].q;
+
+    // Feedback, Eq. (25): PID on q_err with the filtered error rate.
+    const double dt = w.started ? in.t - w.last_t : 0.0;
+    const double blend = dt > 0.0 ? dt / (filter_tau_ + dt) : 0.0;
+    const JointVector error = w.q_des - in.q;
+    if (dt > 0.0) {
+      w.error_rate += blend * ((error - w.error) / dt - w.error_rate);
+      w.integral += dt * error;
+    }
+    w.error = error;
+    if ((error.cwiseAbs().array() > max_error_).any()) return Status::kDiverged;
+    JointVector command = kp_ * error + ki_ * w.integral + kd_ * w.error_rate;
+
+    if (feedforward_) {
+      // Eq. (22): the EE twist the chassis induces, in the chassis frame; the chassis twist is measured in
+      // the world frame at the chassis origin.
+      Eigen::Isometry3d chassis_T_ee;
+      Jacobian jacobian;
+      model_->fk_jacobian(in.q, chassis_T_ee, jacobian, JacobianFrame::kChassis);
+      chassis_T_ee = model_->chassis_T_arm_base() * chassis_T_ee;
+      const Eigen::Matrix3d chassis_R_world = in.world_T_chassis.linear().transpose();
+      const Eigen::Vector3d linear = chassis_R_world * in.chassis_twist.head<3>();
+      const Eigen::Vector3d angular = chassis_R_world * in.chassis_twist.tail<3>();
+      Twist induced;
+      induced << linear + angular.cross(chassis_T_ee.translation()), angular;
+      Twist reference;
+      reference << chassis_R_world * r.ee_twist.head<3>(), chassis_R_world * r.ee_twist.tail<3>();
+      // Eq. (23) by the damped right pseudo-inverse: one factorisation for both twists.
+      Eigen::Matrix<double, 6, 6> jjt = jacobian * jacobian.transpose();
+      jjt.diagonal().array() += damping_ * damping_;
+      const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> factor(jjt);
+      const JointVector qdot_ind = jacobian.transpose() * factor.solve(induced);
+      const JointVector qdot_ref = jacobian.transpose() * factor.solve(reference);
+      if (dt > 0.0) w.qdot_ind_rate += blend * ((qdot_ind - w.qdot_ind) / dt - w.qdot_ind_rate);
+      w.qdot_ind = qdot_ind;
+      // Eq. (24), (26): the compensation with its derivative lead, and the reference's own motion.
+      command += qdot_ref - qdot_ind + n0_ * w.qdot_ind_rate;
+    }
+    w.last_t = in.t;
+    w.started = true;
+    if (!command.allFinite()) return Status::kDiverged;
+    // Joint speed limits: scale the whole command (keeps the EE direction) rather than clip joint by joint.
+    double scale = 1.0;
+    for (int j = 0; j < n; ++j) {
+      const double limit = model_->velocity_limits()[j];
+      if (limit > 0.0 && std::abs(command[j]) * scale > limit) scale = limit / std::abs(command[j]);
+    }
+    out.qdot_command = scale * command;
+    out.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return status == Status::kOk ? Status::kOk : Status::kNotConverged;
+  }
+
+ private:
+  const RobotModel* model_;
+  const IkSolver* ik_ = nullptr;
+  double kp_, ki_, kd_, n0_;
+  bool feedforward_;
+  double filter_tau_, damping_, max_error_;
+};
+
+const PluginDescriptor kPlugins[] = {describe<F3b>(
+    PluginKind::kController, "f3b",
+    "F3B arm control (Eq. 22-26): IK q_des, PID on q_err, feedforward of the base-induced EE velocity",
+    kParams)};
+
+}  // namespace
+}  // namespace emma
+
+EMMA_PLUGIN_LIBRARY("0.1.0", emma::kPlugins)
