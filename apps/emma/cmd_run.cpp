@@ -4,6 +4,8 @@
 // definitions); with variants also DIR/table.md (shaped like the paper's Table IV). Exit 0 when every run met
 // its success criteria, 5 when the plan is infeasible (nothing is run unless --run-infeasible), 6 when a run
 // failed (files still written).
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 
@@ -66,7 +68,7 @@ Json metrics_json(const Scenario& scenario, const ExecutionSettings& e, const st
   j["controllers"] = {{"plant", e.plant}, {"base", e.base_controller}, {"arm", arm}};
   j["settings"] = {{"control_rate_hz", e.control_rate},
                    {"settle_s", e.settle},
-                   {"twist_filter_s", e.twist_filter},
+                   {"twist_window_s", e.twist_window},
                    {"metrics_rate_hz", e.metrics_rate},
                    {"collision_check_rate_hz", e.collision_check_rate},
                    {"position_tolerance_m", e.position_tolerance},
@@ -149,6 +151,7 @@ void run_run(const RunOptions& o) {
     variants = {*it};
   }
   std::unique_ptr<Robot> robot = load_robot(scenario);
+  check_execution(settings, *robot);  // before any planning or running
   std::filesystem::create_directories(o.output);
 
   Path reference;
@@ -188,12 +191,14 @@ void run_run(const RunOptions& o) {
       runner = variant_robot.get();
     }
     const std::string label = variant.name.empty() ? scenario.name : variant.name;
+    // Progress on a terminal only (a log file would fill with carriage returns).
+    const bool tty = isatty(STDERR_FILENO) != 0;
     const RunResult run = run_closed_loop(
         *runner, reference, settings, variant.arm_controller, scenario.seed,
-        [&label](double t, double duration) {
-          std::cerr << fmt::format("\r{}: {:5.1f} / {:.1f} s", label, t, duration) << std::flush;
+        [&label, tty](double t, double duration) {
+          if (tty) std::cerr << fmt::format("\r{}: {:5.1f} / {:.1f} s", label, t, duration) << std::flush;
         });
-    std::cerr << '\n';
+    if (tty) std::cerr << '\n';
     const RunMetrics m = compute_metrics(run, settings, validator.get());
     const std::string dir = variant.name.empty() ? o.output : o.output + "/" + variant.name;
     std::filesystem::create_directories(dir);
@@ -203,9 +208,12 @@ void run_run(const RunOptions& o) {
     });
     fmt::print("{}: {} ({:.1f} s simulated in {:.2f} s)\n", label, m.success ? "success" : "FAILED",
                run.samples.empty() ? 0.0 : run.samples.back().t, run.wall_seconds);
-    fmt::print("  EE tracking  mean {:.4f} m, max {:.4f} m; fixed windows max {:.4f} m / {:.4f} rad\n",
-               m.position_error_mean, m.position_error_max, std::max(0.0, m.fixed_position_error_max),
-               std::max(0.0, m.fixed_orientation_error_max));
+    fmt::print("  EE tracking  mean {:.4f} m, max {:.4f} m; {}\n", m.position_error_mean,
+               m.position_error_max,
+               m.fixed_position_error_max < 0.0
+                   ? std::string("no fixed-pose window")
+                   : fmt::format("fixed windows max {:.4f} m / {:.4f} rad", m.fixed_position_error_max,
+                                 m.fixed_orientation_error_max));
     fmt::print(
         "  EE motion    sigma_la {:.4f} m/s^2, sigma_aa {:.4f} rad/s^2, kappa_max {:.3f} 1/m, p_max {:.4f} "
         "m\n",

@@ -12,19 +12,25 @@
 namespace emma {
 namespace {
 
+// What is wrong with instance `name` as the given kind (and controller channel), or "" when nothing.
+std::string instance_problem(const Robot& robot, const std::string& name, PluginKind kind,
+                             std::uint8_t channel) {
+  const Plugin* p = robot.find(kind, name);
+  if (p == nullptr)
+    return fmt::format("'{}' is not an enabled {} instance of {}", name, kind_name(kind),
+                       robot.manifest().file);
+  if (channel != 0 && (static_cast<const Controller*>(p)->channels() & channel) == 0)
+    return fmt::format("controller '{}' does not drive the {}", name,
+                       channel == kChannelBase ? "chassis" : "arm");
+  return {};
+}
+
 template <class T>
 const T& require_instance(const Robot& robot, const std::string& name, const char* field,
                           std::uint8_t channel) {
-  const T* instance = robot.find<T>(name);
-  if (instance == nullptr)
-    throw Error(fmt::format("execution.{}: '{}' is not an enabled {} instance of {}", field, name,
-                            kind_name(T::kKind), robot.manifest().file));
-  if constexpr (std::is_same_v<T, Controller>) {
-    if ((instance->channels() & channel) == 0)
-      throw Error(fmt::format("execution.{}: controller '{}' does not drive the {}", field, name,
-                              channel == kChannelBase ? "chassis" : "arm"));
-  }
-  return *instance;
+  const std::string problem = instance_problem(robot, name, T::kKind, channel);
+  if (!problem.empty()) throw Error(fmt::format("execution.{}: {}", field, problem));
+  return *robot.find<T>(name);
 }
 
 void accumulate(ControllerTiming& timing, double seconds) {
@@ -34,12 +40,72 @@ void accumulate(ControllerTiming& timing, double seconds) {
   timing.max = std::max(timing.max, seconds);
 }
 
+// The chassis twist from the measured poses: the least-squares slope of position and of rotation over the
+// last `window` poses (a first-order Savitzky-Golay differentiator). Differencing successive motion-capture
+// poses and low-pass filtering the result lets through most of the noise the difference creates (0.5 mm of
+// noise at 1 kHz is 0.7 m/s per difference); the windowed slope has sqrt(12 / N^3) / h of it for a lag of
+// half the window. Rotations enter as rotation vectors relative to the newest pose (small over a window).
+class TwistEstimator {
+ public:
+  TwistEstimator(int window, double dt) : dt_(dt), poses_(static_cast<std::size_t>(std::max(2, window))) {}
+
+  void add(const Eigen::Isometry3d& pose) {
+    poses_[next_] = pose;
+    next_ = (next_ + 1) % poses_.size();
+    count_ = std::min(count_ + 1, poses_.size());
+  }
+
+  Twist twist() const {
+    Twist out = Twist::Zero();
+    if (count_ < 2) return out;
+    const std::size_t n = count_, size = poses_.size();
+    const Eigen::Isometry3d& newest = poses_[(next_ + size - 1) % size];
+    const double mean_k = 0.5 * static_cast<double>(n - 1);
+    double denominator = 0.0;
+    Twist numerator = Twist::Zero();
+    for (std::size_t k = 0; k < n; ++k) {  // k = 0 oldest .. n - 1 newest
+      const Eigen::Isometry3d& pose = poses_[(next_ + size - n + k) % size];
+      const Eigen::Matrix3d relative = pose.linear() * newest.linear().transpose();
+      Twist x;
+      x.head<3>() = pose.translation() - newest.translation();
+      x.tail<3>() = 0.5 * Eigen::Vector3d(relative(2, 1) - relative(1, 2), relative(0, 2) - relative(2, 0),
+                                          relative(1, 0) - relative(0, 1));
+      const double c = static_cast<double>(k) - mean_k;
+      numerator += c * x;
+      denominator += c * c;
+    }
+    return numerator / (denominator * dt_);
+  }
+
+ private:
+  double dt_;
+  std::vector<Eigen::Isometry3d> poses_;  // ring buffer, sized once
+  std::size_t next_ = 0, count_ = 0;
+};
+
 // A stop the run reports: anything but kOk and kNotConverged (which still gives a usable command).
 bool is_fatal(Status s) {
   return s != Status::kOk && s != Status::kNotConverged;
 }
 
 }  // namespace
+
+void check_execution(const ExecutionSettings& settings, const Robot& robot) {
+  const auto check = [&](const std::string& name, PluginKind kind, std::uint8_t channel,
+                         const SourceLocation& where, const std::string& field) {
+    const std::string problem = instance_problem(robot, name, kind, channel);
+    if (!problem.empty()) throw ConfigError(where.line > 0 ? where : settings.where, field, problem);
+  };
+  check(settings.plant, PluginKind::kPlant, 0, settings.plant_where, "execution.plant");
+  if (settings.base_controller != "none")
+    check(settings.base_controller, PluginKind::kController, kChannelBase, settings.base_where,
+          "execution.base_controller");
+  check(settings.arm_controller, PluginKind::kController, kChannelArm, settings.arm_where,
+        "execution.arm_controller");
+  for (std::size_t k = 0; k < settings.variants.size(); ++k)
+    check(settings.variants[k].arm_controller, PluginKind::kController, kChannelArm,
+          settings.variants[k].where, fmt::format("execution.variants[{}].arm_controller", k));
+}
 
 Path swing_reference_path(const Robot& robot, const SwingReference& swing) {
   const RobotModel& model = robot.model();
@@ -124,9 +190,7 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
   ControllerInput input;
   ControllerOutput base_out, arm_out;
   PlantCommand command;
-  Eigen::Isometry3d previous_pose = Eigen::Isometry3d::Identity();
-  Twist twist = Twist::Zero();
-  const double blend = dt / (settings.twist_filter + dt);
+  TwistEstimator estimator(static_cast<int>(std::lround(settings.twist_window / dt)), dt);
   const auto wall_start = std::chrono::steady_clock::now();
   double next_progress = 1.0;
 
@@ -142,18 +206,10 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
     }
     const bool pose_ok = measured.world_T_chassis.matrix().allFinite();
     const bool joints_ok = measured.q.allFinite() && measured.qdot.allFinite();
-    // The chassis twist the controllers need, from successive measured poses through a first-order filter.
-    if (k > 0 && pose_ok) {
-      Twist raw;
-      raw.head<3>() = (measured.world_T_chassis.translation() - previous_pose.translation()) / dt;
-      const Eigen::AngleAxisd turn(measured.world_T_chassis.linear() * previous_pose.linear().transpose());
-      raw.tail<3>() = turn.angle() / dt * turn.axis();
-      twist += blend * (raw - twist);
-    }
-    if (pose_ok) previous_pose = measured.world_T_chassis;
+    if (pose_ok) estimator.add(measured.world_T_chassis);
     input.t = t;
     input.world_T_chassis = measured.world_T_chassis;
-    input.chassis_twist = twist;
+    input.chassis_twist = estimator.twist();
     input.q = measured.q;
     input.qdot = measured.qdot;
 

@@ -92,19 +92,28 @@ std::shared_ptr<const PlanTask> parse_task(const yaml::Field& f) {
 // execution: the closed-loop run (README, "Closed-loop runs").
 std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
   f.expect_map();
-  f.check_keys({"plant", "base_controller", "arm_controller", "control_rate_hz", "settle_s", "twist_filter_s",
+  f.check_keys({"plant", "base_controller", "arm_controller", "control_rate_hz", "settle_s", "twist_window_s",
                 "metrics_rate_hz", "speed_floor", "collision_check_rate_hz", "position_tolerance",
                 "orientation_tolerance", "reference", "swing", "variants", "sensor_fault"});
   auto e = std::make_shared<ExecutionSettings>();
   e->where = f.where();
-  if (f.has("plant")) e->plant = f.child("plant").as_string();
-  if (f.has("base_controller")) e->base_controller = f.child("base_controller").as_string();
-  if (f.has("arm_controller")) e->arm_controller = f.child("arm_controller").as_string();
+  if (f.has("plant")) {
+    e->plant = f.child("plant").as_string();
+    e->plant_where = f.child("plant").where();
+  }
+  if (f.has("base_controller")) {
+    e->base_controller = f.child("base_controller").as_string();
+    e->base_where = f.child("base_controller").where();
+  }
+  if (f.has("arm_controller")) {
+    e->arm_controller = f.child("arm_controller").as_string();
+    e->arm_where = f.child("arm_controller").where();
+  }
   const auto positive = [&f](const char* key, double& value) {
     if (f.has(key)) value = yaml::read_positive(f.child(key), key);
   };
   positive("control_rate_hz", e->control_rate);
-  positive("twist_filter_s", e->twist_filter);
+  positive("twist_window_s", e->twist_window);
   positive("metrics_rate_hz", e->metrics_rate);
   positive("speed_floor", e->speed_floor);
   positive("collision_check_rate_hz", e->collision_check_rate);
@@ -144,7 +153,7 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
       v.expect_map();
       v.check_keys({"name", "arm_controller", "params"});
       ExecutionVariant variant;
-      variant.where = v.where();
+      variant.where = v.has("arm_controller") ? v.child("arm_controller").where() : v.where();
       variant.name = v.child("name").as_string();
       variant.arm_controller =
           v.has("arm_controller") ? v.child("arm_controller").as_string() : e->arm_controller;

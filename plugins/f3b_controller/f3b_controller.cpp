@@ -46,10 +46,12 @@ const ParamSpec kParams[] = {
      "false: feedback only (the FB controller of the ablation, Sec. V-C)"},
     {"ik", ParamType::kString, "iterative_ik", 0, 0, 0, nullptr, "",
      "IkSolver instance (listed earlier in the manifest) giving q_des from its seed"},
-    {"derivative_time_constant", ParamType::kDouble, "0.02", 0.0, 1.0, 0, nullptr, "s",
+    {"derivative_time_constant", ParamType::kDouble, "0.1", 0.0, 1.0, 0, nullptr, "s",
      "first-order filter on the error rate and on d(qdot_ind)/dt (0 = raw differences)"},
     {"pinv_damping", ParamType::kDouble, "1e-3", 0.0, 1.0, 0, nullptr, "",
      "lambda of the damped pseudo-inverse of the arm Jacobian"},
+    {"branch_jump", ParamType::kDouble, "0.3", 1e-3, 10.0, 0, nullptr, "rad",
+     "an IK solution seeded by q*_r this far from q in any joint is re-solved from the last q_des"},
     {"max_joint_error", ParamType::kDouble, "0.5", 1e-3, 10.0, 0, nullptr, "rad",
      "divergence guard: a joint further than this from q_des stops the arm"},
 };
@@ -77,6 +79,7 @@ class F3b final : public Controller {
         feedforward_(c.parameters().get_bool("feedforward")),
         filter_tau_(c.parameters().get_double("derivative_time_constant")),
         damping_(c.parameters().get_double("pinv_damping")),
+        branch_jump_(c.parameters().get_double("branch_jump")),
         max_error_(c.parameters().get_double("max_joint_error")) {
     if (model_ == nullptr) throw std::runtime_error("f3b needs the robot model (load it through a manifest)");
     const std::string& ik_name = c.parameters().get_string("ik");
@@ -132,9 +135,22 @@ class F3b final : public Controller {
     request.target = world_T_arm_base.inverse() * r.ee;
     request.seed = &r.q;
     Status status = ik_->solve(request, w.solutions, *w.ik_workspace);
-    if (status != Status::kOk) {  // retry from the last q_des; else keep the last q_des and say so
+    // Where the chassis is off its planned pose, the solution nearest q*_r can be another IK branch than the
+    // arm's (an elbow flip through full extension). Then, or when there is none, solve again from the last
+    // q_des and keep the branch the arm is on; failing both, the last q_des stays and the tick says so.
+    const bool jumped =
+        status == Status::kOk && (w.solutions.items[0].q - in.q).cwiseAbs().maxCoeff() > branch_jump_;
+    if (status != Status::kOk || jumped) {
+      const JointVector from_reference = w.solutions.items[0].q;
       request.seed = &w.q_des;
-      status = ik_->solve(request, w.solutions, *w.ik_workspace);
+      const Status retry = ik_->solve(request, w.solutions, *w.ik_workspace);
+      if (retry == Status::kOk) {
+        status = retry;
+      } else if (jumped) {
+        w.solutions.items[0].q = from_reference;
+      } else {
+        status = retry;
+      }
     }
     if (status == Status::kOk) w.q_des = w.solutions.items[0].q;
 
@@ -194,7 +210,7 @@ class F3b final : public Controller {
   const IkSolver* ik_ = nullptr;
   double kp_, ki_, kd_, n0_;
   bool feedforward_;
-  double filter_tau_, damping_, max_error_;
+  double filter_tau_, damping_, branch_jump_, max_error_;
 };
 
 const PluginDescriptor kPlugins[] = {describe<F3b>(

@@ -104,6 +104,12 @@ plugins:
     plugin: nullspace_interpolator
     kind: interpolator
     params: {delta_j: 3.0, steps: 7}
+  - name: plant                 # issue 6: the simulated heavy tracked chassis + arm servos, 1 kHz
+    plugin: tracked_plant
+    kind: plant
+  - name: base_mpc              # issue 6, Sec. III-D: the chassis tracks the optimised base path X*_base
+    plugin: base_mpc
+    kind: controller
   - name: f3b                   # Sec. III-D, Eq. (22)-(26): Kp 3.0, Kd 0.1, N0 -0.3 (Table I)
     plugin: f3b
     library: f3b_controller

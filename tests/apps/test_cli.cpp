@@ -298,3 +298,48 @@ TEST(Cli, PlanWithoutAWorldAvoidsNothingAndSaysItDidNotValidate) {
   EXPECT_TRUE(plan["validation"].is_null());
   EXPECT_EQ(plan["algorithm1"]["marked"], 0);
 }
+
+TEST(Cli, RunStopsTheArmOnASensorFaultAndLeavesCompleteFiles) {
+  const std::string dir = ::testing::TempDir() + "emma_cli_fault_" + std::to_string(getpid());
+  const Result r = run("run " + kUr5e + " " + kSource + "/tests/data/good/run_sensor_fault.yaml -o " + dir);
+  EXPECT_EQ(r.exit_code, 6) << r.out << r.err;
+  EXPECT_NE(r.out.find("base pose measurement is NaN"), std::string::npos) << r.out;
+  const std::vector<std::string> lines = read_lines(dir + "/trajectory.csv");
+  ASSERT_EQ(lines.size(), 1u + 1001u);  // header, then every tick from 0 to the fault at 1.000 s
+  EXPECT_EQ(lines[0].rfind("t,ee_x,ee_y,ee_z,ee_roll,ee_pitch,ee_yaw,ref_x", 0), 0u) << lines[0];
+  EXPECT_EQ(lines.back().rfind("1.0000,", 0), 0u) << lines.back();
+  std::ifstream json(dir + "/metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(json);
+  EXPECT_FALSE(m["success"].get<bool>());
+  EXPECT_EQ(m["run"]["status"], "diverged");
+  EXPECT_NEAR(m["run"]["stop_time_s"].get<double>(), 1.0, 1e-9);
+  EXPECT_TRUE(m["collisions"]["collision_free"].get<bool>());
+}
+
+TEST(Cli, RunWritesTheAblationTableWithEveryVariant) {
+  const std::string dir = ::testing::TempDir() + "emma_cli_ablation_" + std::to_string(getpid());
+  const Result r = run("run " + kUr5e + " " + kSource + "/scenarios/ablation_glass_holding.yaml -o " + dir);
+  EXPECT_EQ(r.exit_code == 0 || r.exit_code == 6, true) << r.err;
+  const std::vector<std::string> table = read_lines(dir + "/table.md");
+  for (const char* variant : {"| F3B-P3 |", "| F3B-P1 |", "| FB-P3 |", "| FB-P1 |"}) {
+    bool found = false;
+    for (const std::string& line : table) found = found || line.rfind(variant, 0) == 0;
+    EXPECT_TRUE(found) << variant;
+    const std::string name = std::string(variant).substr(2, std::string(variant).size() - 4);
+    std::ifstream json(dir + "/" + name + "/metrics.json");
+    ASSERT_TRUE(json.good()) << name;
+    const nlohmann::json m = nlohmann::json::parse(json);
+    EXPECT_GT(m["ee_motion"]["p_max_m"].get<double>(), 0.0) << name;
+  }
+}
+
+TEST(Cli, RunWithAnUnknownControllerSaysWhichAndWhere) {
+  const std::string dir = ::testing::TempDir() + "emma_cli_badrun_" + std::to_string(getpid());
+  const Result r =
+      run("run " + kUr5e + " " + kSource + "/tests/data/bad/scenario_run_unknown_controller.yaml -o " + dir);
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(
+      r.err.find("scenario_run_unknown_controller.yaml:15:19: field 'execution.arm_controller': 'f3bb'"),
+      std::string::npos)
+      << r.err;
+}

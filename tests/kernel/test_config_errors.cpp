@@ -7,8 +7,8 @@
 #include <regex>
 
 #include "emma/kernel/errors.hpp"
-#include "emma/kernel/robot.hpp"
 #include "emma/kernel/planner.hpp"
+#include "emma/kernel/robot.hpp"
 #include "emma/kernel/scenario.hpp"
 
 namespace emma {
@@ -57,6 +57,7 @@ TEST_P(BadConfig, FailsWithFileLineAndField) {
       const std::unique_ptr<Robot> robot = load_robot(scenario);
       // A task that does not fit the robot is found before any planning work.
       if (scenario.task) Planner(*robot).plan(*scenario.task, false);
+      if (scenario.execution) check_execution(*scenario.execution, *robot);
     } else {
       Robot::load(file.string());
     }

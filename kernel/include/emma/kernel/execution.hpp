@@ -54,7 +54,7 @@ struct ExecutionSettings {
   std::string arm_controller = "f3b";   // Controller instance on the arm channel
   double control_rate = 1000.0;         // Hz, controller ticks and log rate (a divisor of the plant rate)
   double settle = 2.0;                  // s run on after the reference ends
-  double twist_filter = 0.02;           // s, time constant of the chassis twist estimate from poses
+  double twist_window = 0.05;           // s, window of the chassis twist estimate from measured poses
   double metrics_rate = 100.0;          // Hz, the EE signal the metrics differentiate
   double speed_floor = 0.05;            // m/s, curvature only where the EE is at least this fast
   double collision_check_rate = 20.0;   // Hz, FCL checks along the executed run
@@ -64,7 +64,7 @@ struct ExecutionSettings {
   SwingReference swing_reference;
   std::vector<ExecutionVariant> variants;  // empty: one run with arm_controller
   SensorFault fault;
-  SourceLocation where;
+  SourceLocation where, plant_where, base_where, arm_where;  // of the section and of the instance names
 };
 
 // One control tick of a run, as logged.
@@ -93,6 +93,10 @@ struct RunResult {
   ControllerTiming base_timing, arm_timing;
   double wall_seconds = 0.0;
 };
+
+// Checks, before any long work, that the section's instances exist in the robot with the right kind and
+// channel (plant, base and arm controllers, every variant's); throws ConfigError at the offending field.
+EMMA_API void check_execution(const ExecutionSettings& settings, const Robot& robot);
 
 // The timed reference the run tracks when `swing` is set. Needs an IkSolver for the joints (any instance);
 // throws Error if the posture's pose cannot be held at some yaw.

@@ -1,0 +1,2 @@
+emma_add_plugin(tracked_plant SOURCES tracked_plant.cpp)
+emma_install_plugin(tracked_plant)

@@ -1,0 +1,15 @@
+# expect: line=15 field=execution.arm_controller message='f3bb' is not an enabled controller instance
+# execution.arm_controller names no controller of the manifest: found before planning or running.
+name: unknown arm controller
+robot: ../../../robots/raigor_ur5e/manifest.yaml
+seed: 1
+world:
+  resolution: 0.05
+  bounds: {min: [-2.0, -2.0, -0.1], max: [2.0, 2.0, 1.5]}
+  obstacles:
+    - {type: box, name: crate, position: [1.6, 0.0, 0.3], size: [0.3, 0.3, 0.6]}
+execution:
+  reference: swing
+  swing: {base: [0.0, 0.0, 0.0], arm_posture: [0.0, -1.2, 1.6, -0.4, 1.5708, 0.0], duration_s: 3.0}
+  settle_s: 0.0
+  arm_controller: f3bb
