@@ -49,8 +49,13 @@ case "$mode" in
   demo)
     build build -DCMAKE_BUILD_TYPE=Release
     ./build/bin/emma info robots/raigor_ur5e/manifest.yaml
-    # The main job so far: plan the default scenario (paper Sec. IV-B) into out/ (path.csv, plan.json).
+    # The main job so far: plan the default scenario (paper Sec. IV-B) into out/ (path.csv, plan.json), then
+    # the control ablation of Sec. V-C closed loop into out/ablation/ (table.md, per-variant trajectory.csv
+    # and metrics.json).
     ./build/bin/emma plan robots/raigor_ur5e/manifest.yaml scenarios/grasping_during_locomotion.yaml -o out
+    # Exit 6 says a variant missed the scenario's 2 cm hold: the feedback-only ones do, which is the point.
+    ./build/bin/emma run robots/raigor_ur5e/manifest.yaml scenarios/ablation_glass_holding.yaml -o out/ablation ||
+      test $? -eq 6
     ;;
   test)
     build build -DCMAKE_BUILD_TYPE=Release -DEMMA_WARNINGS_AS_ERRORS=ON
