@@ -23,7 +23,6 @@ execution:
     period_s: 10.0
     duration_s: 15.0
   settle_s: 0.0
-  twist_window_s: 0.1                           # s: chassis twist from 100 ms of motion capture (README)
   position_tolerance: 0.02                      # m: the glass is held within 2 cm ...
   orientation_tolerance: 0.05                   # rad: ... and within 3 degrees of level
   variants:
@@ -31,7 +30,7 @@ execution:
     - {name: F3B-P1, arm_controller: f3b, params: {kp: 1.0}}
     - {name: FB-P3, arm_controller: fb, params: {kp: 3.0}}
     - {name: FB-P1, arm_controller: fb, params: {kp: 1.0}}
-    # The Eq. (26) choice (PAPER_NOTES 11): n0 is a lead time on the compensation. Without it, and with a lead
-    # matched to this loop's delays (10 ms motion-capture latency + half the 100 ms twist window + 20 ms servo).
+    # The Eq. (26) choice (PAPER_NOTES 11): n0 is a lead time on the compensation. Without it, and with a
+    # shorter lead.
     - {name: F3B-P3-no-DFF, arm_controller: f3b, params: {kp: 3.0, n0: 0.0}}
     - {name: F3B-P3-N0-0.08, arm_controller: f3b, params: {kp: 3.0, n0: -0.08}}

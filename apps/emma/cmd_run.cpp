@@ -69,6 +69,7 @@ Json metrics_json(const Scenario& scenario, const ExecutionSettings& e, const st
   j["settings"] = {{"control_rate_hz", e.control_rate},
                    {"settle_s", e.settle},
                    {"twist_window_s", e.twist_window},
+                   {"twist_from", e.twist_from_poses ? "poses" : "measurement"},
                    {"metrics_rate_hz", e.metrics_rate},
                    {"collision_check_rate_hz", e.collision_check_rate},
                    {"position_tolerance_m", e.position_tolerance},

@@ -29,6 +29,11 @@ struct PlantMeasurement {
   Eigen::Isometry3d world_T_chassis = Eigen::Isometry3d::Identity();  // as a motion-capture system reports it
   JointVector q;                                                      // encoders
   JointVector qdot;
+  // The chassis twist (world frame, at the chassis origin) as an on-board IMU fused with track odometry
+  // reports it: what a controller's feedforward should use rather than differentiated poses. Only when
+  // has_twist; a plant without such a sensor leaves it false and the loop estimates the twist from poses.
+  Twist chassis_twist = Twist::Zero();
+  bool has_twist = false;
 };
 
 class EMMA_INTERFACE Plant : public Plugin {

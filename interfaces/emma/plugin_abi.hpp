@@ -31,7 +31,7 @@ class PluginContext;
 
 // Bumped whenever LibraryDescriptor, PluginDescriptor, ParamSpec, PluginContext or any interface class
 // changes layout or meaning.
-inline constexpr std::uint32_t kPluginAbiVersion = 1;
+inline constexpr std::uint32_t kPluginAbiVersion = 2;  // 2: PlantMeasurement carries a twist
 
 // Encodes the C++ standard library ABI the library was built against (libstdc++ dual ABI switch).
 #if defined(_GLIBCXX_USE_CXX11_ABI)

@@ -209,7 +209,8 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
     if (pose_ok) estimator.add(measured.world_T_chassis);
     input.t = t;
     input.world_T_chassis = measured.world_T_chassis;
-    input.chassis_twist = estimator.twist();
+    input.chassis_twist =
+        measured.has_twist && !settings.twist_from_poses ? measured.chassis_twist : estimator.twist();
     input.q = measured.q;
     input.qdot = measured.qdot;
 

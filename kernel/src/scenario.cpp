@@ -93,8 +93,9 @@ std::shared_ptr<const PlanTask> parse_task(const yaml::Field& f) {
 std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
   f.expect_map();
   f.check_keys({"plant", "base_controller", "arm_controller", "control_rate_hz", "settle_s", "twist_window_s",
-                "metrics_rate_hz", "speed_floor", "collision_check_rate_hz", "position_tolerance",
-                "orientation_tolerance", "reference", "swing", "variants", "sensor_fault"});
+                "twist_from", "metrics_rate_hz", "speed_floor", "collision_check_rate_hz",
+                "position_tolerance", "orientation_tolerance", "reference", "swing", "variants",
+                "sensor_fault"});
   auto e = std::make_shared<ExecutionSettings>();
   e->where = f.where();
   if (f.has("plant")) {
@@ -119,6 +120,12 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
   positive("collision_check_rate_hz", e->collision_check_rate);
   positive("position_tolerance", e->position_tolerance);
   positive("orientation_tolerance", e->orientation_tolerance);
+  if (f.has("twist_from")) {
+    const std::string from = f.child("twist_from").as_string();
+    if (from != "measurement" && from != "poses")
+      f.child("twist_from").fail("twist_from must be measurement or poses");
+    e->twist_from_poses = from == "poses";
+  }
   if (f.has("settle_s")) {
     e->settle = f.child("settle_s").as_double();
     if (!(e->settle >= 0.0)) f.child("settle_s").fail("settle_s must be >= 0");

@@ -110,6 +110,12 @@ const ParamSpec kParams[] = {
     {"mocap_latency", ParamType::kDouble, "0.01", 0.0, 1.0, 0, nullptr, "s",
      "age of the motion-capture pose when it arrives (capture, processing and network), rounded to whole "
      "steps"},
+    {"imu_twist", ParamType::kBool, "true", 0, 0, 0, nullptr, "",
+     "report the chassis twist as an on-board IMU + track odometry would (false: poses only)"},
+    {"imu_linear_noise", ParamType::kDouble, "0.005", 0.0, 10.0, 0, nullptr, "m/s",
+     "standard deviation per axis of the reported linear velocity (a fused odometry/IMU estimate)"},
+    {"imu_angular_noise", ParamType::kDouble, "0.002", 0.0, 10.0, 0, nullptr, "rad/s",
+     "standard deviation per axis of the reported angular velocity (a MEMS gyro, ~0.1 deg/s at 1 kHz)"},
     {"encoder_noise", ParamType::kDouble, "0.0", 0.0, 1.0, 0, nullptr, "rad",
      "standard deviation of the joint-position readings before quantisation (UR encoders: quantisation "
      "dominates)"},
@@ -230,6 +236,9 @@ class TrackedPlant final : public Plant {
     mocap_position_noise_ = p.get_double("mocap_position_noise");
     mocap_angle_noise_ = p.get_double("mocap_angle_noise");
     latency_steps_ = static_cast<std::size_t>(std::llround(p.get_double("mocap_latency") / dt_));
+    imu_twist_ = p.get_bool("imu_twist");
+    imu_linear_noise_ = p.get_double("imu_linear_noise");
+    imu_angular_noise_ = p.get_double("imu_angular_noise");
     encoder_noise_ = p.get_double("encoder_noise");
     encoder_resolution_ = p.get_double("encoder_resolution");
     encoder_velocity_noise_ = p.get_double("encoder_velocity_noise");
@@ -500,6 +509,17 @@ class TrackedPlant final : public Plant {
       if (angle > 0.0)
         m.world_T_chassis.linear() = Eigen::AngleAxisd(angle, e / angle).toRotationMatrix() * seen.linear();
     }
+    // The IMU/odometry twist: current (no latency), with its own noise.
+    m.has_twist = imu_twist_;
+    m.chassis_twist = ws.twist;
+    if (imu_twist_) {
+      for (int i = 0; i < 3; ++i) {
+        if (imu_linear_noise_ > 0.0) m.chassis_twist[i] += imu_linear_noise_ * random.normal();
+        if (imu_angular_noise_ > 0.0) m.chassis_twist[3 + i] += imu_angular_noise_ * random.normal();
+      }
+    } else {
+      m.chassis_twist.setZero();
+    }
     const int n = static_cast<int>(ws.q.size());
     m.q = ws.q;
     m.qdot = ws.qdot;
@@ -522,6 +542,8 @@ class TrackedPlant final : public Plant {
   double mocap_position_noise_ = 0.0, mocap_angle_noise_ = 0.0;
   std::size_t latency_steps_ = 0;
   double encoder_noise_ = 0.0, encoder_resolution_ = 0.0, encoder_velocity_noise_ = 0.0;
+  bool imu_twist_ = true;
+  double imu_linear_noise_ = 0.0, imu_angular_noise_ = 0.0;
   std::vector<ContactPoint> contact_;
 };
 

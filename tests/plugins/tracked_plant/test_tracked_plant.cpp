@@ -527,6 +527,33 @@ TEST(TrackedPlant, SensorNoiseHasTheConfiguredSpreadAndEncodersAreQuantised) {
   }
 }
 
+// The IMU/odometry twist: the true twist now (no motion-capture latency) with its configured spread; off, the
+// measurement says it has none.
+TEST(TrackedPlant, TheImuTwistIsTheTrueTwistWithItsNoise) {
+  Sim s = load();
+  const double sigma_v = parameter(s, "imu_linear_noise"), sigma_w = parameter(s, "imu_angular_noise");
+  ASSERT_GT(sigma_v, 0.0);
+  s.command.v = 0.3;
+  s.command.omega = 0.2;
+  s.run(2.0);
+  double sum_v = 0.0, sum_w = 0.0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    ASSERT_EQ(s.step(), Status::kOk);
+    ASSERT_TRUE(s.measurement.has_twist);
+    const Twist e = s.measurement.chassis_twist - s.state.chassis_twist;
+    sum_v += e.head<3>().squaredNorm();
+    sum_w += e.tail<3>().squaredNorm();
+  }
+  EXPECT_NEAR(std::sqrt(sum_v / (3 * n)), sigma_v, 0.03 * sigma_v);
+  EXPECT_NEAR(std::sqrt(sum_w / (3 * n)), sigma_w, 0.03 * sigma_w);
+  Sim off = load({{"imu_twist", "false"}});
+  off.command.v = 0.3;
+  off.run(0.5);
+  EXPECT_FALSE(off.measurement.has_twist);
+  EXPECT_EQ(off.measurement.chassis_twist.norm(), 0.0);
+}
+
 TEST(TrackedPlant, NonFiniteCommandsAreRejectedAndChangeNothing) {
   Sim s = load();
   s.command.v = 0.3;

@@ -54,7 +54,8 @@ struct ExecutionSettings {
   std::string arm_controller = "f3b";   // Controller instance on the arm channel
   double control_rate = 1000.0;         // Hz, controller ticks and log rate (a divisor of the plant rate)
   double settle = 2.0;                  // s run on after the reference ends
-  double twist_window = 0.05;           // s, window of the chassis twist estimate from measured poses
+  double twist_window = 0.1;            // s, window of the twist estimated from measured poses
+  bool twist_from_poses = false;        // true: estimate even when the plant reports a twist (IMU)
   double metrics_rate = 100.0;          // Hz, the EE signal the metrics differentiate
   double speed_floor = 0.05;            // m/s, curvature only where the EE is at least this fast
   double collision_check_rate = 20.0;   // Hz, FCL checks along the executed run
