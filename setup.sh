@@ -53,7 +53,8 @@ case "$mode" in
     # the control ablation of Sec. V-C closed loop into out/ablation/ (table.md, per-variant trajectory.csv
     # and metrics.json).
     ./build/bin/emma plan robots/raigor_ur5e/manifest.yaml scenarios/grasping_during_locomotion.yaml -o out
-    # Exit 6 says a variant missed the scenario's 2 cm hold: the feedback-only ones do, which is the point.
+    # Exit 6 says a variant missed the scenario's 2 cm hold: the feedback-only ones and F3B at Table I's N0
+    # do (README, "Closed-loop runs").
     ./build/bin/emma run robots/raigor_ur5e/manifest.yaml scenarios/ablation_glass_holding.yaml -o out/ablation ||
       test $? -eq 6
     ;;
