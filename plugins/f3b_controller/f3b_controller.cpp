@@ -1,21 +1,20 @@
 // Plugin f3b (Controller, arm channel): the feedforward-feedback arm controller of the paper's isolated
 // holistic control (Sec. III-D, Eq. 22-26). Each tick:
-//   q_des   iterative IK (an IkSolver of the manifest, dls_ik by default) of the reference EE pose seen from
-//   the
-//           measured SE(3) chassis pose, seeded by the planned joints q*_r (Sec. III-D);
-//   u_fb    PID on q_err = q_des - q (Eq. 25; Kp, Kd of Table I, Ki 0 by default);
-//   u_ff    minus the joint-space image of the EE velocity the chassis induces (Eq. 22-23), plus the
-//   derivative
-//           term of Eq. (26) with gain N0, plus the joint image of the reference's own EE velocity (see
-//           below);
-//   qdot    u_fb + u_ff (Eq. 24), scaled down as a whole to the joint speed limits.
+//  * q_des: iterative IK (an IkSolver of the manifest, dls_ik by default) of the reference EE pose seen from
+//    the measured SE(3) chassis pose, seeded by the planned joints q*_r (Sec. III-D);
+//  * u_fb: PID on q_err = q_des - q (Eq. 25; Kp, Kd of Table I, Ki 0 by default);
+//  * u_ff: minus the joint-space image of the EE velocity the chassis induces (Eq. 22-23), plus the
+//    derivative term of Eq. (26) with gain N0, plus the joint image of the reference's own EE velocity;
+//  * qdot = u_fb + u_ff (Eq. 24), scaled down as a whole to the joint speed limits.
 // With `feedforward: false` it is the FB controller of the ablation (Sec. V-C): u_fb alone.
 //
 // Choices where the paper is silent (PAPER_NOTES 10-11):
 //  * Sign: v_ind is the EE velocity the base causes; the arm cancels it, so u_ff carries -qdot_ind.
 //  * Eq. (26): u_ff = -qdot_ind + N0 * d(qdot_ind)/dt, i.e. -(qdot_ind + 0.3 s * its derivative) for
-//    N0 = -0.3: a lead of |N0| seconds on the compensation, which makes up for the servo lag, the sensor
+//    N0 = -0.3: a lead of |N0| seconds on the compensation, to make up for the servo lag, the sensor
 //    latency and the twist filter. The derivative is a filtered difference (derivative_time_constant).
+//  * The measured chassis twist passes a first-order filter (twist_time_constant) before Eq. (22): it goes
+//    straight to the joints, and so would its sensor noise.
 //  * The paper feeds forward only the base-induced velocity; on a moving reference (EE travelling with the
 //    chassis) that alone would cancel the very motion the plan asks for and leave the feedback to drag the EE
 //    along. So the relative twist is mapped: qdot_ff = J^-1 R^T (v_ref - v_ind). Where the EE is held
@@ -48,6 +47,8 @@ const ParamSpec kParams[] = {
      "IkSolver instance (listed earlier in the manifest) giving q_des from its seed"},
     {"derivative_time_constant", ParamType::kDouble, "0.1", 0.0, 1.0, 0, nullptr, "s",
      "first-order filter on the error rate and on d(qdot_ind)/dt (0 = raw differences)"},
+    {"twist_time_constant", ParamType::kDouble, "0.02", 0.0, 1.0, 0, nullptr, "s",
+     "first-order filter on the measured chassis twist before Eq. (22) (0 = none): trades lag for noise"},
     {"pinv_damping", ParamType::kDouble, "1e-3", 0.0, 1.0, 0, nullptr, "",
      "lambda of the damped pseudo-inverse of the arm Jacobian"},
     {"branch_jump", ParamType::kDouble, "0.3", 1e-3, 10.0, 0, nullptr, "rad",
@@ -64,6 +65,7 @@ class F3bWorkspace final : public Workspace {
   ReferenceSample reference;
   PathView path;
   JointVector q_des, error, error_rate, integral, qdot_ind, qdot_ind_rate;
+  Twist twist = Twist::Zero();  // the measured chassis twist, filtered
   double last_t = 0.0;
   bool started = false;
 };
@@ -78,6 +80,7 @@ class F3b final : public Controller {
         n0_(c.parameters().get_double("n0")),
         feedforward_(c.parameters().get_bool("feedforward")),
         filter_tau_(c.parameters().get_double("derivative_time_constant")),
+        twist_tau_(c.parameters().get_double("twist_time_constant")),
         damping_(c.parameters().get_double("pinv_damping")),
         branch_jump_(c.parameters().get_double("branch_jump")),
         max_error_(c.parameters().get_double("max_joint_error")) {
@@ -174,8 +177,12 @@ class F3b final : public Controller {
       model_->fk_jacobian(in.q, chassis_T_ee, jacobian, JacobianFrame::kChassis);
       chassis_T_ee = model_->chassis_T_arm_base() * chassis_T_ee;
       const Eigen::Matrix3d chassis_R_world = in.world_T_chassis.linear().transpose();
-      const Eigen::Vector3d linear = chassis_R_world * in.chassis_twist.head<3>();
-      const Eigen::Vector3d angular = chassis_R_world * in.chassis_twist.tail<3>();
+      if (!w.started)
+        w.twist = in.chassis_twist;
+      else if (dt > 0.0)
+        w.twist += dt / (twist_tau_ + dt) * (in.chassis_twist - w.twist);
+      const Eigen::Vector3d linear = chassis_R_world * w.twist.head<3>();
+      const Eigen::Vector3d angular = chassis_R_world * w.twist.tail<3>();
       Twist induced;
       induced << linear + angular.cross(chassis_T_ee.translation()), angular;
       Twist reference;
@@ -210,7 +217,7 @@ class F3b final : public Controller {
   const IkSolver* ik_ = nullptr;
   double kp_, ki_, kd_, n0_;
   bool feedforward_;
-  double filter_tau_, damping_, branch_jump_, max_error_;
+  double filter_tau_, twist_tau_, damping_, branch_jump_, max_error_;
 };
 
 const PluginDescriptor kPlugins[] = {describe<F3b>(
