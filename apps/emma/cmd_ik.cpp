@@ -26,9 +26,6 @@ struct IkOptions {
   std::string output;
 };
 
-// Exit code when no solution exists for --pose (the JSON still says why).
-constexpr int kExitNoSolution = 4;
-
 struct Branch {
   const char* shoulder;
   const char* elbow;

@@ -17,8 +17,6 @@
 namespace emma::cli {
 namespace {
 
-constexpr int kExitInfeasible = 5;
-
 struct PlanOptions {
   std::string manifest;
   std::string scenario;

@@ -22,9 +22,6 @@
 namespace emma::cli {
 namespace {
 
-constexpr int kExitInfeasible = 5;
-constexpr int kExitRunFailed = 6;
-
 struct RunOptions {
   std::string manifest;
   std::string scenario;

@@ -5,6 +5,14 @@
 
 namespace emma::cli {
 
+// Exit codes beyond 0 (ok), 1 (a configuration or input error) and 2 (a usage error); README, "The command
+// line".
+inline constexpr int kExitNoSolution = 4;  // ik: no solution for --pose (the JSON still says why)
+inline constexpr int kExitInfeasible =
+    5;  // plan, run: the plan is infeasible (the best path is still written)
+inline constexpr int kExitRunFailed =
+    6;  // run: a run missed its success criteria (its files are still written)
+
 void add_info_command(CLI::App& app);
 void add_fk_command(CLI::App& app);
 void add_ik_command(CLI::App& app);

@@ -57,6 +57,12 @@ const ParamSpec kParams[] = {
      "divergence guard: a joint further than this from q_des stops the arm"},
 };
 
+// One step of a first-order low-pass filter (time constant tau) of x towards target over dt.
+template <class X, class Target>
+void low_pass(X& x, const Target& target, double dt, double tau) {
+  x += dt / (tau + dt) * (target - x);
+}
+
 class F3bWorkspace final : public Workspace {
  public:
   std::unique_ptr<Workspace> ik_workspace;
@@ -136,33 +142,26 @@ class F3b final : public Controller {
     // q_des: iterative IK from the reference EE pose and the measured base, seeded by q*_r (Sec. III-D).
     IkRequest request;
     request.target = world_T_arm_base.inverse() * r.ee;
-    request.seed = &r.q;
-    Status status = ik_->solve(request, w.solutions, *w.ik_workspace);
+    const auto solve_from = [&](const JointVector& seed) {
+      request.seed = &seed;
+      return ik_->solve(request, w.solutions, *w.ik_workspace) == Status::kOk;
+    };
     // Where the chassis is off its planned pose, the solution nearest q*_r can be another IK branch than the
     // arm's (an elbow flip through full extension). Then, or when there is none, solve again from the last
     // q_des and keep the branch the arm is on; failing both, the last q_des stays and the tick says so.
-    const bool jumped =
-        status == Status::kOk && (w.solutions.items[0].q - in.q).cwiseAbs().maxCoeff() > branch_jump_;
-    if (status != Status::kOk || jumped) {
-      const JointVector from_reference = w.solutions.items[0].q;
-      request.seed = &w.q_des;
-      const Status retry = ik_->solve(request, w.solutions, *w.ik_workspace);
-      if (retry == Status::kOk) {
-        status = retry;
-      } else if (jumped) {
-        w.solutions.items[0].q = from_reference;
-      } else {
-        status = retry;
-      }
+    bool solved = solve_from(r.q);
+    JointVector q_des = w.solutions.items[0].q;
+    if ((!solved || (q_des - in.q).cwiseAbs().maxCoeff() > branch_jump_) && solve_from(w.q_des)) {
+      q_des = w.solutions.items[0].q;
+      solved = true;
     }
-    if (status == Status::kOk) w.q_des = w.solutions.items[0].q;
+    if (solved) w.q_des = q_des;
 
     // Feedback, Eq. (25): PID on q_err with the filtered error rate.
     const double dt = w.started ? in.t - w.last_t : 0.0;
-    const double blend = dt > 0.0 ? dt / (filter_tau_ + dt) : 0.0;
     const JointVector error = w.q_des - in.q;
     if (dt > 0.0) {
-      w.error_rate += blend * ((error - w.error) / dt - w.error_rate);
+      low_pass(w.error_rate, (error - w.error) / dt, dt, filter_tau_);
       w.integral += dt * error;
     }
     w.error = error;
@@ -180,7 +179,7 @@ class F3b final : public Controller {
       if (!w.started)
         w.twist = in.chassis_twist;
       else if (dt > 0.0)
-        w.twist += dt / (twist_tau_ + dt) * (in.chassis_twist - w.twist);
+        low_pass(w.twist, in.chassis_twist, dt, twist_tau_);
       const Eigen::Vector3d linear = chassis_R_world * w.twist.head<3>();
       const Eigen::Vector3d angular = chassis_R_world * w.twist.tail<3>();
       Twist induced;
@@ -193,7 +192,7 @@ class F3b final : public Controller {
       const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> factor(jjt);
       const JointVector qdot_ind = jacobian.transpose() * factor.solve(induced);
       const JointVector qdot_ref = jacobian.transpose() * factor.solve(reference);
-      if (dt > 0.0) w.qdot_ind_rate += blend * ((qdot_ind - w.qdot_ind) / dt - w.qdot_ind_rate);
+      if (dt > 0.0) low_pass(w.qdot_ind_rate, (qdot_ind - w.qdot_ind) / dt, dt, filter_tau_);
       w.qdot_ind = qdot_ind;
       // Eq. (24), (26): the compensation with its derivative lead, and the reference's own motion.
       command += qdot_ref - qdot_ind + n0_ * w.qdot_ind_rate;
@@ -209,7 +208,7 @@ class F3b final : public Controller {
     }
     out.qdot_command = scale * command;
     out.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return status == Status::kOk ? Status::kOk : Status::kNotConverged;
+    return solved ? Status::kOk : Status::kNotConverged;
   }
 
  private:

@@ -5,7 +5,6 @@
 
 #include <map>
 
-#include "emma/ik_solver.hpp"
 #include "emma/kernel/metrics.hpp"
 #include "emma/kernel/planner.hpp"
 #include "emma/kernel/scenario.hpp"
@@ -62,30 +61,16 @@ TEST(Execution, AblationOrderingAsInThePaper) {
 }
 
 // A reference with the EE held in the world while the chassis stands for 1 s, then drives straight at
-// 0.1 m/s (a step in base velocity through the plant's lag); the joints by IK from the previous ones.
+// 0.1 m/s (a step in base velocity through the plant's lag).
 Path step_reference(const Robot& robot, const JointVector& q0) {
-  const RobotModel& model = robot.model();
-  const auto* ik = robot.find<IkSolver>("iterative_ik");
-  const std::unique_ptr<Workspace> ws = ik->make_workspace();
-  const Eigen::Isometry3d ee = model.ee_pose_world(Eigen::Isometry3d::Identity(), q0);
-  Path path;
-  JointVector q = q0;
-  IkSolutions solutions;
-  for (int k = 0; k <= 300; ++k) {
-    Waypoint w;
-    w.t = 0.01 * k;
-    w.base.x = 0.1 * std::max(0.0, w.t - 1.0);
-    w.ee = ee;
-    w.flags = kWaypointFixed;
-    IkRequest request;
-    request.target = (to_isometry(w.base) * model.chassis_T_arm_base()).inverse() * ee;
-    request.seed = &q;
-    EXPECT_EQ(ik->solve(request, solutions, *ws), Status::kOk);
-    q = solutions.items[0].q;
-    w.q = q;
-    path.push_back(w);
-  }
-  return path;
+  std::vector<double> times;
+  for (int k = 0; k <= 300; ++k) times.push_back(0.01 * k);
+  return held_ee_path(
+      robot, std::vector<double>(q0.data(), q0.data() + q0.size()), times,
+      [](double t) {
+        return Pose2{0.1 * std::max(0.0, t - 1.0), 0.0, 0.0};
+      },
+      "step reference");
 }
 
 TEST(Execution, FeedforwardRejectsABaseVelocityStepFasterThanFeedback) {

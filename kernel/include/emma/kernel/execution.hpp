@@ -99,8 +99,15 @@ struct RunResult {
 // channel (plant, base and arm controllers, every variant's); throws ConfigError at the offending field.
 EMMA_API void check_execution(const ExecutionSettings& settings, const Robot& robot);
 
-// The timed reference the run tracks when `swing` is set. Needs an IkSolver for the joints (any instance);
-// throws Error if the posture's pose cannot be held at some yaw.
+// A timed reference that holds the EE, at the pose the arm `posture` gives at base_at(times[0]), while the
+// chassis follows base_at(t) (every waypoint fixed, Eq. 13). The joints come from the manifest's first
+// IkSolver, each seeded by the previous waypoint's, so the joint path is continuous. Throws Error naming
+// `what` and the time where the pose cannot be held.
+EMMA_API Path held_ee_path(const Robot& robot, const std::vector<double>& posture,
+                           const std::vector<double>& times, const std::function<Pose2(double)>& base_at,
+                           const std::string& what);
+
+// The timed reference the run tracks when `swing` is set: held_ee_path along the swing.
 EMMA_API Path swing_reference_path(const Robot& robot, const SwingReference& swing);
 
 // Runs plant and controllers closed loop on `reference` (timed, t from 0) with the arm controller
