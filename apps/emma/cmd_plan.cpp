@@ -69,6 +69,10 @@ Json plan_json(const Scenario& scenario, const Robot& robot, const PlanTask& tas
                {"step_m", task.step},
                {"v_max_m_per_s", task.v_max},
                {"omega_max_rad_per_s", task.omega_max},
+               {"ee_v_max_m_per_s", task.ee_v_max},
+               {"ee_omega_max_rad_per_s", task.ee_omega_max},
+               {"ee_a_max_m_per_s2", task.ee_a_max},
+               {"base_a_max_m_per_s2", task.base_a_max},
                {"hold_last", task.hold_last},
                {"solver", task.solver},
                {"arm_posture_rad", task.arm_posture},
@@ -128,7 +132,8 @@ Json plan_json(const Scenario& scenario, const Robot& robot, const PlanTask& tas
   j["algorithm2"] = {{"status", to_string(r.interpolation.status)},
                      {"segments_refined", r.interpolation.segments_refined},
                      {"waypoints_inserted", r.interpolation.waypoints_inserted},
-                     {"segments_failed", r.interpolation.segments_failed}};
+                     {"segments_failed", r.interpolation.segments_failed},
+                     {"segments_sliding", r.interpolation.segments_sliding}};
   const ConstraintReport& k = r.constraints;
   j["constraints"] = {
       {"max_inequality", k.max_inequality == -HUGE_VAL ? Json(nullptr) : Json(k.max_inequality)},
@@ -139,6 +144,11 @@ Json plan_json(const Scenario& scenario, const Robot& robot, const PlanTask& tas
       {"max_joint_step_rad", k.max_joint_step},
       {"max_joint_speed_over_limit", k.max_joint_speed_ratio},
       {"max_base_speed_m_per_s", k.max_base_speed},
+      {"max_ee_speed_m_per_s", k.max_ee_speed},
+      {"max_ee_acceleration_m_per_s2", k.max_ee_acceleration},
+      {"max_base_acceleration_m_per_s2", k.max_base_acceleration},
+      {"max_base_sideways_step_m", k.max_base_sideways},
+      {"base_sideways_total_m", k.base_sideways_total},
       {"joint_limit_violations", k.joint_limit_violations}};
   // null when the scenario has no world: nothing was checked.
   j["validation_initial_path"] = r.validated ? validation_json(r.initial_validation) : Json(nullptr);
@@ -184,8 +194,12 @@ void run_plan(const PlanOptions& o) {
   fmt::print("solver      {}: {} rounds, {} iterations, cost {:.6g} -> {:.6g} ({})\n", r.solver_name,
              r.optimisation_rounds, r.solver_iterations, r.terms.empty() ? 0.0 : r.solver.initial_cost,
              r.solver.final_cost, r.solver.stop_reason);
-  fmt::print("alg. 2      {} segments refined, {} waypoints inserted\n", r.interpolation.segments_refined,
-             r.interpolation.waypoints_inserted);
+  fmt::print("alg. 2      {} segments refined, {} waypoints inserted{}\n", r.interpolation.segments_refined,
+             r.interpolation.waypoints_inserted,
+             r.interpolation.segments_sliding == 0
+                 ? std::string()
+                 : fmt::format("; {} only with the base sliding sideways (not drivable exactly)",
+                               r.interpolation.segments_sliding));
   if (r.validated) {
     fmt::print("clearance   EE {:.3f} m, arm {:.3f} m, base {:.3f} m (FCL)\n",
                clearance(r.validation, BodyPart::kEndEffector), clearance(r.validation, BodyPart::kArm),

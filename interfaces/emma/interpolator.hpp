@@ -11,7 +11,8 @@ struct InterpolationReport {
   Status status = Status::kOk;
   int segments_refined = 0;
   int waypoints_inserted = 0;
-  int segments_failed = 0;  // left unrefined (status says why): the rest of the path is still refined
+  int segments_failed = 0;   // left unrefined (status says why): the rest of the path is still refined
+  int segments_sliding = 0;  // refined only by letting the base slide sideways (not drivable exactly)
 };
 
 class EMMA_INTERFACE Interpolator : public Plugin {

@@ -211,24 +211,70 @@ struct Planner::Impl {
     return report;
   }
 
-  // Times each segment at the slowest of: the base at v_max, its yaw at omega_max, every joint at its URDF
-  // speed limit (PAPER_NOTES 14), and, between two of the task's waypoints, the nominal step / v_max the
-  // optimisation assumed (Eq. 9). Where the optimum brings the base waypoints closer (the base slows while
-  // the EE is held, Eq. 13), the window keeps its duration instead of shrinking with the base's steps.
-  // Waypoints Algorithm 2 inserted take only the speed limits: they subdivide one nominal step.
+  // Times each segment at the slowest of: the base at v_max, its yaw at omega_max, the EE at ee_v_max and
+  // ee_omega_max, every joint at its URDF speed limit (PAPER_NOTES 14), and, between two of the task's
+  // waypoints, the nominal step / v_max the optimisation assumed (Eq. 9). Where the optimum brings the base
+  // waypoints closer (the base slows while the EE is held, Eq. 13), the window keeps its duration instead
+  // of shrinking with the base's steps. Waypoints Algorithm 2 inserted take only the speed limits: they
+  // subdivide one nominal step. Then limit_accelerations.
   void time_path(Path& path, const PlanTask& task, double dt_nominal) const {
     const JointVector& limits = model.velocity_limits();
-    path.front().t = 0.0;
+    std::vector<double> dt(path.size() - 1);
     for (std::size_t i = 1; i < path.size(); ++i) {
       const Waypoint& a = path[i - 1];
-      Waypoint& b = path[i];
+      const Waypoint& b = path[i];
       const bool nominal = !(a.flags & kWaypointInserted) && !(b.flags & kWaypointInserted);
-      double dt = nominal ? dt_nominal : 1e-6;
-      dt = std::max(dt, std::hypot(b.base.x - a.base.x, b.base.y - a.base.y) / task.v_max);
-      dt = std::max(dt, std::abs(wrap_angle(b.base.yaw - a.base.yaw)) / task.omega_max);
+      double d = nominal ? dt_nominal : 1e-6;
+      d = std::max(d, std::hypot(b.base.x - a.base.x, b.base.y - a.base.y) / task.v_max);
+      d = std::max(d, std::abs(wrap_angle(b.base.yaw - a.base.yaw)) / task.omega_max);
+      d = std::max(d, (b.ee.translation() - a.ee.translation()).norm() / task.ee_v_max);
+      d = std::max(d, rotation_angle(a.ee.linear(), b.ee.linear()) / task.ee_omega_max);
       for (int j = 0; j < model.dof(); ++j)
-        if (limits[j] > 0.0) dt = std::max(dt, std::abs(b.q[j] - a.q[j]) / limits[j]);
-      b.t = a.t + dt;
+        if (limits[j] > 0.0) d = std::max(d, std::abs(b.q[j] - a.q[j]) / limits[j]);
+      dt[i - 1] = d;
+    }
+    limit_accelerations(path, task, dt);
+    path.front().t = 0.0;
+    for (std::size_t i = 1; i < path.size(); ++i) path[i].t = path[i - 1].t + dt[i - 1];
+  }
+
+  // The speed limits alone leave the velocity free to jump between segments: the EE would reach a fixed-pose
+  // window at full speed and stop there within one waypoint, which no plant follows (the closed loop then
+  // misses the window). Between two segments (and from rest at the start, to rest at the end) the change of
+  // the EE's and of the base's velocity vector must stay within ee_a_max and base_a_max over the time
+  // between the segments' midpoints. A pair that asks for more has both its durations stretched by
+  // sqrt(excess), which brings that pair exactly to its limit (the change shrinks and its allowance grows
+  // by the same factor); sweeps repeat until no pair exceeds. Only ever slowing down, it keeps every speed
+  // limit and every window's duration.
+  static void limit_accelerations(const Path& path, const PlanTask& task, std::vector<double>& dt) {
+    const int segments = static_cast<int>(dt.size());
+    const auto ee_step = [&](int k) -> Eigen::Vector3d {
+      if (k < 0 || k >= segments) return Eigen::Vector3d::Zero();  // at rest before and after the path
+      return path[k + 1].ee.translation() - path[k].ee.translation();
+    };
+    const auto base_step = [&](int k) -> Eigen::Vector2d {
+      if (k < 0 || k >= segments) return Eigen::Vector2d::Zero();
+      return {path[k + 1].base.x - path[k].base.x, path[k + 1].base.y - path[k].base.y};
+    };
+    const auto duration = [&](int k) { return k < 0 || k >= segments ? 0.0 : dt[k]; };
+    constexpr int kMaxSweeps = 1000;
+    for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
+      bool stretched = false;
+      for (int k = -1; k < segments; ++k) {  // the pair of segments k, k + 1
+        const double d0 = duration(k), d1 = duration(k + 1);
+        const auto rate = [&](double d) { return d > 0.0 ? 1.0 / d : 0.0; };
+        const double between = 0.5 * (d0 + d1);
+        const double ee_change = (ee_step(k + 1) * rate(d1) - ee_step(k) * rate(d0)).norm();
+        const double base_change = (base_step(k + 1) * rate(d1) - base_step(k) * rate(d0)).norm();
+        const double excess =
+            std::max(ee_change / (task.ee_a_max * between), base_change / (task.base_a_max * between));
+        if (!(excess > 1.0 + 1e-9)) continue;
+        const double stretch = std::sqrt(excess);
+        if (k >= 0) dt[k] *= stretch;
+        if (k + 1 < segments) dt[k + 1] *= stretch;
+        stretched = true;
+      }
+      if (!stretched) return;
     }
   }
 
@@ -264,6 +310,24 @@ struct Planner::Impl {
       const double dt = x.t - p.t;
       c.max_base_speed =
           std::max(c.max_base_speed, std::hypot(x.base.x - p.base.x, x.base.y - p.base.y) / dt);
+      const Eigen::Vector3d ee_velocity = (x.ee.translation() - p.ee.translation()) / dt;
+      const Eigen::Vector2d base_velocity = Eigen::Vector2d(x.base.x - p.base.x, x.base.y - p.base.y) / dt;
+      c.max_ee_speed = std::max(c.max_ee_speed, ee_velocity.norm());
+      if (i >= 2) {
+        const Waypoint& o = path[i - 2];
+        const double between = 0.5 * (x.t - o.t);
+        const Eigen::Vector3d ee_before = (p.ee.translation() - o.ee.translation()) / (p.t - o.t);
+        const Eigen::Vector2d base_before =
+            Eigen::Vector2d(p.base.x - o.base.x, p.base.y - o.base.y) / (p.t - o.t);
+        c.max_ee_acceleration = std::max(c.max_ee_acceleration, (ee_velocity - ee_before).norm() / between);
+        c.max_base_acceleration =
+            std::max(c.max_base_acceleration, (base_velocity - base_before).norm() / between);
+      }
+      const double mean_yaw = p.base.yaw + 0.5 * wrap_angle(x.base.yaw - p.base.yaw);
+      const double sideways =
+          std::abs(-std::sin(mean_yaw) * (x.base.x - p.base.x) + std::cos(mean_yaw) * (x.base.y - p.base.y));
+      c.max_base_sideways = std::max(c.max_base_sideways, sideways);
+      c.base_sideways_total += sideways;
       for (int j = 0; j < model.dof(); ++j) {
         const double step = std::abs(x.q[j] - p.q[j]);
         c.max_joint_step = std::max(c.max_joint_step, step);

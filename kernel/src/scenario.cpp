@@ -53,7 +53,8 @@ void parse_base_path(const yaml::Field& f, PlanTask& task) {
 
 std::shared_ptr<const PlanTask> parse_task(const yaml::Field& f) {
   f.expect_map();
-  f.check_keys({"base_path", "arm_posture", "v_max", "omega_max", "hold_last", "fixed_poses", "solver"});
+  f.check_keys({"base_path", "arm_posture", "v_max", "omega_max", "ee_v_max", "ee_omega_max", "ee_a_max",
+                "base_a_max", "hold_last", "fixed_poses", "solver"});
   auto task = std::make_shared<PlanTask>();
   task->where = f.where();
   parse_base_path(f.child("base_path"), *task);
@@ -64,6 +65,10 @@ std::shared_ptr<const PlanTask> parse_task(const yaml::Field& f) {
   task->posture_where = posture.where();
   if (f.has("v_max")) task->v_max = yaml::read_positive(f.child("v_max"), "v_max");
   if (f.has("omega_max")) task->omega_max = yaml::read_positive(f.child("omega_max"), "omega_max");
+  for (auto [key, value] :
+       {std::pair{"ee_v_max", &task->ee_v_max}, std::pair{"ee_omega_max", &task->ee_omega_max},
+        std::pair{"ee_a_max", &task->ee_a_max}, std::pair{"base_a_max", &task->base_a_max}})
+    if (f.has(key)) *value = yaml::read_positive(f.child(key), key);
   if (f.has("hold_last")) task->hold_last = f.child("hold_last").as_bool();
   if (f.has("solver")) task->solver = f.child("solver").as_string();
   if (f.has("fixed_poses")) {

@@ -73,6 +73,22 @@ class BaseHeading final : public Cost {
   double min_step_;
 };
 
+// Not in the paper: the tracked chassis cannot move sideways. Residual: the lateral component of the base
+// step from x_{i-1} to x_i in the chassis frame at the mean yaw of the step, -sin(yaw_m) dx + cos(yaw_m) dy
+// (m), yaw_m = yaw_{i-1} + wrap(yaw_i - yaw_{i-1}) / 2. The chord of an arc of constant curvature points
+// along the mean heading, so the residual is zero on every path a skid-steer chassis drives without
+// skidding (straight, arcs, turning on the spot, forwards or backwards). Eq. (11) alone leaves the base free
+// to slide sideways wherever another term (obstacle distance, reach) pulls harder than the heading weight;
+// that base path cannot be driven (README, "Planning").
+class BaseNonholonomic final : public Cost {
+ public:
+  explicit BaseNonholonomic(const PluginContext& context);
+  CostShape shape() const noexcept override { return {1, -1, 0}; }
+  std::unique_ptr<Workspace> make_workspace(int) const override { return std::make_unique<Workspace>(); }
+  Status evaluate(const CostInput& input, double* residuals, double* const* jacobians,
+                  Workspace& workspace) const noexcept override;
+};
+
 // Eq. (12), (14), (15): lambda_i (D_i^2 - eps_ew^2), lambda_i set before each outer iteration to the
 // multiplier where the workspace bound is violated and to 0 elsewhere (an active set, PAPER_NOTES item 6).
 class WorkspaceLimit final : public Cost {

@@ -71,6 +71,9 @@ const PluginDescriptor kPlugins[] = {
                           "Eq. (10): 1 - cos of the EE path's turning angle", kCurvatureParams),
     describe<BaseHeading>(PluginKind::kCost, "base_heading",
                           "Eq. (11): base yaw against the direction of travel", kHeadingParams),
+    describe<BaseNonholonomic>(
+        PluginKind::kCost, "base_nonholonomic",
+        "not in the paper: the base step's sideways component, zero on every drivable skid-steer path"),
     describe<WorkspaceLimit>(PluginKind::kCost, "workspace",
                              "Eq. (12), (14), (15): reach bound as an active-set penalty", kWorkspaceParams),
     describe<WorkspaceBound>(PluginKind::kConstraint, "workspace_bound",

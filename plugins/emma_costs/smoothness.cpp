@@ -117,4 +117,29 @@ Status BaseHeading::evaluate(const CostInput& in, double* r, double* const* jaco
   return Status::kOk;
 }
 
+BaseNonholonomic::BaseNonholonomic(const PluginContext&) {}
+
+Status BaseNonholonomic::evaluate(const CostInput& in, double* r, double* const* jacobians,
+                                  Workspace&) const noexcept {
+  const Pose2& previous = in.stencil[0]->base;
+  const Pose2& current = in.stencil[1]->base;
+  const double dx = current.x - previous.x, dy = current.y - previous.y;
+  const double yaw = previous.yaw + 0.5 * wrap_angle(current.yaw - previous.yaw);
+  const double s = std::sin(yaw), c = std::cos(yaw);
+  r[0] = -s * dx + c * dy;
+  if (jacobians == nullptr) return Status::kOk;
+  // d r / d yaw_m = -(c dx + s dy), the forward component; d yaw_m / d yaw_{i-1} = d yaw_m / d yaw_i = 1/2.
+  const double half_forward = -0.5 * (c * dx + s * dy);
+  const double sign[2] = {-1.0, 1.0};
+  for (int k = 0; k < 2; ++k) {
+    double* j = jacobians[k];
+    if (j == nullptr) continue;
+    std::fill(j, j + kWaypointTangentDim, 0.0);
+    j[6] = -s * sign[k];
+    j[7] = c * sign[k];
+    j[8] = half_forward;
+  }
+  return Status::kOk;
+}
+
 }  // namespace emma::costs

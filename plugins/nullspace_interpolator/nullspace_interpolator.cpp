@@ -18,6 +18,15 @@
 //    step a few Gauss-Newton steps along sJ^+ (orthogonal to the null space, so they do not undo it) bring
 //    z, roll, pitch of world_T_chassis back to zero, so every inserted waypoint satisfies
 //    EE = base (+) FK(q) exactly. correction_iterations = 0 gives the paper's first-order step alone.
+//  * Sideways motion (not in the paper, `nonholonomic`, on by default): Eq. (18) keeps the joint-induced
+//    base motion on the plane but lets the base slide sideways, which a tracked chassis cannot do; the
+//    planner's base path is drivable (cost base_nonholonomic) and an inserted waypoint must not undo that.
+//    A fourth row, the chassis' sideways displacement from the previous waypoint (lateral_residual), joins
+//    sJ in the projection and the planar correction, so the inserted base poses step only forwards/backwards
+//    and turn. Some reconfigurations need the base to slide (an elbow flip with the EE held, where the
+//    two remaining base freedoms do not connect the branches): a segment the sideways row makes unreachable
+//    is refined again without it, and counted in segments_sliding, so the user sees where the base path
+//    cannot be driven exactly. `nonholonomic: false` gives Eq. (18) as printed everywhere.
 //  * Dead ends: the projected stepping is a descent on |q - q_i+1| restricted to the configurations that hold
 //    the EE with a planar base. When q_i+1 cannot be reached on that set from q_i (e.g. an elbow target
 //    shifted by 2 pi, whose joint path must fold the elbow through pi, which needs the wrist within
@@ -51,6 +60,8 @@ const ParamSpec kParams[] = {
      "Gauss-Newton steps that put the base back on the XOY plane exactly (0: Eq. 20 first-order step only)"},
     {"correction_tolerance", ParamType::kDouble, "1.0e-10", 1.0e-15, 1.0, 0, nullptr, "m",
      "largest base z / tilt left after the correction; more is status unreachable"},
+    {"nonholonomic", ParamType::kBool, "true", 0.0, 0.0, 0, nullptr, "",
+     "inserted base poses do not slide sideways (a tracked chassis); false: Eq. (18) as printed"},
     {"rank_tolerance", ParamType::kDouble, "1.0e-6", 0.0, 1.0, 0, nullptr, "",
      "singular values of sJ below this count as zero in the Eq. (21) inverse"},
 };
@@ -78,6 +89,7 @@ class NullspaceInterpolator final : public Interpolator {
     correction_iterations_ = static_cast<int>(p.get_int("correction_iterations"));
     correction_tolerance_ = p.get_double("correction_tolerance");
     rank_tolerance_ = p.get_double("rank_tolerance");
+    nonholonomic_ = p.get_bool("nonholonomic");
   }
 
   InterpolationReport interpolate(Path& path) const override {
@@ -133,7 +145,14 @@ class NullspaceInterpolator final : public Interpolator {
         // reported; the others are still refined, so the path returned is the best this stage can give.
         const std::size_t kept = next.size();
         InterpolationReport segment;
-        refine_segment(work[i], work[i + 1], next, next_norms, segment);
+        refine_segment(work[i], work[i + 1], nonholonomic_, next, next_norms, segment);
+        if (segment.status != Status::kOk && nonholonomic_) {
+          next.resize(kept);
+          next_norms.resize(kept);
+          segment = InterpolationReport{};
+          refine_segment(work[i], work[i + 1], false, next, next_norms, segment);
+          if (segment.status == Status::kOk) ++report.segments_sliding;
+        }
         next_failed.resize(next.size(), 0);
         if (segment.status != Status::kOk) {
           next.resize(kept);
@@ -164,15 +183,15 @@ class NullspaceInterpolator final : public Interpolator {
   }
 
   // Alg. 2, Lines 3-13 for one segment: appends `steps_` waypoints strictly between a and b to `out`.
-  void refine_segment(const Waypoint& a, const Waypoint& b, Path& out, std::vector<double>& out_norms,
-                      InterpolationReport& report) const {
+  void refine_segment(const Waypoint& a, const Waypoint& b, bool nonholonomic, Path& out,
+                      std::vector<double>& out_norms, InterpolationReport& report) const {
     const int n = steps_;
     // Line 4, in SE(3): position linear, rotation R_a Exp(s Log(R_a^T R_b)).
     const Eigen::AngleAxisd relative(a.ee.linear().transpose() * b.ee.linear());
     const std::uint8_t flags = kWaypointInserted | (a.flags & b.flags & kWaypointFixed);
 
     JointVector q = a.q;
-    double yaw_previous = a.base.yaw;
+    Pose2 previous = a.base;
     // J_g^b, the chassis pose and ‖J_b^e‖_F at the current waypoint; after each step they are those of the
     // waypoint just inserted, which is the next step's "current" one (Alg. 2: q_i+a), so each is computed
     // once.
@@ -192,19 +211,21 @@ class NullspaceInterpolator final : public Interpolator {
       // Line 3, remaining distance over remaining segments (n - k + 2 of them from the current waypoint).
       const JointVector dq_tilde = (b.q - q) / static_cast<double>(n - k + 2);
       // Lines 7-9, Eq. (18)-(21): dq* = P dq~ with sJ at the current configuration.
-      JointVector q_new = q + nullspace::project(nullspace::plane_rows(jb), dq_tilde, rank_tolerance_);
+      JointVector q_new = q + nullspace::project(constraint_rows(jb, world_T_chassis, previous, nonholonomic),
+                                                 dq_tilde, rank_tolerance_);
       nullspace::base_jacobian(*model_, w.ee, q_new, jb, world_T_chassis, &norm);
 
       // Planar correction (see the file comment): Gauss-Newton on plane_residual at the new EE pose. The
       // minimum-norm step lies in the row space of the residual Jacobian, orthogonal to the null space the
       // projected step moved in.
       if (correction_iterations_ > 0) {
-        double residual_norm = nullspace::plane_residual(world_T_chassis).norm();
+        double residual_norm = correction_residual(world_T_chassis, previous, nonholonomic).norm();
         for (int it = 0; it < correction_iterations_ && residual_norm > correction_tolerance_; ++it) {
-          q_new -= nullspace::min_norm_solve(nullspace::plane_residual_jacobian(jb, world_T_chassis),
-                                             nullspace::plane_residual(world_T_chassis), rank_tolerance_);
+          q_new -= nullspace::min_norm_solve(correction_jacobian(jb, world_T_chassis, previous, nonholonomic),
+                                             correction_residual(world_T_chassis, previous, nonholonomic),
+                                             rank_tolerance_);
           nullspace::base_jacobian(*model_, w.ee, q_new, jb, world_T_chassis, &norm);
-          residual_norm = nullspace::plane_residual(world_T_chassis).norm();
+          residual_norm = correction_residual(world_T_chassis, previous, nonholonomic).norm();
         }
         if (!std::isfinite(residual_norm)) return fail(report, Status::kDiverged);
         // No configuration near the projected one keeps this EE pose with a planar base.
@@ -217,7 +238,7 @@ class NullspaceInterpolator final : public Interpolator {
       const double yaw = std::atan2(r(1, 0), r(0, 0));
       w.base.x = world_T_chassis.translation().x();
       w.base.y = world_T_chassis.translation().y();
-      w.base.yaw = yaw_previous + wrap_angle(yaw - yaw_previous);
+      w.base.yaw = previous.yaw + wrap_angle(yaw - previous.yaw);
       w.q = q_new;
       if (!finite(w) || !std::isfinite(norm)) return fail(report, Status::kDiverged);
       if (model_->first_limit_violation(q_new) >= 0) return fail(report, Status::kJointLimits);
@@ -225,7 +246,7 @@ class NullspaceInterpolator final : public Interpolator {
       out.push_back(w);
       out_norms.push_back(norm);
       q = q_new;
-      yaw_previous = w.base.yaw;
+      previous = w.base;
     }
 
     // Dead end (see the file comment). Were nothing projected away, the stepping would leave 1/(n+1) of
@@ -242,6 +263,35 @@ class NullspaceInterpolator final : public Interpolator {
       return fail(report, Status::kUnreachable);
   }
 
+  // The rows the projected step must not move (Eq. 18's sJ, and the sideways row when nonholonomic), at the
+  // configuration of `jb` relative to the previous waypoint's base.
+  static nullspace::ConstraintJacobian constraint_rows(const Jacobian& jb,
+                                                       const Eigen::Isometry3d& world_T_chassis,
+                                                       const Pose2& previous, bool nonholonomic) {
+    nullspace::ConstraintJacobian a(nonholonomic ? 4 : 3, jb.cols());
+    a.topRows<3>() = nullspace::plane_rows(jb);
+    if (nonholonomic) a.row(3) = nullspace::lateral_jacobian(jb, world_T_chassis, previous);
+    return a;
+  }
+
+  // The planar correction's residual and its Jacobian (the sideways displacement is included when
+  // nonholonomic).
+  static nullspace::ConstraintVector correction_residual(const Eigen::Isometry3d& world_T_chassis,
+                                                         const Pose2& previous, bool nonholonomic) {
+    nullspace::ConstraintVector r(nonholonomic ? 4 : 3);
+    r.head<3>() = nullspace::plane_residual(world_T_chassis);
+    if (nonholonomic) r[3] = nullspace::lateral_residual(world_T_chassis, previous);
+    return r;
+  }
+  static nullspace::ConstraintJacobian correction_jacobian(const Jacobian& jb,
+                                                           const Eigen::Isometry3d& world_T_chassis,
+                                                           const Pose2& previous, bool nonholonomic) {
+    nullspace::ConstraintJacobian a(nonholonomic ? 4 : 3, jb.cols());
+    a.topRows<3>() = nullspace::plane_residual_jacobian(jb, world_T_chassis);
+    if (nonholonomic) a.row(3) = nullspace::lateral_jacobian(jb, world_T_chassis, previous);
+    return a;
+  }
+
   const RobotModel* model_;
   double delta_j_ = 3.0;
   int steps_ = 7;
@@ -250,6 +300,7 @@ class NullspaceInterpolator final : public Interpolator {
   int correction_iterations_ = 10;
   double correction_tolerance_ = 1e-10;
   double rank_tolerance_ = 1e-6;
+  bool nonholonomic_ = true;
 };
 
 const PluginDescriptor kPlugins[] = {

@@ -13,8 +13,12 @@
 namespace emma {
 namespace nullspace {
 
-// Three constraint rows over the arm joints (fixed capacity, no heap).
-using ConstraintJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxDof>;
+// Up to four constraint rows over the arm joints (z, roll, pitch and, for a chassis that cannot slide, its
+// sideways motion), fixed capacity, no heap.
+inline constexpr int kMaxConstraintRows = 4;
+using ConstraintJacobian =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxConstraintRows, kMaxDof>;
+using ConstraintVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxConstraintRows, 1>;
 
 // world_T_chassis for the EE held at world_T_ee with the arm at q: world_T_ee * (chassis_T_ee(q))^-1, where
 // chassis_T_ee = chassis_T_arm_base * fk(q) (the "FKSolver(q_new) (+) x_new" of Algorithm 2, Line 10).
@@ -61,23 +65,24 @@ inline ConstraintJacobian plane_rows(const Jacobian& base_jacobian) {
   return base_jacobian.middleRows<3>(2);
 }
 
-// Minimum-norm solution x of A x = b for a 3 x k matrix A via the 3 x 3 Gram matrix A A^T, truncating
-// directions whose singular value is below rank_tolerance (rank deficiency: those constraint directions
-// cannot be moved by the joints to first order, so they are dropped rather than amplified).
-inline JointVector min_norm_solve(const ConstraintJacobian& a, const Eigen::Vector3d& b,
+// Minimum-norm solution x of A x = b for an r x k matrix A (r <= 4) via the r x r Gram matrix A A^T,
+// truncating directions whose singular value is below rank_tolerance (rank deficiency: those constraint
+// directions cannot be moved by the joints to first order, so they are dropped rather than amplified).
+inline JointVector min_norm_solve(const ConstraintJacobian& a, const ConstraintVector& b,
                                   double rank_tolerance) {
-  const Eigen::Matrix3d gram = a * a.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-  eig.computeDirect(gram);
-  const Eigen::Vector3d mu = eig.eigenvalues();
-  const Eigen::Matrix3d& v = eig.eigenvectors();
+  using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxConstraintRows,
+                             kMaxConstraintRows>;
+  const Gram gram = a * a.transpose();
+  const Eigen::SelfAdjointEigenSolver<Gram> eig(gram);
+  const ConstraintVector& mu = eig.eigenvalues();
+  const Gram& v = eig.eigenvectors();
   const double floor = rank_tolerance * rank_tolerance;
-  Eigen::Vector3d y = v.transpose() * b;
-  for (int k = 0; k < 3; ++k) y[k] = mu[k] > floor ? y[k] / mu[k] : 0.0;
+  ConstraintVector y = v.transpose() * b;
+  for (int k = 0; k < y.size(); ++k) y[k] = mu[k] > floor ? y[k] / mu[k] : 0.0;
   return a.transpose() * (v * y);
 }
 
-// Eq. (20)-(21): dq* = P dq~, P = I - sJ^T (sJ sJ^T)^-1 sJ, computed as dq~ - sJ^+ (sJ dq~) (the 3 x 3
+// Eq. (20)-(21): dq* = P dq~, P = I - sJ^T (sJ sJ^T)^-1 sJ, computed as dq~ - sJ^+ (sJ dq~) (the
 // truncated pseudo-inverse keeps P an exact projector even when sJ loses rank).
 inline JointVector project(const ConstraintJacobian& sj, const JointVector& dq, double rank_tolerance) {
   return dq - min_norm_solve(sj, sj * dq, rank_tolerance);
@@ -100,6 +105,34 @@ inline ConstraintJacobian plane_residual_jacobian(const Jacobian& base_jacobian,
   out.row(1) = k.z() * base_jacobian.row(3) - k.x() * base_jacobian.row(5);
   out.row(2) = k.z() * base_jacobian.row(4) - k.y() * base_jacobian.row(5);
   return out;
+}
+
+// Not in the paper: the sideways displacement of the chassis from `previous` (the waypoint before) in the
+// frame of the step's mean yaw, -sin(yaw_m) dx + cos(yaw_m) dy, yaw_m = yaw_p + wrap(yaw - yaw_p) / 2: zero
+// on every step a skid-steer chassis drives without sliding (the chord of an arc points along its mean
+// heading; the cost base_nonholonomic uses the same residual). Eq. (18) keeps the base on the plane but lets
+// it slide sideways, which a tracked chassis cannot do.
+inline double lateral_residual(const Eigen::Isometry3d& world_T_chassis, const Pose2& previous) {
+  const Eigen::Matrix3d& r = world_T_chassis.linear();
+  const double yaw = std::atan2(r(1, 0), r(0, 0));
+  const double mean_yaw = previous.yaw + 0.5 * wrap_angle(yaw - previous.yaw);
+  const double dx = world_T_chassis.translation().x() - previous.x;
+  const double dy = world_T_chassis.translation().y() - previous.y;
+  return -std::sin(mean_yaw) * dx + std::cos(mean_yaw) * dy;
+}
+
+// d(lateral_residual)/dq from J_g^b: the sideways row of the linear part plus, through yaw_m (half the yaw
+// rate, the world z row of a level chassis), minus half the step's forward component.
+inline Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxDof> lateral_jacobian(
+    const Jacobian& base_jacobian, const Eigen::Isometry3d& world_T_chassis, const Pose2& previous) {
+  const Eigen::Matrix3d& r = world_T_chassis.linear();
+  const double yaw = std::atan2(r(1, 0), r(0, 0));
+  const double mean_yaw = previous.yaw + 0.5 * wrap_angle(yaw - previous.yaw);
+  const double s = std::sin(mean_yaw), c = std::cos(mean_yaw);
+  const double dx = world_T_chassis.translation().x() - previous.x;
+  const double dy = world_T_chassis.translation().y() - previous.y;
+  return -s * base_jacobian.row(0) + c * base_jacobian.row(1) -
+         0.5 * (c * dx + s * dy) * base_jacobian.row(5);
 }
 
 }  // namespace nullspace

@@ -68,6 +68,11 @@ plugins:
     library: emma_costs
     kind: cost
     weight: 100
+  - name: base_nonholonomic     # not in the paper (see README): a tracked chassis cannot slide sideways, Omega = 1e5
+    plugin: base_nonholonomic
+    library: emma_costs
+    kind: cost
+    weight: 100000
   - name: workspace             # Eq. (14)-(15), Omega_ew = 1e3; eps_ew = 1.3 m, the UR10e reach
     plugin: workspace
     library: emma_costs

@@ -31,6 +31,14 @@ struct Loaded {
   std::unique_ptr<Robot> robot = Robot::load(kSource + "/robots/raigor_ur5e/manifest.yaml");
 };
 
+// The distance the base drives along a path, m.
+double path_length(const Path& path) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    length += std::hypot(path[i].base.x - path[i - 1].base.x, path[i].base.y - path[i - 1].base.y);
+  return length;
+}
+
 double total(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x;
@@ -147,6 +155,16 @@ TEST_P(FeasibleScenario, PlansCollisionFreeWithTableIClearances) {
   EXPECT_LE(r.constraints.max_inequality, 1e-9) << "D <= eps_ew (Eq. 12)";
   EXPECT_LE(r.constraints.max_joint_speed_ratio, 1.0 + 1e-9);
   EXPECT_LE(r.constraints.max_base_speed, scenario.task->v_max + 1e-9);
+  // Timed so a plant can follow it: the EE and the base within their speed and acceleration limits.
+  EXPECT_LE(r.constraints.max_ee_speed, scenario.task->ee_v_max + 1e-9);
+  EXPECT_LE(r.constraints.max_ee_acceleration, scenario.task->ee_a_max * (1.0 + 1e-6));
+  EXPECT_LE(r.constraints.max_base_acceleration, scenario.task->base_a_max * (1.0 + 1e-6));
+  // Drivable by a tracked chassis: what slides sideways is a small fraction of the distance driven.
+  EXPECT_LE(r.constraints.base_sideways_total, 0.05 * path_length(r.path));
+  std::printf(
+      "%s: base slides %.3f m sideways in total (largest step %.3f m), EE up to %.2f m/s and %.2f m/s^2\n",
+      GetParam(), r.constraints.base_sideways_total, r.constraints.max_base_sideways,
+      r.constraints.max_ee_speed, r.constraints.max_ee_acceleration);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, FeasibleScenario,

@@ -116,7 +116,7 @@ struct Fixture {
 TEST(EmmaCosts, JacobiansMatchCentralFiniteDifferences) {
   Fixture f;
   for (const char* name : {"manipulability", "ee_acceleration", "ee_curvature", "base_heading",
-                           "base_acceleration", "workspace"}) {
+                           "base_nonholonomic", "base_acceleration", "workspace"}) {
     SCOPED_TRACE(name);
     const auto* cost = f.robot->find<Cost>(name);
     ASSERT_NE(cost, nullptr);
@@ -225,6 +225,33 @@ TEST(EmmaCosts, CurvatureAndHeadingAreZeroOnAStraightAlignedPath) {
   EXPECT_NEAR(evaluate(*f.robot->find<Cost>("base_heading"), pair, 1, 3, 0.1, *ws).residuals[0], 0.0, 1e-15);
   pair[1].base.yaw = 3.1;  // driving backwards-facing: the wrapped error, not 3.1 + 2 pi or similar
   EXPECT_NEAR(evaluate(*f.robot->find<Cost>("base_heading"), pair, 1, 3, 0.1, *ws).residuals[0], 3.1, 1e-12);
+}
+
+// The sideways term is zero on every step a skid-steer chassis drives (along an arc of any curvature,
+// forwards or backwards, turning on the spot) and measures the slide in metres otherwise.
+TEST(EmmaCosts, NonholonomicTermIsZeroOnDrivableStepsOnly) {
+  Fixture f;
+  const Cost& cost = *f.robot->find<Cost>("base_nonholonomic");
+  auto ws = cost.make_workspace(2);
+  const auto lateral = [&](Pose2 a, Pose2 b) {
+    std::vector<Waypoint> pair(2);
+    pair[0].base = a;
+    pair[1].base = b;
+    return evaluate(cost, pair, 1, 2, 0.1, *ws).residuals[0];
+  };
+  const double radius = 5.5, yaw0 = 0.3;
+  for (double turn : {0.0, 0.02, 0.2, -0.5}) {  // arcs of 0.11 m .. 2.75 m, left and right
+    const double s = radius * turn;
+    const Pose2 a{1.0, 2.0, yaw0};
+    const double chord = turn == 0.0 ? 0.1 : 2.0 * radius * std::sin(0.5 * turn);
+    const double heading = yaw0 + 0.5 * turn;
+    const Pose2 b{a.x + chord * std::cos(heading), a.y + chord * std::sin(heading), yaw0 + turn};
+    EXPECT_NEAR(lateral(a, b), 0.0, 1e-12) << "arc of turn " << turn << " and length " << s;
+    EXPECT_NEAR(lateral(b, a), 0.0, 1e-12) << "the same arc backwards";
+  }
+  EXPECT_NEAR(lateral({0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}), 0.0, 1e-15);       // turning on the spot
+  EXPECT_NEAR(lateral({0.0, 0.0, 0.0}, {0.0, 0.05, 0.0}), 0.05, 1e-15);     // a 5 cm slide to the left
+  EXPECT_NEAR(lateral({0.0, 0.0, M_PI}, {0.0, 0.05, M_PI}), -0.05, 1e-15);  // facing back: to its right
 }
 
 TEST(EmmaCosts, ObstacleJacobiansMatchCentralFiniteDifferencesOnAnAnalyticField) {

@@ -85,6 +85,7 @@ struct Consistency {
   double joint_step = 0.0;   // max joint step between neighbours
   double base_offset = 0.0;  // max |(x, y)| distance of an inserted base from the first waypoint's
   double yaw_offset = 0.0;
+  double lateral = 0.0;  // max sideways base step into an inserted waypoint (nullspace::lateral_residual), m
 };
 
 Consistency measure(const RobotModel& m, const Path& path) {
@@ -101,6 +102,7 @@ Consistency measure(const RobotModel& m, const Path& path) {
     }
     previous = plane;
     if ((w.flags & kWaypointInserted) == 0) continue;
+    c.lateral = std::max(c.lateral, std::abs(nullspace::lateral_residual(chassis, path[i - 1].base)));
     c.plane = std::max(c.plane, plane.cwiseAbs().maxCoeff());
     c.ee_vs_base = std::max(c.ee_vs_base, pose_distance(w.ee, to_isometry(w.base) * chassis_T_ee(m, w.q)));
     c.base_offset =
@@ -230,11 +232,14 @@ TEST(NullspaceInterpolator, InsertedWaypointsFollowTheEeInterpolationAndStayOnTh
   EXPECT_LE(c.plane, 1e-9);
   EXPECT_LE(c.ee_vs_base, 1e-9);
   EXPECT_LE(c.joint_step, 0.2);
+  // The inserted bases only drive (forwards, backwards, turning): no sideways step into any of them.
+  EXPECT_EQ(report.segments_sliding, 0);
+  EXPECT_LE(c.lateral, 1e-9);
   std::printf(
       "EE jump path: %d segments refined, %d inserted; EE off the SE(3) interpolation %.1e; base "
-      "z/roll/pitch "
-      "%.1e; |EE - base (+) FK(q)| %.1e; max joint step %.3f rad\n",
-      report.segments_refined, report.waypoints_inserted, worst_ee, c.plane, c.ee_vs_base, c.joint_step);
+      "z/roll/pitch %.1e; sideways steps %.1e m; |EE - base (+) FK(q)| %.1e; max joint step %.3f rad\n",
+      report.segments_refined, report.waypoints_inserted, worst_ee, c.plane, c.lateral, c.ee_vs_base,
+      c.joint_step);
 
   // The paper's first-order step alone: the EE's own rise/tilt between the ends is not compensated, so the
   // base leaves the plane by a first-order amount (reported, not a requirement of the method).
@@ -434,12 +439,13 @@ TEST_P(PlannerElbowFlip, FoldingTargetIsReportedAndExtendingOneIsRefined) {
   EXPECT_LE(worst_ee, 1e-9);
   std::printf(
       "%s elbow flip (jump %.3f rad): with q3 = %.3f %s, %d segments failed; with q3 = %.3f %s, %d refined, "
-      "%d inserted, max joint step %.3f rad, EE off its interpolation %.1e, base z/roll/pitch %.1e, base "
-      "up to %.3f m / %.3f rad from A (B is %.3f m from A), closest to extension |q3| = %.3f, shoulder-EE "
-      "distance up to %.3f m\n",
+      "%d inserted (%d with the base sliding sideways), max joint step %.3f rad, EE off its interpolation "
+      "%.1e, base z/roll/pitch %.1e, base up to %.3f m / %.3f rad from A (B is %.3f m from A), closest to "
+      "extension |q3| = %.3f, shoulder-EE distance up to %.3f m\n",
       name, jump, folded.q[2], to_string(dead.status), dead.segments_failed, b.q[2], to_string(report.status),
-      report.segments_refined, report.waypoints_inserted, c.joint_step, worst_ee, c.plane, c.base_offset,
-      c.yaw_offset, std::hypot(b.base.x - f.a.base.x, b.base.y - f.a.base.y), min_elbow, max_reach);
+      report.segments_refined, report.waypoints_inserted, report.segments_sliding, c.joint_step, worst_ee,
+      c.plane, c.base_offset, c.yaw_offset, std::hypot(b.base.x - f.a.base.x, b.base.y - f.a.base.y),
+      min_elbow, max_reach);
 }
 
 INSTANTIATE_TEST_SUITE_P(EeMovingOrHeld, PlannerElbowFlip, ::testing::Bool());

@@ -65,6 +65,11 @@ struct ConstraintReport {
   double max_joint_step = 0.0;          // rad between adjacent waypoints, any joint
   double max_joint_speed_ratio = 0.0;   // max |dq/dt| / limit
   double max_base_speed = 0.0;          // m/s
+  double max_ee_speed = 0.0;            // m/s, world frame
+  double max_ee_acceleration = 0.0;     // m/s^2, velocity change between segments over their midpoints' time
+  double max_base_acceleration = 0.0;   // m/s^2, the same for the base
+  double max_base_sideways = 0.0;       // m, largest sideways base step (a tracked chassis drives none)
+  double base_sideways_total = 0.0;     // m, summed over the path
   int joint_limit_violations = 0;
 };
 
