@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # One-step set-up for a fresh Debian 12 machine: installs the missing packages, builds, and runs a job.
 #
-#   ./setup.sh          install + build (Release, build/) + the main job: the default robot, then a plan of the
-#                       default scenario into out/
+#   ./setup.sh          install + build (Release, build/) + the main job: the default robot, then the default
+#                       scenario planned, run closed loop, validated and plotted into out/
 #   ./setup.sh test     install + build with warnings as errors + run the whole test suite (ctest)
 #   ./setup.sh asan     install + build under AddressSanitizer/UBSan (build-asan/) + run the test suite
 #
@@ -18,7 +18,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   liburdfdom-dev liburdfdom-headers-dev libconsole-bridge-dev
   liboctomap-dev libfcl-dev libccd-dev libdynamicedt3d-dev
-  libcli11-dev nlohmann-json3-dev
+  libcli11-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev googletest libbenchmark-dev
   libnlopt-cxx-dev
   liborocos-kdl-dev libceres-dev
@@ -49,14 +49,9 @@ case "$mode" in
   demo)
     build build -DCMAKE_BUILD_TYPE=Release
     ./build/bin/emma info robots/raigor_ur5e/manifest.yaml
-    # The main job so far: plan the default scenario (paper Sec. IV-B) into out/ (path.csv, plan.json), then
-    # the control ablation of Sec. V-C closed loop into out/ablation/ (table.md, per-variant trajectory.csv
-    # and metrics.json).
-    ./build/bin/emma plan robots/raigor_ur5e/manifest.yaml scenarios/grasping_during_locomotion.yaml -o out
-    # Exit 6 says a variant missed the scenario's 2 cm hold: the feedback-only ones and F3B at Table I's N0
-    # do (README, "Closed-loop runs").
-    ./build/bin/emma run robots/raigor_ur5e/manifest.yaml scenarios/ablation_glass_holding.yaml -o out/ablation ||
-      test $? -eq 6
+    # The main job: the default scenario (paper Sec. IV-C) end to end into out/: plan, closed-loop run,
+    # FCL validation, metrics printed; trajectory.csv, metrics.json, top.png, 3d.png, motion.png written.
+    ./build/bin/emma run robots/raigor_ur5e/manifest.yaml scenarios/inspection_during_locomotion.yaml -o out
     ;;
   test)
     build build -DCMAKE_BUILD_TYPE=Release -DEMMA_WARNINGS_AS_ERRORS=ON

@@ -1,8 +1,16 @@
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(ZLIB REQUIRED)
 
-add_executable(emma emma/main.cpp emma/cmd_info.cpp emma/cmd_fk.cpp emma/cmd_ik.cpp emma/cmd_world.cpp emma/cmd_plan.cpp emma/cmd_run.cpp emma/json_output.cpp emma/png.cpp)
-target_link_libraries(emma PRIVATE emma_kernel emma_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+# PNG figures (slices, evaluation plots): a library of its own so the tests can draw without the CLI.
+add_library(emma_plot STATIC emma/plot.cpp emma/png.cpp)
+target_include_directories(emma_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/emma)
+target_link_libraries(emma_plot PUBLIC emma_kernel PRIVATE emma_warnings ZLIB::ZLIB)
+
+add_executable(emma emma/main.cpp emma/cmd_info.cpp emma/cmd_fk.cpp emma/cmd_ik.cpp emma/cmd_world.cpp emma/cmd_plan.cpp emma/cmd_run.cpp emma/cmd_eval.cpp emma/run_outputs.cpp emma/figures.cpp emma/json_output.cpp)
+target_link_libraries(emma PRIVATE emma_kernel emma_plot emma_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+# `emma eval --suite NAME` finds the shipped suites here when NAME is not a file.
+target_compile_definitions(emma PRIVATE EMMA_SUITES_DIR="${PROJECT_SOURCE_DIR}/scenarios/suites")
 install(TARGETS emma RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(EMMA_BUILD_BENCHMARKS)

@@ -14,6 +14,7 @@ add_library(emma_kernel SHARED
   src/robot.cpp
   src/robot_model.cpp
   src/scenario.cpp
+  src/suite.cpp
   src/world.cpp
   src/world_parser.cpp
   src/yaml_reader.cpp)

@@ -40,3 +40,6 @@ emma_add_benchmark(bench_plant bench_plant.cpp)
 add_dependencies(bench_plant ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver nullspace_interpolator f3b_controller tracked_plant)
 emma_add_benchmark(bench_base_mpc bench_base_mpc.cpp)
 add_dependencies(bench_base_mpc base_mpc)
+emma_add_benchmark(bench_redyn bench_redyn.cpp)
+add_dependencies(bench_redyn ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver nullspace_interpolator
+                 f3b_controller tracked_plant base_mpc redyn_controller)

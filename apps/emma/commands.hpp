@@ -19,5 +19,6 @@ void add_ik_command(CLI::App& app);
 void add_world_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 
 }  // namespace emma::cli

@@ -1,5 +1,5 @@
-// A minimal PNG writer (8-bit RGB, zlib "stored" blocks: uncompressed, no dependency), so slices of the field
-// open in any image viewer.
+// A minimal PNG writer (8-bit RGB, deflate-compressed with zlib), so slices of the field and the evaluation
+// figures open in any image viewer.
 #pragma once
 
 #include <cstdint>

@@ -2,6 +2,7 @@
 // whole-body baseline. tick() is real-time code: bounded time, no allocation, no locks, no I/O, no throw.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "emma/path.hpp"
@@ -29,6 +30,12 @@ struct ControllerOutput {
   std::uint8_t channels = 0;   // which of the above this controller set
   double solve_seconds = 0.0;  // time spent in the tick's optimiser, if any
 };
+
+// The sensor guard every controller applies first: sizes right for `dof` joints and no NaN/Inf anywhere.
+inline bool input_is_finite(const ControllerInput& in, int dof) noexcept {
+  return std::isfinite(in.t) && in.q.size() == dof && in.qdot.size() == dof && in.q.allFinite() &&
+         in.qdot.allFinite() && in.world_T_chassis.matrix().allFinite() && in.chassis_twist.allFinite();
+}
 
 class EMMA_INTERFACE Controller : public Plugin {
  public:

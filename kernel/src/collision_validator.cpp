@@ -285,6 +285,10 @@ PathValidation CollisionValidator::validate_states(const std::vector<Eigen::Isom
     if (r.collision) {
       v.collision_free = false;
       reason = "collision: " + r.pairs.front().link + " with " + r.pairs.front().obstacle;
+      if (v.first_collision < 0) {
+        v.first_collision = static_cast<int>(i);
+        v.first_collision_reason = reason;
+      }
     }
     for (int part = 0; part < 3; ++part) {
       if (r.part_clearance[part] < v.min_clearance[part]) {

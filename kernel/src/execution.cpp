@@ -25,6 +25,17 @@ std::string instance_problem(const Robot& robot, const std::string& name, Plugin
   return {};
 }
 
+// What is wrong with running arm controller `arm` beside base controller `base` ("none" for none): a
+// whole-body arm controller (chassis channel too) and a base controller would both command the chassis.
+std::string chassis_conflict(const Robot& robot, const std::string& arm, const std::string& base) {
+  const Controller* c = robot.find<Controller>(arm);
+  if (c == nullptr || (c->channels() & kChannelBase) == 0 || base == "none") return {};
+  return fmt::format(
+      "controller '{}' drives the chassis as well as the arm (whole-body), and base controller '{}' would "
+      "command the chassis too; set base_controller: none with it",
+      arm, base);
+}
+
 template <class T>
 const T& require_instance(const Robot& robot, const std::string& name, const char* field,
                           std::uint8_t channel) {
@@ -102,9 +113,23 @@ void check_execution(const ExecutionSettings& settings, const Robot& robot) {
           "execution.base_controller");
   check(settings.arm_controller, PluginKind::kController, kChannelArm, settings.arm_where,
         "execution.arm_controller");
-  for (std::size_t k = 0; k < settings.variants.size(); ++k)
-    check(settings.variants[k].arm_controller, PluginKind::kController, kChannelArm,
-          settings.variants[k].where, fmt::format("execution.variants[{}].arm_controller", k));
+  // One controller per channel: a whole-body arm controller drives the chassis itself.
+  const auto check_chassis = [&](const std::string& arm, const std::string& base, const SourceLocation& where,
+                                 const std::string& field) {
+    const std::string problem = chassis_conflict(robot, arm, base);
+    if (!problem.empty()) throw ConfigError(where.line > 0 ? where : settings.where, field, problem);
+  };
+  check_chassis(settings.arm_controller, settings.base_controller, settings.arm_where,
+                "execution.arm_controller");
+  for (std::size_t k = 0; k < settings.variants.size(); ++k) {
+    const ExecutionVariant& v = settings.variants[k];
+    if (v.base_controller != "none")
+      check(v.base_controller, PluginKind::kController, kChannelBase, v.where,
+            fmt::format("execution.variants[{}].base_controller", k));
+    check(v.arm_controller, PluginKind::kController, kChannelArm, v.where,
+          fmt::format("execution.variants[{}].arm_controller", k));
+    check_chassis(v.arm_controller, v.base_controller, v.where, fmt::format("execution.variants[{}]", k));
+  }
 }
 
 Path held_ee_path(const Robot& robot, const std::vector<double>& posture, const std::vector<double>& times,
@@ -169,6 +194,9 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
           ? nullptr
           : &require_instance<Controller>(robot, settings.base_controller, "base_controller", kChannelBase);
   const Controller& arm = require_instance<Controller>(robot, arm_controller, "arm_controller", kChannelArm);
+  const std::string conflict = chassis_conflict(robot, arm_controller, settings.base_controller);
+  if (!conflict.empty()) throw Error("execution.arm_controller: " + conflict);
+  const bool whole_body = (arm.channels() & kChannelBase) != 0;  // then it drives the chassis (base is none)
 
   const double plant_dt = plant.time_step();
   const int substeps = std::max(1, static_cast<int>(std::lround(1.0 / (settings.control_rate * plant_dt))));
@@ -239,6 +267,10 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
     accumulate(result.arm_timing, arm_out.solve_seconds);
     if (arm_status == Status::kNotConverged) ++result.ik_warnings;
     command.qdot = arm_out.qdot_command;
+    if (whole_body && !is_fatal(arm_status) && (arm_out.channels & kChannelBase) != 0) {
+      command.v = arm_out.v;
+      command.omega = arm_out.omega;
+    }
 
     const bool stop = is_fatal(arm_status) || is_fatal(base_status);
     if (stop) {  // the arm and the chassis are commanded to rest this tick, and the run ends here

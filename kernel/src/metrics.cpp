@@ -83,6 +83,9 @@ RunMetrics compute_metrics(const RunResult& run, const ExecutionSettings& settin
     const Eigen::Vector3d v = (p[k + 1] - p[k - 1]) / (2.0 * h);
     const Eigen::Vector3d a = (p[k + 1] - 2.0 * p[k] + p[k - 1]) / (h * h);
     acceleration.push_back(a);
+    m.signal_t.push_back(s[0].t + (static_cast<double>(k * window) + 0.5 * (window - 1)) * dt);  // its centre
+    m.signal_speed.push_back(v.norm());
+    m.signal_acceleration.push_back(a.norm());
     angular_velocity.push_back(log_rotation(r[k + 1] * r[k - 1].transpose()) / (2.0 * h));
     const double speed = v.norm();
     v_sum += speed;
@@ -119,9 +122,9 @@ RunMetrics compute_metrics(const RunResult& run, const ExecutionSettings& settin
     m.collision_free = v.collision_free;
     m.clearances_respected = v.clearances_respected;
     m.min_clearance = v.min_clearance;
-    if (v.first_violation >= 0) {
-      m.first_collision_t = t[v.first_violation];
-      m.first_collision = v.first_violation_reason;
+    if (v.first_collision >= 0) {
+      m.first_collision_t = t[v.first_collision];
+      m.first_collision = v.first_collision_reason;
     }
   }
 

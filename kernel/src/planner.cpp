@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "emma/collision_envelope.hpp"
 #include "emma/constraint.hpp"
 #include "emma/distance_field.hpp"
@@ -399,6 +401,57 @@ struct Planner::Impl {
                         "has " + std::to_string(task.arm_posture.size()) + " joints; the robot's arm has " +
                             std::to_string(model.dof()));
     solver(task);
+    // A fixed pose no waypoint of the initial base path can hold within the manifest's inequality
+    // constraints (Eq. 12's reach bound) is unreachable: the optimisation moves the base only locally.
+    for (std::size_t k = 0; k < task.fixed_poses.size(); ++k) {
+      const FixedPoseWindow& w = task.fixed_poses[k];
+      std::string worst_name;
+      double best = HUGE_VAL;  // over base waypoints of the worst constraint's h
+      for (const Pose2& base : task.base_path) {
+        Waypoint x;
+        x.ee = w.pose;
+        x.base = base;
+        double worst = -HUGE_VAL;
+        std::string name;
+        for (const auto& [instance, constraint] : inequalities) {
+          double h = 0.0;
+          if (constraint->dimension() != 1 || constraint->evaluate(x, w.first, &h) != Status::kOk) continue;
+          if (h > worst) {
+            worst = h;
+            name = instance;
+          }
+        }
+        if (worst < best) {
+          best = worst;
+          worst_name = name;
+        }
+      }
+      if (best > 0.0)
+        throw ConfigError(w.where, "task.fixed_poses[" + std::to_string(k) + "]",
+                          "the pose is out of reach from every waypoint of the base path: constraint '" +
+                              worst_name + "' is violated by at least h = " + std::to_string(best) +
+                              " (Eq. 12: D^2 - eps_ew^2)");
+    }
+    // A base path through an obstacle: the chassis centre, at hull height above the ground, inside a
+    // primitive of the world. The optimisation cannot take the base around a wall.
+    const World* world = robot.world();
+    if (world == nullptr) return;
+    constexpr double kHullCentreHeight = 0.25;  // m above the ground
+    for (std::size_t i = 0; i < task.base_path.size(); ++i) {
+      const Pose2& b = task.base_path[i];
+      const double ground = world->terrain.empty() ? 0.0 : world->terrain.height(b.x, b.y);
+      const Eigen::Vector3d centre(b.x, b.y, ground + kHullCentreHeight);
+      for (const WorldShape& shape : world->shapes) {
+        const double d = signed_distance(shape, centre);
+        if (d < 0.0)
+          throw ConfigError(
+              task.where, "task.base_path",
+              fmt::format("waypoint {} ({:.2f}, {:.2f}) passes through obstacle '{}' (line {} of "
+                          "{}): the chassis centre is {:.2f} m inside it",
+                          i, b.x, b.y, shape.name.empty() ? "unnamed" : shape.name, shape.where.line,
+                          world->file, -d));
+      }
+    }
   }
 };
 
@@ -406,6 +459,10 @@ Planner::Planner(const Robot& robot, PlannerOptions options)
     : impl_(std::make_unique<Impl>(robot, std::move(options))) {}
 
 Planner::~Planner() = default;
+
+void Planner::check(const PlanTask& task) const {
+  impl_->check_task(task);
+}
 
 PlanResult Planner::plan(const PlanTask& task, bool validate) {
   const auto start = Clock::now();

@@ -163,12 +163,14 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
     for (std::size_t k = 0; k < list.node.size(); ++k) {
       const yaml::Field v = list.element(k);
       v.expect_map();
-      v.check_keys({"name", "arm_controller", "params"});
+      v.check_keys({"name", "arm_controller", "base_controller", "params"});
       ExecutionVariant variant;
       variant.where = v.has("arm_controller") ? v.child("arm_controller").where() : v.where();
       variant.name = v.child("name").as_string();
       variant.arm_controller =
           v.has("arm_controller") ? v.child("arm_controller").as_string() : e->arm_controller;
+      variant.base_controller =
+          v.has("base_controller") ? v.child("base_controller").as_string() : e->base_controller;
       if (v.has("params")) {
         const yaml::Field params = v.child("params");
         params.expect_map();

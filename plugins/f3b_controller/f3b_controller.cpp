@@ -131,9 +131,7 @@ class F3b final : public Controller {
     out.channels = kChannelArm;
     out.qdot_command.setZero(n);
     // Sensor guard: a NaN or Inf anywhere stops the arm this tick (zero velocity; the servos brake).
-    if (!std::isfinite(in.t) || in.q.size() != n || in.qdot.size() != n || !in.q.allFinite() ||
-        !in.qdot.allFinite() || !in.world_T_chassis.matrix().allFinite() || !in.chassis_twist.allFinite())
-      return Status::kDiverged;
+    if (!input_is_finite(in, n)) return Status::kDiverged;
 
     w.cursor.sample(w.path, in.t, w.reference);
     const ReferenceSample& r = w.reference;

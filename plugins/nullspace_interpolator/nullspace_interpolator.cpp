@@ -210,6 +210,12 @@ class NullspaceInterpolator final : public Interpolator {
 
       // Line 3, remaining distance over remaining segments (n - k + 2 of them from the current waypoint).
       const JointVector dq_tilde = (b.q - q) / static_cast<double>(n - k + 2);
+      // The sideways step this waypoint may take: what the segment's end still lies sideways of the current
+      // base, shared evenly over the remaining steps. Zero when the ends are drivably aligned; otherwise an
+      // even slide (a slight heading error the base controller steers out) instead of the whole offset in
+      // the last step into x_i+1, which the chassis cannot follow.
+      const double lateral_target =
+          nonholonomic ? lateral_between(previous, b.base) / static_cast<double>(n - k + 2) : 0.0;
       // Lines 7-9, Eq. (18)-(21): dq* = P dq~ with sJ at the current configuration.
       JointVector q_new = q + nullspace::project(constraint_rows(jb, world_T_chassis, previous, nonholonomic),
                                                  dq_tilde, rank_tolerance_);
@@ -219,13 +225,14 @@ class NullspaceInterpolator final : public Interpolator {
       // minimum-norm step lies in the row space of the residual Jacobian, orthogonal to the null space the
       // projected step moved in.
       if (correction_iterations_ > 0) {
-        double residual_norm = correction_residual(world_T_chassis, previous, nonholonomic).norm();
+        double residual_norm =
+            correction_residual(world_T_chassis, previous, nonholonomic, lateral_target).norm();
         for (int it = 0; it < correction_iterations_ && residual_norm > correction_tolerance_; ++it) {
-          q_new -= nullspace::min_norm_solve(correction_jacobian(jb, world_T_chassis, previous, nonholonomic),
-                                             correction_residual(world_T_chassis, previous, nonholonomic),
-                                             rank_tolerance_);
+          q_new -= nullspace::min_norm_solve(
+              correction_jacobian(jb, world_T_chassis, previous, nonholonomic),
+              correction_residual(world_T_chassis, previous, nonholonomic, lateral_target), rank_tolerance_);
           nullspace::base_jacobian(*model_, w.ee, q_new, jb, world_T_chassis, &norm);
-          residual_norm = correction_residual(world_T_chassis, previous, nonholonomic).norm();
+          residual_norm = correction_residual(world_T_chassis, previous, nonholonomic, lateral_target).norm();
         }
         if (!std::isfinite(residual_norm)) return fail(report, Status::kDiverged);
         // No configuration near the projected one keeps this EE pose with a planar base.
@@ -277,11 +284,18 @@ class NullspaceInterpolator final : public Interpolator {
   // The planar correction's residual and its Jacobian (the sideways displacement is included when
   // nonholonomic).
   static nullspace::ConstraintVector correction_residual(const Eigen::Isometry3d& world_T_chassis,
-                                                         const Pose2& previous, bool nonholonomic) {
+                                                         const Pose2& previous, bool nonholonomic,
+                                                         double lateral_target) {
     nullspace::ConstraintVector r(nonholonomic ? 4 : 3);
     r.head<3>() = nullspace::plane_residual(world_T_chassis);
-    if (nonholonomic) r[3] = nullspace::lateral_residual(world_T_chassis, previous);
+    if (nonholonomic) r[3] = nullspace::lateral_residual(world_T_chassis, previous) - lateral_target;
     return r;
+  }
+
+  // The sideways offset of `to` from `from`, in the frame of their mean yaw (as lateral_residual).
+  static double lateral_between(const Pose2& from, const Pose2& to) {
+    const double mean_yaw = from.yaw + 0.5 * wrap_angle(to.yaw - from.yaw);
+    return -std::sin(mean_yaw) * (to.x - from.x) + std::cos(mean_yaw) * (to.y - from.y);
   }
   static nullspace::ConstraintJacobian correction_jacobian(const Jacobian& jb,
                                                            const Eigen::Isometry3d& world_T_chassis,

@@ -125,3 +125,30 @@ plugins:
     library: f3b_controller
     kind: controller
     params: {kp: 3.0, kd: 0.1, feedforward: false, ik: iterative_ik}
+  # The ReDyn baseline (paper Sec. V, issue 8): one whole-body reactive QP for chassis (v, omega) and arm per
+  # tick; it drives the chassis itself, so it runs with `base_controller: none`. Tuned on this plant for the
+  # best tracking it gives (payload_transport and grasping_during_locomotion, 4 seeds each): servo gain 8/s
+  # (4/s lagged, 5.0 mm mean on payload, and missed the grasp window by 11 mm; 12/s missed it by 5 mm and,
+  # like 20/s, oscillated against the 10 ms motion-capture latency and 20 ms servo lag until the 0.5 m guard
+  # stopped a run);
+  # the chassis drawn to the planned base path at weight 1 with tracking-law gains 0.5 (at weight 0 the
+  # chassis wandered, the arm wound joint 1 towards its limit and both runs stopped near 45 s); Haviland's
+  # joint dampers (0.9 / 0.1 rad), NEO's distance dampers at the EE (0.3 / 0.1 m: gripper radius + eps_ed)
+  # and the hull (0.5 / 0.2 m: eps_bd) with xi = 1 m/s.
+  - name: redyn
+    plugin: redyn
+    library: redyn_controller
+    kind: controller
+    params:
+      position_gain: 8.0
+      orientation_gain: 8.0
+      slack_weight: 1000.0
+      joint_weight: 0.01
+      manipulability_gain: 0.01
+      base_tracking_weight: 1.0
+      base_along_gain: 0.5
+      base_cross_gain: 0.5
+      base_heading_gain: 0.5
+      v_max: 0.5
+      omega_max: 1.0
+      field: field

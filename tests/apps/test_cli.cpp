@@ -283,7 +283,7 @@ TEST(Cli, PlanThroughAWallIsInfeasibleWithExitFiveAndStillWritesThePath) {
   const Result r = run("plan " + kUr5e + " " + kSource + "/tests/data/good/plan_wall.yaml -o " + dir);
   EXPECT_EQ(r.exit_code, 5) << r.out << r.err;
   EXPECT_NE(r.err.find("infeasible"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("wall"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("base clearance"), std::string::npos) << r.err;
   EXPECT_GT(read_lines(dir + "/path.csv").size(), 10u);
 }
 
@@ -342,4 +342,64 @@ TEST(Cli, RunWithAnUnknownControllerSaysWhichAndWhere) {
       r.err.find("scenario_run_unknown_controller.yaml:15:19: field 'execution.arm_controller': 'f3bb'"),
       std::string::npos)
       << r.err;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Issue 7, Must show 3 and 1 (in small): a short scenario through `emma eval`, its metrics against the
+// scenario's success criteria, twice with identical tables.
+TEST(Cli, EvalRunsASuiteAndItsMetricsMeetTheScenariosCriteria) {
+  const std::string dir = ::testing::TempDir() + "emma_cli_eval_" + std::to_string(getpid());
+  const std::string suite = kSource + "/tests/data/good/suite_short.yaml";
+  const Result r = run("eval --suite " + suite + " -o " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const emma::Scenario scenario = emma::load_scenario(kSource + "/tests/data/good/short_inspection.yaml");
+  for (const std::string run_dir :
+       {"/runs/short_inspection/emma/trial_0", "/runs/short_inspection/emma/trial_1",
+        "/runs/short_inspection__simulation_/emma"}) {
+    std::ifstream json(dir + run_dir + "/metrics.json");
+    ASSERT_TRUE(json.good()) << run_dir;
+    const nlohmann::json m = nlohmann::json::parse(json);
+    // Success is what the scenario asks: the whole run, no collision, the window held within tolerance.
+    EXPECT_TRUE(m["success"].get<bool>()) << run_dir << m["failures"];
+    EXPECT_EQ(m["run"]["status"], "ok");
+    EXPECT_TRUE(m["collisions"]["collision_free"].get<bool>());
+    EXPECT_LE(m["tracking"]["fixed_window_position_error_max_m"].get<double>(),
+              scenario.execution->position_tolerance);
+    EXPECT_LE(m["tracking"]["fixed_window_orientation_error_max_rad"].get<double>(),
+              scenario.execution->orientation_tolerance);
+  }
+  EXPECT_EQ(nlohmann::json::parse(
+                std::ifstream(dir + "/runs/short_inspection/emma/trial_1/metrics.json"))["scenario"]["seed"],
+            8);
+  const std::string tables = read_file(dir + "/tables.md");
+  EXPECT_NE(tables.find("| short inspection | 0.3 | 2/2 |"), std::string::npos) << tables;
+  EXPECT_NE(tables.find("| short inspection (simulation) | EMMa |"), std::string::npos) << tables;
+  EXPECT_NE(tables.find("Every run succeeded."), std::string::npos) << tables;
+  EXPECT_EQ(read_lines(dir + "/runs.csv").size(), 1u + 3u);
+  // The figures of the first trial, and the Sec. IV-D bar chart, are PNGs.
+  for (const std::string png :
+       {"/sigma_la.png", "/runs/short_inspection/emma/trial_0/top.png",
+        "/runs/short_inspection/emma/trial_0/3d.png", "/runs/short_inspection/emma/trial_0/motion.png"})
+    EXPECT_EQ(read_file(dir + png).substr(1, 3), "PNG") << png;
+  // Seeded: a second evaluation writes the same tables, byte for byte.
+  const std::string again = dir + "_again";
+  ASSERT_EQ(run("eval --suite " + suite + " -o " + again).exit_code, 0);
+  EXPECT_EQ(read_file(again + "/tables.md"), tables);
+  EXPECT_EQ(read_file(again + "/runs.csv"), read_file(dir + "/runs.csv"));
+}
+
+// Issue 7, Must show 4: a suite whose scenario drives through a wall stops before any run, saying where.
+TEST(Cli, EvalStopsBeforeAnyRunOnABadScenario) {
+  const std::string dir = ::testing::TempDir() + "emma_cli_eval_bad_" + std::to_string(getpid());
+  const Result r = run("eval --suite " + kSource + "/tests/data/suite_with_a_bad_scenario.yaml -o " + dir);
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("nothing was run"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("scenario_task_path_through_wall.yaml:10:3: field 'task.base_path': waypoint 30"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::ifstream(dir + "/tables.md").good());
 }

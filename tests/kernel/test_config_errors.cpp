@@ -1,5 +1,5 @@
-// Every malformed manifest/scenario in tests/data/bad must fail with a ConfigError naming the file itself,
-// the line and the field its first line announces:  # expect: line=N field=F message=substring
+// Every malformed manifest/scenario/suite in tests/data/bad must fail with a ConfigError naming the file
+// itself, the line and the field its first line announces:  # expect: line=N field=F message=substring
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +10,7 @@
 #include "emma/kernel/planner.hpp"
 #include "emma/kernel/robot.hpp"
 #include "emma/kernel/scenario.hpp"
+#include "emma/kernel/suite.hpp"
 
 namespace emma {
 namespace {
@@ -56,8 +57,10 @@ TEST_P(BadConfig, FailsWithFileLineAndField) {
       const Scenario scenario = load_scenario(file.string());
       const std::unique_ptr<Robot> robot = load_robot(scenario);
       // A task that does not fit the robot is found before any planning work.
-      if (scenario.task) Planner(*robot).plan(*scenario.task, false);
+      if (scenario.task) Planner(*robot).check(*scenario.task);
       if (scenario.execution) check_execution(*scenario.execution, *robot);
+    } else if (file.filename().string().rfind("suite_", 0) == 0) {
+      load_suite(file.string());
     } else {
       Robot::load(file.string());
     }

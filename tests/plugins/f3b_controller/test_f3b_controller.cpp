@@ -7,6 +7,7 @@
 
 #include "emma/controller.hpp"
 #include "emma/kernel/robot.hpp"
+#include "sensor_faults.hpp"
 
 namespace emma {
 namespace {
@@ -121,15 +122,8 @@ TEST(F3b, NanInAnySensorStopsTheArmThisTick) {
   in.q[1] += 0.05;  // an error, so the healthy command is not zero
   ASSERT_EQ(f3b->tick(in, out, *ws), Status::kOk);
   ASSERT_GT(out.qdot_command.norm(), 0.1);
-  for (int which = 0; which < 4; ++which) {
-    ControllerInput bad = in;
-    bad.t = 0.001;
-    const double nan = std::nan("");
-    if (which == 0) bad.world_T_chassis.translation().x() = nan;
-    if (which == 1) bad.q[3] = nan;
-    if (which == 2) bad.chassis_twist[5] = INFINITY;
-    if (which == 3) bad.qdot[0] = nan;
-    EXPECT_EQ(f3b->tick(bad, out, *ws), Status::kDiverged) << which;
+  for (int which = 0; which < test_support::kSensorFaults; ++which) {
+    EXPECT_EQ(f3b->tick(test_support::with_sensor_fault(in, which), out, *ws), Status::kDiverged) << which;
     EXPECT_EQ(out.qdot_command.size(), 6);
     EXPECT_EQ(out.qdot_command.norm(), 0.0) << which;
   }

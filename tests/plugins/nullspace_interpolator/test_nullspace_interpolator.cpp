@@ -232,14 +232,24 @@ TEST(NullspaceInterpolator, InsertedWaypointsFollowTheEeInterpolationAndStayOnTh
   EXPECT_LE(c.plane, 1e-9);
   EXPECT_LE(c.ee_vs_base, 1e-9);
   EXPECT_LE(c.joint_step, 0.2);
-  // The inserted bases only drive (forwards, backwards, turning): no sideways step into any of them.
+  // The ends lie 7 cm sideways of each other (b is not where a drives to): the refinement shares that
+  // slide evenly over the 8 steps instead of leaving it to the last one.
   EXPECT_EQ(report.segments_sliding, 0);
-  EXPECT_LE(c.lateral, 1e-9);
+  const double slide = std::abs(nullspace::lateral_residual(to_isometry(b.base), a.base));
+  double last_step = 0.0;
+  {
+    const Eigen::Isometry3d end = nullspace::chassis_pose(m, path.back().ee, path.back().q);
+    last_step = std::abs(nullspace::lateral_residual(end, path[path.size() - 2].base));
+  }
+  EXPECT_GT(slide, 0.05);
+  EXPECT_LE(c.lateral, 1.5 * slide / 8.0);
+  EXPECT_LE(last_step, 1.5 * slide / 8.0);
   std::printf(
       "EE jump path: %d segments refined, %d inserted; EE off the SE(3) interpolation %.1e; base "
-      "z/roll/pitch %.1e; sideways steps %.1e m; |EE - base (+) FK(q)| %.1e; max joint step %.3f rad\n",
-      report.segments_refined, report.waypoints_inserted, worst_ee, c.plane, c.lateral, c.ee_vs_base,
-      c.joint_step);
+      "z/roll/pitch %.1e; sideways %.3f m between the ends, steps up to %.4f m (last %.4f); |EE - base (+) "
+      "FK(q)| %.1e; max joint step %.3f rad\n",
+      report.segments_refined, report.waypoints_inserted, worst_ee, c.plane, slide, c.lateral, last_step,
+      c.ee_vs_base, c.joint_step);
 
   // The paper's first-order step alone: the EE's own rise/tilt between the ends is not compensated, so the
   // base leaves the plane by a first-order amount (reported, not a requirement of the method).

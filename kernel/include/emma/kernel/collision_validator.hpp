@@ -40,8 +40,10 @@ struct CollisionReport {
 struct PathValidation {
   bool collision_free = true;
   bool clearances_respected = true;  // every part at least its Table I clearance from the world
-  int first_violation = -1;          // waypoint index, -1 if none
+  int first_violation = -1;          // waypoint index of the first collision or clearance shortfall, -1 if none
   std::string first_violation_reason;
+  int first_collision = -1;  // waypoint index of the first contact, -1 if none (a shortfall is not one)
+  std::string first_collision_reason;
   std::array<double, 3> min_clearance{};  // over the path, per BodyPart, m
   std::array<int, 3> min_clearance_at{};  // waypoint index of each minimum
 };

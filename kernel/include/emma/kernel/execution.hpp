@@ -31,11 +31,13 @@ struct SwingReference {
   double step = 0.01;               // s between reference waypoints
 };
 
-// One configuration of a multi-run scenario (the ablation's F3B-P3, FB-P1, ...): which arm controller, with
-// which parameter overrides on top of the manifest's.
+// One configuration of a multi-run scenario (the ablation's F3B-P3, FB-P1, ...): which arm controller (and
+// base controller, "none" for a whole-body one that drives the chassis itself), with which parameter
+// overrides of the arm controller on top of the manifest's.
 struct ExecutionVariant {
   std::string name;
   std::string arm_controller;
+  std::string base_controller = "base_mpc";
   std::vector<RawParameter> overrides;  // parameters of that controller instance
   SourceLocation where;
 };
@@ -50,16 +52,17 @@ struct SensorFault {
 struct ExecutionSettings {
   std::string plant = "plant";  // Plant instance of the manifest
   std::string base_controller =
-      "base_mpc";                       // Controller instance on the chassis channel; "none" = stand still
-  std::string arm_controller = "f3b";   // Controller instance on the arm channel
-  double control_rate = 1000.0;         // Hz, controller ticks and log rate (a divisor of the plant rate)
-  double settle = 2.0;                  // s run on after the reference ends
-  double twist_window = 0.1;            // s, window of the twist estimated from measured poses
-  bool twist_from_poses = false;        // true: estimate even when the plant reports a twist (IMU)
-  double metrics_rate = 100.0;          // Hz, the EE signal the metrics differentiate
-  double speed_floor = 0.05;            // m/s, curvature only where the EE is at least this fast
-  double collision_check_rate = 20.0;   // Hz, FCL checks along the executed run
-  double position_tolerance = 0.02;     // m, EE error allowed over fixed-pose windows (task success)
+      "base_mpc";                      // Controller instance on the chassis channel; "none" = stand still
+  std::string arm_controller = "f3b";  // Controller instance on the arm channel (a whole-body one, which also
+                                       // has the chassis channel, drives the chassis: base_controller none)
+  double control_rate = 1000.0;        // Hz, controller ticks and log rate (a divisor of the plant rate)
+  double settle = 2.0;                 // s run on after the reference ends
+  double twist_window = 0.1;           // s, window of the twist estimated from measured poses
+  bool twist_from_poses = false;       // true: estimate even when the plant reports a twist (IMU)
+  double metrics_rate = 100.0;         // Hz, the EE signal the metrics differentiate
+  double speed_floor = 0.05;           // m/s, curvature only where the EE is at least this fast
+  double collision_check_rate = 20.0;  // Hz, FCL checks along the executed run
+  double position_tolerance = 0.02;    // m, EE error allowed over fixed-pose windows (task success)
   double orientation_tolerance = 0.05;  // rad
   bool swing = false;                   // reference: swing (below) instead of the planned path
   SwingReference swing_reference;
@@ -96,7 +99,8 @@ struct RunResult {
 };
 
 // Checks, before any long work, that the section's instances exist in the robot with the right kind and
-// channel (plant, base and arm controllers, every variant's); throws ConfigError at the offending field.
+// channel (plant, base and arm controllers, every variant's) and that no run has two controllers on the
+// chassis (a whole-body arm controller beside a base controller); throws ConfigError at the offending field.
 EMMA_API void check_execution(const ExecutionSettings& settings, const Robot& robot);
 
 // A timed reference that holds the EE, at the pose the arm `posture` gives at base_at(times[0]), while the

@@ -44,6 +44,8 @@ struct RunMetrics {
   // Task success: ran to the end, no collision, fixed-pose windows held within the tolerances.
   bool success = false;
   std::vector<std::string> failures;
+  // The signal the EE motion metrics above come from, for plotting: at sample_rate, |v_k| and |a_k|.
+  std::vector<double> signal_t, signal_speed, signal_acceleration;  // s, m/s, m/s^2
 };
 
 // `validator` may be null (no world): then nothing is checked for collisions.

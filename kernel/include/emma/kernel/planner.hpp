@@ -104,7 +104,12 @@ class EMMA_API Planner {
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
 
-  // Throws ConfigError when the task does not fit the robot (posture size, solver name).
+  // Throws ConfigError when the task does not fit the robot: the posture's size, the solver's name, a
+  // fixed pose out of reach (the manifest's inequality constraints, Eq. 12) from every initial base waypoint,
+  // an initial base path through an obstacle of the world. Cheap: run it before any long work.
+  void check(const PlanTask& task) const;
+
+  // Checks the task as check() does, then plans it.
   PlanResult plan(const PlanTask& task, bool validate = true);
 
   // Warm start (the execution loop, when the robot drifts from the path or the world changes): continues

@@ -1,0 +1,424 @@
+// emma eval [--suite paper] -o DIR: runs every scenario, speed and seeded trial of a suite with every method
+// (a manifest and its controllers), then writes DIR/tables.md (shaped like the paper's Tables II, III, IV and
+// the Sec. IV-D sigma_la figure), DIR/runs.csv (a row per run), DIR/sigma_la.png, and per run
+// DIR/runs/ENTRY/METHOD[/v_V][/trial_K]/metrics.json, with trajectory.csv and the figures (top.png, 3d.png,
+// motion.png) for the first trial. Every scenario, robot, controller and task is checked before the first
+// run (a bad one stops the suite with every problem listed). Runs that fail are in the tables with why; the
+// exit code is 0 once the suite ran (README, "Evaluation").
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "emma/kernel/errors.hpp"
+#include "emma/kernel/files.hpp"
+#include "emma/kernel/planner.hpp"
+#include "emma/kernel/scenario.hpp"
+#include "emma/kernel/suite.hpp"
+#include "figures.hpp"
+#include "plot.hpp"
+#include "run_outputs.hpp"
+
+namespace emma::cli {
+namespace {
+
+struct EvalOptions {
+  std::string suite = "paper";
+  std::string output;
+};
+
+// A (suite entry, method) pair, loaded and checked before anything runs.
+struct Prepared {
+  const SuiteEntry* entry = nullptr;
+  const SuiteMethod* method = nullptr;
+  std::size_t method_index = 0;
+  Scenario scenario;
+  std::unique_ptr<Robot> robot;
+  ExecutionSettings settings;
+  std::string label;  // the entry's row name
+};
+
+// One closed-loop run's outcome, for the tables.
+struct Outcome {
+  std::string entry, method, variant;
+  SuiteTable table = SuiteTable::kSimulation;
+  double v_max = 0.0;
+  int trial = 0;
+  std::uint64_t seed = 0;
+  bool plan_feasible = true;
+  RunMetrics metrics;
+  std::vector<std::string> failures;  // the plan's and the run's
+  bool success() const { return failures.empty(); }
+};
+
+std::string slug(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    out += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '_';
+  return out;
+}
+
+std::string find_suite(const std::string& name) {
+  for (const std::string& candidate :
+       {name, "scenarios/suites/" + name + ".yaml", std::string(EMMA_SUITES_DIR) + "/" + name + ".yaml"})
+    if (std::filesystem::is_regular_file(candidate)) return candidate;
+  throw Error("--suite '" + name + "': no such file, nor scenarios/suites/" + name + ".yaml here or in " +
+              EMMA_SUITES_DIR);
+}
+
+// Loads every (entry, method) and checks it: scenario, robot, controllers, task. Collects every problem.
+std::vector<Prepared> prepare(const Suite& suite) {
+  std::vector<Prepared> out;
+  std::vector<std::string> problems;
+  std::map<std::string, int> labels;
+  for (const SuiteEntry& entry : suite.entries) {
+    const std::size_t methods = entry.table == SuiteTable::kAblation ? 1 : suite.methods.size();
+    for (std::size_t k = 0; k < methods; ++k) {
+      const SuiteMethod& method = suite.methods[k];
+      try {
+        Prepared p;
+        p.entry = &entry;
+        p.method = &method;
+        p.method_index = k;
+        p.scenario = load_scenario(entry.scenario);
+        p.scenario.robot_manifest = method.manifest;
+        p.label = entry.label.empty() ? p.scenario.name : entry.label;
+        if (k == 0 && labels[p.label]++ > 0)
+          throw ConfigError(entry.where, "entries", "the label '" + p.label + "' is used twice in the suite");
+        p.settings = p.scenario.execution ? *p.scenario.execution : ExecutionSettings{};
+        if (!method.base_controller.empty()) p.settings.base_controller = method.base_controller;
+        if (!method.arm_controller.empty()) p.settings.arm_controller = method.arm_controller;
+        if (entry.table == SuiteTable::kAblation && p.settings.variants.empty())
+          throw ConfigError(entry.where, "table", p.scenario.file + " has no execution.variants to ablate");
+        if (!p.settings.swing && !p.scenario.task)
+          throw Error(p.scenario.file + " has neither a task to plan nor a swing reference: nothing to run");
+        p.robot = load_robot(p.scenario);
+        check_execution(p.settings, *p.robot);
+        if (p.scenario.task && !p.settings.swing) Planner(*p.robot).check(*p.scenario.task);
+        out.push_back(std::move(p));
+      } catch (const Error& e) {
+        problems.push_back(fmt::format("{} with method '{}': {}", entry.scenario, method.name, e.what()));
+      }
+    }
+  }
+  if (!problems.empty()) {
+    std::string message =
+        fmt::format("the suite {} has {} problem(s); nothing was run:", suite.file, problems.size());
+    for (const std::string& p : problems) message += "\n  - " + p;
+    throw Error(message);
+  }
+  return out;
+}
+
+int run_count(const std::vector<Prepared>& prepared) {
+  int n = 0;
+  for (const Prepared& p : prepared)
+    n += p.entry->table == SuiteTable::kAblation
+             ? static_cast<int>(p.settings.variants.size())
+             : static_cast<int>(std::max<std::size_t>(1, p.entry->v_max.size())) * p.entry->trials;
+  return n;
+}
+
+class Progress {
+ public:
+  explicit Progress(int total) : total_(total), tty_(isatty(STDERR_FILENO) != 0) {}
+  void start(const std::string& what) {
+    ++done_;
+    what_ = what;
+    if (!tty_) std::cerr << fmt::format("emma eval: [{}/{}] {}\n", done_, total_, what);
+  }
+  void tick(double t, double duration) const {
+    if (!tty_) return;
+    const int width = 30;
+    const int filled = static_cast<int>(width * (done_ - 1 + (duration > 0.0 ? t / duration : 0.0)) / total_);
+    std::cerr << fmt::format("\r[{}{}] {:3d}/{} {:<60.60}", std::string(filled, '#'),
+                             std::string(width - filled, '.'), done_, total_, what_)
+              << std::flush;
+  }
+  void finish() const {
+    if (tty_) std::cerr << '\n';
+  }
+
+ private:
+  int total_, done_ = 0;
+  bool tty_;
+  std::string what_;
+};
+
+// Runs one reference closed loop and writes its files; `figures` also writes the trajectory and plots.
+Outcome run_one(const Prepared& p, const Robot& robot, const Path& reference,
+                const ExecutionSettings& settings, const std::string& arm, const std::string& variant,
+                double v_max, int trial, const CollisionValidator* validator,
+                const std::vector<std::string>& plan_problems, const std::string& dir, bool figures,
+                Progress& progress) {
+  Outcome o;
+  o.entry = p.label;
+  o.method = p.method->name;
+  o.variant = variant;
+  o.table = p.entry->table;
+  o.v_max = v_max;
+  o.trial = trial;
+  o.seed = p.scenario.seed + static_cast<std::uint64_t>(trial);
+  o.plan_feasible = plan_problems.empty();
+  const RunResult run = run_closed_loop(robot, reference, settings, arm, o.seed,
+                                        [&progress](double t, double d) { progress.tick(t, d); });
+  o.metrics = compute_metrics(run, settings, validator);
+  for (const std::string& v : plan_problems) o.failures.push_back("plan infeasible: " + v);
+  for (const std::string& f : o.metrics.failures) o.failures.push_back(f);
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir + "/metrics.json", [&](std::ostream& out) {
+    Json j = metrics_json(p.scenario, o.seed, settings, variant, arm, run, o.metrics);
+    j["suite"] = {{"entry", p.label}, {"method", p.method->name},         {"v_max_m_per_s", v_max},
+                  {"trial", trial},   {"plan_feasible", o.plan_feasible}, {"plan_violations", plan_problems}};
+    out << j.dump(2) << '\n';
+  });
+  if (figures) {
+    // At the metrics' rate: the control rate's log of every first trial would be gigabytes.
+    write_trajectory_csv(
+        dir + "/trajectory.csv", run,
+        std::max(1, static_cast<int>(std::lround(settings.control_rate / settings.metrics_rate))));
+    write_run_figures(dir, p.label + " (" + p.method->name + (variant.empty() ? "" : ", " + variant) + ")",
+                      robot.world(), reference, run, o.metrics);
+  }
+  return o;
+}
+
+void run_prepared(const Prepared& p, const std::string& output, Progress& progress,
+                  std::vector<Outcome>& out) {
+  const std::string base_dir = output + "/runs/" + slug(p.label) + "/" + slug(p.method->name);
+  std::unique_ptr<CollisionValidator> validator;
+  if (p.robot->world() != nullptr)
+    validator = std::make_unique<CollisionValidator>(p.robot->model(), *p.robot->world(),
+                                                     p.robot->manifest().clearances);
+  const auto plan = [&](const PlanTask& task, std::vector<std::string>& problems) {
+    if (p.settings.swing) return swing_reference_path(*p.robot, p.settings.swing_reference);
+    PlanResult r = Planner(*p.robot).plan(task);
+    problems = r.violations;  // infeasible plans still run: the table says so
+    return std::move(r.path);
+  };
+  if (p.entry->table == SuiteTable::kAblation) {
+    std::vector<std::string> problems;
+    const Path reference = plan(p.scenario.task ? *p.scenario.task : PlanTask{}, problems);
+    for (const ExecutionVariant& variant : p.settings.variants) {
+      progress.start(fmt::format("{} / {}", p.label, variant.name));
+      Scenario s = p.scenario;
+      for (const RawParameter& override : variant.overrides)
+        s.robot_options.overrides.emplace_back(variant.arm_controller, override);
+      const std::unique_ptr<Robot> robot = load_robot(s);
+      ExecutionSettings settings = p.settings;
+      settings.base_controller = variant.base_controller;
+      out.push_back(run_one(p, *robot, reference, settings, variant.arm_controller, variant.name,
+                            p.scenario.task ? p.scenario.task->v_max : 0.0, 0, validator.get(), problems,
+                            base_dir + "/" + slug(variant.name), true, progress));
+    }
+    return;
+  }
+  const PlanTask default_task = p.scenario.task ? *p.scenario.task : PlanTask{};
+  const std::vector<double> speeds =
+      p.entry->v_max.empty() ? std::vector<double>{default_task.v_max} : p.entry->v_max;
+  for (double v : speeds) {
+    PlanTask task = default_task;
+    task.v_max = v;
+    std::vector<std::string> problems;
+    const std::string at = p.entry->v_max.empty() ? "" : fmt::format(" at {} m/s", v);
+    progress.start(fmt::format("{} / {}{}: plan and trial 0", p.label, p.method->name, at));
+    const Path reference = plan(task, problems);
+    for (int trial = 0; trial < p.entry->trials; ++trial) {
+      std::string dir = base_dir;
+      if (!p.entry->v_max.empty()) dir += fmt::format("/v_{}", v);
+      if (p.entry->trials > 1) dir += fmt::format("/trial_{}", trial);
+      if (trial > 0) progress.start(fmt::format("{} / {}{}: trial {}", p.label, p.method->name, at, trial));
+      out.push_back(run_one(p, *p.robot, reference, p.settings, p.settings.arm_controller, "", v, trial,
+                            validator.get(), problems, dir, trial == 0, progress));
+    }
+  }
+}
+
+// ---- tables ----
+
+std::string fixed(double v, int decimals) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, decimals) : "-";
+}
+
+std::string simulation_table(const std::vector<Outcome>& runs) {
+  std::string t =
+      "| scenario | method | sigma_la (m/s^2) | sigma_aa (rad/s^2) | kappa_max (1/m) | EE tracking mean / "
+      "max (mm) "
+      "| fixed windows max (mm, rad) | success |\n|---|---|---|---|---|---|---|---|\n";
+  for (const Outcome& o : runs) {
+    if (o.table != SuiteTable::kSimulation || o.trial != 0) continue;
+    const RunMetrics& m = o.metrics;
+    t += fmt::format(
+        "| {} | {} | {} | {} | {} | {} / {} | {} | {} |\n", o.entry, o.method, fixed(m.sigma_la, 4),
+        fixed(m.sigma_aa, 4), fixed(m.kappa_max, 2), fixed(1e3 * m.position_error_mean, 1),
+        fixed(1e3 * m.position_error_max, 1),
+        m.fixed_position_error_max < 0.0
+            ? std::string("(none)")
+            : fmt::format("{:.1f}, {:.3f}", 1e3 * m.fixed_position_error_max, m.fixed_orientation_error_max),
+        o.success() ? "yes" : "no");
+  }
+  return t;
+}
+
+std::string experiment_table(const std::vector<Outcome>& runs, const Suite& suite) {
+  // Rows: (entry, v_max) in suite order; columns: methods; cells: successes / trials.
+  std::vector<std::pair<std::string, double>> rows;
+  std::map<std::tuple<std::string, double, std::string>, std::pair<int, int>> cells;
+  for (const Outcome& o : runs) {
+    if (o.table != SuiteTable::kExperiment) continue;
+    const std::pair<std::string, double> row{o.entry, o.v_max};
+    if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
+    auto& cell = cells[{o.entry, o.v_max, o.method}];
+    cell.first += o.success() ? 1 : 0;
+    cell.second += 1;
+  }
+  std::string t = "| experiment | v_max (m/s) |";
+  std::string rule = "|---|---|";
+  for (const SuiteMethod& m : suite.methods) {
+    t += " " + m.name + " |";
+    rule += "---|";
+  }
+  t += "\n" + rule + "\n";
+  for (const auto& [entry, v] : rows) {
+    t += fmt::format("| {} | {} |", entry, v);
+    for (const SuiteMethod& m : suite.methods) {
+      const auto it = cells.find({entry, v, m.name});
+      t += it == cells.end() ? " - |" : fmt::format(" {}/{} |", it->second.first, it->second.second);
+    }
+    t += "\n";
+  }
+  return t;
+}
+
+std::string ablation_tables(const std::vector<Outcome>& runs) {
+  std::map<std::string, std::vector<VariantRow>> by_entry;
+  std::vector<std::string> order;
+  for (const Outcome& o : runs) {
+    if (o.table != SuiteTable::kAblation) continue;
+    if (by_entry.find(o.entry) == by_entry.end()) order.push_back(o.entry);
+    by_entry[o.entry].push_back({o.variant, o.metrics});
+  }
+  std::string t;
+  for (const std::string& e : order) t += "### " + e + "\n\n" + ablation_table_markdown(by_entry[e]) + "\n";
+  return t;
+}
+
+std::string failure_list(const std::vector<Outcome>& runs) {
+  std::string t;
+  for (const Outcome& o : runs) {
+    if (o.success()) continue;
+    std::string what = o.entry + " / " + o.method;
+    if (!o.variant.empty()) what += " / " + o.variant;
+    if (o.table == SuiteTable::kExperiment) what += fmt::format(" at {} m/s, trial {}", o.v_max, o.trial);
+    t += "- " + what + ": ";
+    for (std::size_t k = 0; k < o.failures.size(); ++k) t += (k > 0 ? "; " : "") + o.failures[k];
+    t += "\n";
+  }
+  return t.empty() ? "Every run succeeded.\n" : t;
+}
+
+// The Sec. IV-D figure: sigma_la per simulation scenario, a bar per method.
+void sigma_figure(const std::string& file, const std::vector<Outcome>& runs, const Suite& suite) {
+  BarSpec spec;
+  spec.title = "EE linear-acceleration deviation sigma_la per scenario (paper Sec. IV-D)";
+  spec.y_label = "sigma_la [m/s^2]";
+  for (const Outcome& o : runs)
+    if (o.table == SuiteTable::kSimulation && o.trial == 0 &&
+        std::find(spec.categories.begin(), spec.categories.end(), o.entry) == spec.categories.end())
+      spec.categories.push_back(o.entry);
+  if (spec.categories.empty()) return;
+  for (std::size_t k = 0; k < suite.methods.size(); ++k) {
+    BarGroup g;
+    g.label = suite.methods[k].name;
+    g.color = palette(k);
+    for (const std::string& c : spec.categories) {
+      double value = kAuto;
+      for (const Outcome& o : runs)
+        if (o.table == SuiteTable::kSimulation && o.trial == 0 && o.entry == c && o.method == g.label)
+          value = o.metrics.sigma_la;
+      g.values.push_back(value);
+    }
+    spec.groups.push_back(g);
+  }
+  plot_bars(file, spec);
+}
+
+void write_runs_csv(const std::string& file, const std::vector<Outcome>& runs) {
+  write_file_atomically(file, [&](std::ostream& out) {
+    out << "entry,method,variant,v_max,trial,seed,success,plan_feasible,sigma_la,sigma_aa,kappa_max,"
+           "ee_error_mean,ee_error_max,fixed_error_max,fixed_rotation_error_max,clearance_ee,clearance_arm,"
+           "clearance_base,failures\n";
+    for (const Outcome& o : runs) {
+      const RunMetrics& m = o.metrics;
+      std::string failures;
+      for (std::size_t k = 0; k < o.failures.size(); ++k) failures += (k > 0 ? "; " : "") + o.failures[k];
+      for (char& c : failures)
+        if (c == '"') c = '\'';
+      out << fmt::format(
+          "\"{}\",\"{}\",\"{}\",{},{},{},{},{},{:.6f},{:.6f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f}"
+          ",{:.4f},\"{}\"\n",
+          o.entry, o.method, o.variant, o.v_max, o.trial, o.seed, o.success() ? 1 : 0,
+          o.plan_feasible ? 1 : 0, m.sigma_la, m.sigma_aa, m.kappa_max, m.position_error_mean,
+          m.position_error_max, m.fixed_position_error_max, m.fixed_orientation_error_max,
+          m.min_clearance[static_cast<int>(BodyPart::kEndEffector)],
+          m.min_clearance[static_cast<int>(BodyPart::kArm)],
+          m.min_clearance[static_cast<int>(BodyPart::kBase)], failures);
+    }
+  });
+}
+
+void run_eval(const EvalOptions& o) {
+  const Suite suite = load_suite(find_suite(o.suite));
+  std::cerr << fmt::format("emma eval: checking the {} entries of suite '{}'...\n", suite.entries.size(),
+                           suite.name);
+  const std::vector<Prepared> prepared = prepare(suite);
+  std::filesystem::create_directories(o.output);
+  Progress progress(run_count(prepared));
+  std::vector<Outcome> runs;
+  for (const Prepared& p : prepared) run_prepared(p, o.output, progress, runs);
+  progress.finish();
+
+  const std::string sim = simulation_table(runs), exp = experiment_table(runs, suite),
+                    abl = ablation_tables(runs);
+  const bool has_sim = sim.find("\n|", sim.find("|---")) != std::string::npos;
+  if (has_sim) sigma_figure(o.output + "/sigma_la.png", runs, suite);
+  std::string tables = fmt::format(
+      "# Evaluation: suite '{}'\n\n{}\n\nMade by `emma eval --suite {} -o DIR`. Metrics on the true EE pose "
+      "at 100 Hz (README, \"Closed-loop runs\"); success = ran to the end, no collision (FCL), fixed-pose "
+      "windows held within the scenario's tolerances; a plan that is infeasible is run anyway and counts "
+      "as failed.\n\n",
+      suite.name, suite.description, o.suite);
+  if (has_sim)
+    tables +=
+        "## Table II: EE stability in simulation (paper Sec. IV), first trial\n\n" + sim +
+        "\nSec. IV-D figure: `sigma_la.png`. Per run: `runs/<scenario>/<method>/{top,3d,motion}.png`.\n\n";
+  if (exp.find("\n|", exp.find("|---")) != std::string::npos)
+    tables += "## Table III: success rate over seeded trials (paper Sec. V)\n\n" + exp + "\n";
+  if (!abl.empty()) tables += "## Table IV: control ablation (paper Sec. V-C)\n\n" + abl;
+  tables += "## Runs that failed, and why\n\n" + failure_list(runs);
+  write_file_atomically(o.output + "/tables.md", [&](std::ostream& out) { out << tables; });
+  write_runs_csv(o.output + "/runs.csv", runs);
+  int succeeded = 0;
+  for (const Outcome& r : runs) succeeded += r.success() ? 1 : 0;
+  fmt::print("{}\n{} runs, {} succeeded. Written: {}/tables.md, {}/runs.csv, {}/sigma_la.png, {}/runs/\n",
+             tables, runs.size(), succeeded, o.output, o.output, o.output, o.output);
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "eval", "Run an evaluation suite (the paper's experiments) and write tables.md, runs.csv and figures");
+  auto o = std::make_shared<EvalOptions>();
+  cmd->add_option("--suite", o->suite, "suite name (scenarios/suites/NAME.yaml) or file")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", o->output, "output folder (created)")->required();
+  cmd->callback([o] { run_eval(*o); });
+}
+
+}  // namespace emma::cli

@@ -1,0 +1,136 @@
+#include "run_outputs.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "emma/kernel/files.hpp"
+#include "emma/types.hpp"
+
+namespace emma::cli {
+
+void write_trajectory_csv(const std::string& file, const RunResult& run, int stride) {
+  write_file_atomically(file, [&](std::ostream& out) {
+    out << "t,ee_x,ee_y,ee_z,ee_roll,ee_pitch,ee_yaw,ref_x,ref_y,ref_z,ref_roll,ref_pitch,ref_yaw,base_x,"
+           "base_y,"
+           "base_z,base_roll,base_pitch,base_yaw";
+    const int dof = run.samples.empty() ? 0 : static_cast<int>(run.samples.front().q.size());
+    for (int j = 1; j <= dof; ++j) out << ",q" << j;
+    for (int j = 1; j <= dof; ++j) out << ",qdot_cmd" << j;
+    out << ",v_cmd,omega_cmd,fixed\n";
+    const auto pose = [&out](const Eigen::Isometry3d& x) {
+      const Eigen::Vector3d p = x.translation();
+      const Eigen::Vector3d rpy = rotation_to_rpy(x.linear());  // R = Rz(yaw) Ry(pitch) Rx(roll)
+      out << fmt::format(",{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},{:.7f}", p.x(), p.y(), p.z(), rpy.x(), rpy.y(),
+                         rpy.z());
+    };
+    for (std::size_t i = 0; i < run.samples.size(); i += static_cast<std::size_t>(std::max(1, stride))) {
+      const RunSample& s = run.samples[i];
+      out << fmt::format("{:.4f}", s.t);
+      pose(s.ee);
+      pose(s.ee_reference);
+      pose(s.chassis);
+      for (int j = 0; j < dof; ++j) out << fmt::format(",{:.7f}", s.q[j]);
+      for (int j = 0; j < dof; ++j) out << fmt::format(",{:.7f}", s.qdot_command[j]);
+      out << fmt::format(",{:.6f},{:.6f},{}\n", s.v_command, s.omega_command, s.fixed ? 1 : 0);
+    }
+  });
+}
+
+Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionSettings& e,
+                  const std::string& variant, const std::string& arm, const RunResult& run,
+                  const RunMetrics& m) {
+  Json j;
+  j["scenario"] = {{"name", scenario.name}, {"file", scenario.file}, {"seed", seed}};
+  j["variant"] = variant;
+  j["controllers"] = {{"plant", e.plant}, {"base", e.base_controller}, {"arm", arm}};
+  j["settings"] = {{"control_rate_hz", e.control_rate},
+                   {"settle_s", e.settle},
+                   {"twist_window_s", e.twist_window},
+                   {"twist_from", e.twist_from_poses ? "poses" : "measurement"},
+                   {"metrics_rate_hz", e.metrics_rate},
+                   {"collision_check_rate_hz", e.collision_check_rate},
+                   {"position_tolerance_m", e.position_tolerance},
+                   {"orientation_tolerance_rad", e.orientation_tolerance},
+                   {"reference", e.swing ? "swing" : "plan"}};
+  j["success"] = m.success;
+  j["failures"] = m.failures;
+  j["run"] = {
+      {"status", to_string(run.status)},     {"stop_reason", run.stop_reason},
+      {"stop_time_s", run.stop_time},        {"duration_s", run.samples.empty() ? 0.0 : run.samples.back().t},
+      {"control_ticks", run.samples.size()}, {"ik_warnings", run.ik_warnings},
+      {"wall_seconds", run.wall_seconds}};
+  j["timing_s"] = {{"base_solve_mean", run.base_timing.mean},
+                   {"base_solve_max", run.base_timing.max},
+                   {"base_solves", run.base_timing.ticks},
+                   {"arm_tick_mean", run.arm_timing.mean},
+                   {"arm_tick_max", run.arm_timing.max}};
+  j["ee_motion"] = {{"sigma_la_m_per_s2", m.sigma_la},
+                    {"sigma_aa_rad_per_s2", m.sigma_aa},
+                    {"kappa_max_per_m", m.kappa_max},
+                    {"kappa_speed_floor_m_per_s", m.speed_floor},
+                    {"p_max_m", m.p_max},
+                    {"v_mean_m_per_s", m.v_mean},
+                    {"v_max_m_per_s", m.v_max},
+                    {"a_mean_m_per_s2", m.a_mean},
+                    {"a_max_m_per_s2", m.a_max},
+                    {"sample_rate_hz", m.sample_rate}};
+  const auto or_null = [](double v) { return v < 0.0 ? Json(nullptr) : Json(v); };
+  j["tracking"] = {{"position_error_mean_m", m.position_error_mean},
+                   {"position_error_rms_m", m.position_error_rms},
+                   {"position_error_max_m", m.position_error_max},
+                   {"orientation_error_mean_rad", m.orientation_error_mean},
+                   {"orientation_error_max_rad", m.orientation_error_max},
+                   {"fixed_window_position_error_max_m", or_null(m.fixed_position_error_max)},
+                   {"fixed_window_orientation_error_max_rad", or_null(m.fixed_orientation_error_max)}};
+  if (m.validated) {
+    Json parts;
+    for (int p = 0; p < 3; ++p) parts[body_part_name(static_cast<BodyPart>(p))] = m.min_clearance[p];
+    j["collisions"] = {{"collision_free", m.collision_free},
+                       {"clearances_respected", m.clearances_respected},
+                       {"first_violation_t_s", or_null(m.first_collision_t)},
+                       {"first_violation", m.first_collision},
+                       {"min_clearance_m", parts}};
+  } else {
+    j["collisions"] = nullptr;  // no world: nothing to collide with was checked
+  }
+  return j;
+}
+
+std::string ablation_table_markdown(const std::vector<VariantRow>& rows) {
+  std::string t =
+      "| | p_max (m) | v_mean (m/s) | v_max (m/s) | a_mean (m/s^2) | a_max (m/s^2) | sigma_la (m/s^2) | "
+      "sigma_aa (rad/s^2) | success |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const VariantRow& r : rows) {
+    const RunMetrics& m = r.metrics;
+    t += fmt::format("| {} | {:.4f} | {:.4f} | {:.4f} | {:.4f} | {:.4f} | {:.4f} | {:.4f} | {} |\n", r.name,
+                     m.p_max, m.v_mean, m.v_max, m.a_mean, m.a_max, m.sigma_la, m.sigma_aa,
+                     m.success ? "yes" : "no");
+  }
+  return t;
+}
+
+void print_run_summary(const std::string& label, const RunResult& run, const RunMetrics& m) {
+  fmt::print("{}: {} ({:.1f} s simulated in {:.2f} s)\n", label, m.success ? "success" : "FAILED",
+             run.samples.empty() ? 0.0 : run.samples.back().t, run.wall_seconds);
+  fmt::print("  EE tracking  mean {:.4f} m, max {:.4f} m; {}\n", m.position_error_mean, m.position_error_max,
+             m.fixed_position_error_max < 0.0
+                 ? std::string("no fixed-pose window")
+                 : fmt::format("fixed windows max {:.4f} m / {:.4f} rad", m.fixed_position_error_max,
+                               m.fixed_orientation_error_max));
+  fmt::print(
+      "  EE motion    sigma_la {:.4f} m/s^2, sigma_aa {:.4f} rad/s^2, kappa_max {:.3f} 1/m, p_max {:.4f} "
+      "m\n",
+      m.sigma_la, m.sigma_aa, m.kappa_max, m.p_max);
+  if (m.validated)
+    fmt::print("  clearance    EE {:.3f} m, arm {:.3f} m, base {:.3f} m (FCL){}\n",
+               m.min_clearance[static_cast<int>(BodyPart::kEndEffector)],
+               m.min_clearance[static_cast<int>(BodyPart::kArm)],
+               m.min_clearance[static_cast<int>(BodyPart::kBase)], m.collision_free ? "" : ", COLLISION");
+  fmt::print(
+      "  control      base MPC {:.3f} ms mean / {:.3f} ms max per solve; arm {:.2f} us mean per tick\n",
+      1e3 * run.base_timing.mean, 1e3 * run.base_timing.max, 1e6 * run.arm_timing.mean);
+  for (const std::string& f : m.failures) fmt::print("  failure      {}\n", f);
+}
+
+}  // namespace emma::cli

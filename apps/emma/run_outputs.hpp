@@ -1,0 +1,36 @@
+// What `emma run` and `emma eval` write and print for one closed-loop run: trajectory.csv (every control
+// tick), metrics.json (README, "Closed-loop runs", for the definitions), the Table IV-shaped table of a
+// scenario's variants, and the console summary.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "emma/kernel/execution.hpp"
+#include "emma/kernel/metrics.hpp"
+#include "emma/kernel/scenario.hpp"
+#include "json_output.hpp"
+
+namespace emma::cli {
+
+// Every `stride`-th control tick (1: all), written complete or not at all.
+void write_trajectory_csv(const std::string& file, const RunResult& run, int stride = 1);
+
+// `seed` is the plant's (trials of a suite differ in it); `variant` may be empty.
+Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionSettings& settings,
+                  const std::string& variant, const std::string& arm_controller, const RunResult& run,
+                  const RunMetrics& metrics);
+
+struct VariantRow {
+  std::string name;
+  RunMetrics metrics;
+};
+
+// The ablation's table (paper Table IV): p_max, v/a mean and max, sigma_la, sigma_aa, success per row.
+std::string ablation_table_markdown(const std::vector<VariantRow>& rows);
+
+// Result, tracking, EE motion, clearance, control timing and failures, a line each, on stdout.
+void print_run_summary(const std::string& label, const RunResult& run, const RunMetrics& metrics);
+
+}  // namespace emma::cli

@@ -1,0 +1,2 @@
+emma_add_plugin(redyn_controller SOURCES redyn_controller.cpp)
+emma_install_plugin(redyn_controller)

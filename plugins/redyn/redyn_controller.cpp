@@ -1,0 +1,390 @@
+// Plugin redyn (Controller, chassis and arm): the ReDyn baseline of the paper (Sec. V): Limerick et al.'s
+// reactive mobile manipulation on Haviland's holistic reactive QP controller (HRQP, as in the Robotics
+// Toolbox), for a tracked base. Each tick one QP over x = [qdot (arm joints); v; omega], the tracked chassis
+// as two virtual joints (forward speed and yaw rate: it cannot move sideways), and the 6-D slack delta:
+//
+//   min 0.5 x' W x + 0.5 delta' S delta + c' x
+//   s.t. J_wb x + delta = nu                                    (EE velocity servo, Haviland Eq. 6-7)
+//        joint-limit velocity dampers, joint speed limits      (Haviland's damper: influence, stop angles)
+//        d_dot >= -xi (d - d_s) / (d_i - d_s) at the EE point and at the hull's points (NEO's distance
+//          damper on the scenario's DistanceField: EE and base only, no arm collision model, as the paper
+//          describes ReDyn), |v| <= v_max, |omega| <= omega_max, per-tick acceleration limits.
+//
+//  * J_wb: the arm's world-frame geometric Jacobian beside the EE twist a unit v (along the hull's x axis)
+//    and a unit omega (about its z axis) cause, at the measured (tilted) chassis pose.
+//  * nu = twist_ref + diag(k_p, k_r) [p_ref - p; Log(R_ref R')]: the reference's own EE twist fed forward
+//    (Limerick's dynamic trajectory tracking: the reference moves) plus Haviland's proportional servo.
+//  * c = -lambda_m grad_q m(q): Yoshikawa manipulability m = sqrt(det(J_a J_a')) of the arm's Jacobian,
+//    gradient by forward differences, maximised in the redundancy (the arm and the chassis give 8 DOF for 6).
+//  * The slack is eliminated, delta = nu - J_wb x: the same optimum with 8 variables instead of 14 and no
+//    equality rows; S is the slack's weight.
+//  * The chassis: Haviland's term that turns the base to face the EE assumes an arm reaching forward; the
+//    paper's plans carry the EE beside the hull, where it would turn the hull off its path. In its place, as
+//    Limerick's on-the-move base control gives the base its own goal, the base is drawn to the reference's
+//    base path (the planned one that the base MPC tracks for EMMa) by a soft term on (v, omega) towards a
+//    unicycle tracking law (Kanayama et al. 1990), weighted below the EE task; base_tracking_weight 0 drops
+//    it (then only the EE task and the manipulability term move the chassis).
+//  * Haviland's 1/e scaling of the weights (for point-to-point reaching) is left out: here the target moves
+//    with the plan, so the error stays small and the scaling would freeze the base.
+//
+// Solved by DenseQp (emma/kernel/dense_qp.hpp), a dual active-set method that needs no feasible start. When
+// the constraints are inconsistent (a point inside its stop distance that the speed limits cannot pull out in
+// time, or two dampers against each other) the tick retries with the dampers asking only "no closer" and
+// without the acceleration limits, then with the bounds alone; such ticks report kNotConverged. A NaN/Inf
+// input or an EE further than max_position_error from its reference stops chassis and arm (kDiverged).
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "emma/controller.hpp"
+#include "emma/distance_field.hpp"
+#include "emma/kernel/dense_qp.hpp"
+#include "emma/kernel/reference.hpp"
+#include "emma/kernel/robot_model.hpp"
+#include "emma/plugin_export.hpp"
+
+namespace emma {
+namespace {
+
+constexpr int kMaxBasePoints = 16;
+constexpr int kMaxVariables = kMaxDof + 2;
+constexpr int kMaxRows = 1 + kMaxBasePoints;
+constexpr int kMaxIterations = 100;
+constexpr double kManipulabilityStep = 1e-6;  // rad, forward-difference step of grad m
+
+using Qp = DenseQp<kMaxVariables, kMaxRows>;
+using WholeBodyJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxVariables>;
+
+const ParamSpec kParams[] = {
+    {"position_gain", ParamType::kDouble, "8.0", 0.0, 1e3, 0, nullptr, "1/s",
+     "k_p of the EE servo on the position error"},
+    {"orientation_gain", ParamType::kDouble, "8.0", 0.0, 1e3, 0, nullptr, "1/s",
+     "k_r of the EE servo on the rotation error (rotation vector)"},
+    {"feedforward", ParamType::kBool, "true", 0, 0, 0, nullptr, "",
+     "add the reference's own EE twist to the servo (Limerick's trajectory tracking); false: Haviland's "
+     "pure servo"},
+    {"slack_weight", ParamType::kDouble, "1e3", 1e-6, 1e12, 0, nullptr, "",
+     "S: weight of the slack delta = nu - J x (per (m/s)^2 and (rad/s)^2)"},
+    {"joint_weight", ParamType::kDouble, "0.01", 1e-9, 1e6, 0, nullptr, "",
+     "velocity regularisation of each arm joint, per (rad/s)^2 (Haviland's Y)"},
+    {"linear_weight", ParamType::kDouble, "0.01", 1e-9, 1e6, 0, nullptr, "",
+     "velocity regularisation of the chassis' forward speed, per (m/s)^2"},
+    {"angular_weight", ParamType::kDouble, "0.01", 1e-9, 1e6, 0, nullptr, "",
+     "velocity regularisation of the chassis' yaw rate, per (rad/s)^2"},
+    {"manipulability_gain", ParamType::kDouble, "0.01", 0.0, 1e6, 0, nullptr, "",
+     "lambda_m: the linear cost -lambda_m grad m(q) on the arm joints (0 = off)"},
+    {"base_tracking_weight", ParamType::kDouble, "1.0", 0.0, 1e6, 0, nullptr, "",
+     "weight of (v, omega) towards the tracking law on the reference's base path (0 = the EE task alone "
+     "moves the chassis)"},
+    {"base_along_gain", ParamType::kDouble, "0.5", 0.0, 1e3, 0, nullptr, "1/s",
+     "tracking law: v = v_ref cos(e_yaw) + gain e_along"},
+    {"base_cross_gain", ParamType::kDouble, "0.5", 0.0, 1e3, 0, nullptr, "1/m^2",
+     "tracking law: omega = omega_ref + gain v_ref e_cross + heading gain sin(e_yaw)"},
+    {"base_heading_gain", ParamType::kDouble, "0.5", 0.0, 1e3, 0, nullptr, "1/s",
+     "tracking law: the heading error's share of omega"},
+    {"joint_influence", ParamType::kDouble, "0.9", 1e-3, 10.0, 0, nullptr, "rad",
+     "rho_i: a joint closer than this to a limit is damped (Haviland's holistic example: 0.9)"},
+    {"joint_stop", ParamType::kDouble, "0.1", 0.0, 10.0, 0, nullptr, "rad",
+     "rho_s: the damper stops a joint this far from its limit"},
+    {"joint_damper_gain", ParamType::kDouble, "1.0", 1e-3, 100.0, 0, nullptr, "rad/s",
+     "speed the joint damper allows at the influence distance"},
+    {"field", ParamType::kString, "field", 0, 0, 0, nullptr, "",
+     "DistanceField instance (listed earlier in the manifest) for the EE and base dampers; empty = none"},
+    {"obstacle_damper_gain", ParamType::kDouble, "1.0", 1e-3, 100.0, 0, nullptr, "m/s",
+     "xi: approach speed the distance damper allows at the influence distance"},
+    {"ee_influence", ParamType::kDouble, "0.3", 1e-3, 10.0, 0, nullptr, "m",
+     "d_i at the EE point (tool frame origin)"},
+    {"ee_stop", ParamType::kDouble, "0.1", 0.0, 10.0, 0, nullptr, "m",
+     "d_s at the EE point: the gripper's radius plus eps_ed (the planner's EE margin)"},
+    {"base_influence", ParamType::kDouble, "0.5", 1e-3, 10.0, 0, nullptr, "m", "d_i at the base points"},
+    {"base_stop", ParamType::kDouble, "0.2", 0.0, 10.0, 0, nullptr, "m",
+     "d_s at the base points (on the hull): eps_bd"},
+    {"base_points", ParamType::kVector,
+     "[0.0, 0.0, 0.55, 0.44, 0.55, -0.44, -0.55, 0.44, -0.55, -0.44, 0.55, 0.0, -0.55, 0.0, 0.0, 0.44, 0.0, "
+     "-0.44]",
+     -10.0, 10.0, 0, nullptr, "m",
+     "x, y pairs in the chassis frame where the base is watched (default: the Raigor hull's centre, corners "
+     "and side midpoints)"},
+    {"base_height", ParamType::kDouble, "0.23", -5.0, 5.0, 0, nullptr, "m",
+     "height of the base points in the chassis frame"},
+    {"v_max", ParamType::kDouble, "0.5", 1e-3, 10.0, 0, nullptr, "m/s", "limit |v| of the chassis"},
+    {"omega_max", ParamType::kDouble, "1.0", 1e-3, 10.0, 0, nullptr, "rad/s", "limit |omega| of the chassis"},
+    {"linear_acceleration_max", ParamType::kDouble, "1.0", 1e-3, HUGE_VAL, 0, nullptr, "m/s^2",
+     "largest change rate of the commanded v (the plant's limit)"},
+    {"angular_acceleration_max", ParamType::kDouble, "2.0", 1e-3, HUGE_VAL, 0, nullptr, "rad/s^2",
+     "largest change rate of the commanded omega"},
+    {"joint_acceleration_max", ParamType::kDouble, "10.0", 1e-3, HUGE_VAL, 0, nullptr, "rad/s^2",
+     "largest change rate of each commanded joint speed (the servos' limit)"},
+    {"max_position_error", ParamType::kDouble, "0.5", 1e-3, 100.0, 0, nullptr, "m",
+     "divergence guard: an EE this far from its reference stops chassis and arm"},
+};
+
+// Yoshikawa's manipulability of a 6 x n Jacobian, n >= 6.
+double manipulability(const Jacobian& j) {
+  const Eigen::Matrix<double, 6, 6> jjt = j * j.transpose();
+  return std::sqrt(std::max(0.0, jjt.determinant()));
+}
+
+class RedynWorkspace final : public Workspace {
+ public:
+  Qp qp;
+  ReferenceCursor cursor;
+  ReferenceSample reference;
+  PathView path;
+  Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxVariables, 1> last, lb, ub;
+  double last_t = 0.0;
+  bool started = false;
+};
+
+class Redyn final : public Controller {
+ public:
+  explicit Redyn(const PluginContext& c)
+      : model_(c.robot()),
+        k_p_(c.parameters().get_double("position_gain")),
+        k_r_(c.parameters().get_double("orientation_gain")),
+        feedforward_(c.parameters().get_bool("feedforward")),
+        slack_(c.parameters().get_double("slack_weight")),
+        joint_weight_(c.parameters().get_double("joint_weight")),
+        linear_weight_(c.parameters().get_double("linear_weight")),
+        angular_weight_(c.parameters().get_double("angular_weight")),
+        lambda_m_(c.parameters().get_double("manipulability_gain")),
+        base_weight_(c.parameters().get_double("base_tracking_weight")),
+        along_gain_(c.parameters().get_double("base_along_gain")),
+        cross_gain_(c.parameters().get_double("base_cross_gain")),
+        heading_gain_(c.parameters().get_double("base_heading_gain")),
+        joint_influence_(c.parameters().get_double("joint_influence")),
+        joint_stop_(c.parameters().get_double("joint_stop")),
+        joint_gain_(c.parameters().get_double("joint_damper_gain")),
+        xi_(c.parameters().get_double("obstacle_damper_gain")),
+        ee_influence_(c.parameters().get_double("ee_influence")),
+        ee_stop_(c.parameters().get_double("ee_stop")),
+        base_influence_(c.parameters().get_double("base_influence")),
+        base_stop_(c.parameters().get_double("base_stop")),
+        base_height_(c.parameters().get_double("base_height")),
+        v_max_(c.parameters().get_double("v_max")),
+        omega_max_(c.parameters().get_double("omega_max")),
+        linear_accel_(c.parameters().get_double("linear_acceleration_max")),
+        angular_accel_(c.parameters().get_double("angular_acceleration_max")),
+        joint_accel_(c.parameters().get_double("joint_acceleration_max")),
+        max_error_(c.parameters().get_double("max_position_error")) {
+    if (model_ == nullptr)
+      throw std::runtime_error("redyn needs the robot model (load it through a manifest)");
+    if (model_->dof() < 6) throw std::runtime_error("redyn: the arm needs at least 6 joints");
+    if (!(joint_stop_ < joint_influence_) || !(ee_stop_ < ee_influence_) || !(base_stop_ < base_influence_))
+      throw std::runtime_error("redyn: every stop distance must be below its influence distance");
+    const std::string& field = c.parameters().get_string("field");
+    if (!field.empty()) {
+      field_ = static_cast<const DistanceField*>(c.find_instance(PluginKind::kDistanceField, field));
+      if (field_ == nullptr)
+        throw std::runtime_error("redyn: no DistanceField instance '" + field +
+                                 "' listed before it in the manifest");
+    }
+    const std::vector<double>& xy = c.parameters().get_vector("base_points");
+    if (xy.size() % 2 != 0 || static_cast<int>(xy.size()) > 2 * kMaxBasePoints)
+      throw std::runtime_error("redyn: base_points needs x, y pairs (chassis frame), at most " +
+                               std::to_string(kMaxBasePoints));
+    for (std::size_t k = 0; k < xy.size(); k += 2) base_points_.emplace_back(xy[k], xy[k + 1], base_height_);
+  }
+
+  std::uint8_t channels() const noexcept override { return kChannelBase | kChannelArm; }
+
+  std::unique_ptr<Workspace> make_workspace() const override {
+    auto w = std::make_unique<RedynWorkspace>();
+    w->qp.resize(model_->dof() + 2, 0);
+    w->last.setZero(model_->dof() + 2);
+    return w;
+  }
+
+  Status reset(const PathView& reference, Workspace& workspace) const override {
+    auto& w = static_cast<RedynWorkspace&>(workspace);
+    if (reference.size < 1) return Status::kInvalidInput;
+    w.path = reference;
+    w.cursor.reset();
+    w.last.setZero();
+    w.started = false;
+    return Status::kOk;
+  }
+
+  Status tick(const ControllerInput& in, ControllerOutput& out,
+              Workspace& workspace) const noexcept override {
+    const auto start = std::chrono::steady_clock::now();
+    auto& w = static_cast<RedynWorkspace&>(workspace);
+    const int n = model_->dof(), nx = n + 2;
+    out.channels = kChannelBase | kChannelArm;
+    out.qdot_command.setZero(n);
+    out.v = out.omega = 0.0;
+    // Sensor guard: a NaN or Inf anywhere stops chassis and arm this tick.
+    if (!input_is_finite(in, n)) return Status::kDiverged;
+    w.cursor.sample(w.path, in.t, w.reference);
+    const ReferenceSample& r = w.reference;
+
+    // Whole-body Jacobian in the world frame at the EE origin: arm joints, then v and omega.
+    Eigen::Isometry3d arm_base_T_ee;
+    Jacobian arm;
+    model_->fk_jacobian(in.q, arm_base_T_ee, arm, JacobianFrame::kArmBase);
+    const Eigen::Isometry3d world_T_arm_base = in.world_T_chassis * model_->chassis_T_arm_base();
+    const Eigen::Isometry3d world_T_ee = world_T_arm_base * arm_base_T_ee;
+    const Eigen::Matrix3d& rotation = world_T_arm_base.linear();
+    const Eigen::Vector3d chassis = in.world_T_chassis.translation();
+    const Eigen::Vector3d forward = in.world_T_chassis.linear().col(0),
+                          up = in.world_T_chassis.linear().col(2);
+    WholeBodyJacobian j(6, nx);
+    j.topLeftCorner(3, n).noalias() = rotation * arm.topRows<3>();
+    j.bottomLeftCorner(3, n).noalias() = rotation * arm.bottomRows<3>();
+    j.col(n) << forward, Eigen::Vector3d::Zero();
+    j.col(n + 1) << up.cross(world_T_ee.translation() - chassis), up;
+
+    // The EE servo: nu = twist_ref + K [position error; rotation vector of R_ref R'].
+    const Eigen::Vector3d position_error = r.ee.translation() - world_T_ee.translation();
+    if (!(position_error.norm() <= max_error_)) return Status::kDiverged;
+    const Eigen::AngleAxisd rotation_error(r.ee.linear() * world_T_ee.linear().transpose());
+    Twist nu;
+    nu << k_p_ * position_error, k_r_ * rotation_error.angle() * rotation_error.axis();
+    if (feedforward_) nu += r.ee_twist;
+
+    // Cost: W + S J'J, c - S J' nu (the slack eliminated).
+    Qp& qp = w.qp;
+    qp.resize(nx, 0);
+    qp.H.noalias() = slack_ * j.transpose() * j;
+    qp.H.diagonal().head(n).array() += joint_weight_;
+    qp.H(n, n) += linear_weight_;
+    qp.H(n + 1, n + 1) += angular_weight_;
+    qp.g.noalias() = -slack_ * j.transpose() * nu;
+    if (lambda_m_ > 0.0) {
+      const double m = manipulability(arm);
+      JointVector q = in.q;
+      for (int i = 0; i < n; ++i) {
+        q[i] += kManipulabilityStep;
+        qp.g[i] -= lambda_m_ * (manipulability(model_->jacobian(q)) - m) / kManipulabilityStep;
+        q[i] = in.q[i];
+      }
+    }
+    if (base_weight_ > 0.0) add_base_tracking(in.world_T_chassis, r, n, qp);
+
+    // Bounds: speed limits and joint-limit dampers (Haviland), then the acceleration limits per tick.
+    for (int i = 0; i < n; ++i) {
+      const double limit = model_->velocity_limits()[i] > 0.0 ? model_->velocity_limits()[i] : HUGE_VAL;
+      double lo = -limit, hi = limit;
+      const double to_lower = in.q[i] - model_->lower_limits()[i];
+      const double to_upper = model_->upper_limits()[i] - in.q[i];
+      const double scale = joint_gain_ / (joint_influence_ - joint_stop_);
+      if (to_upper < joint_influence_) hi = std::min(hi, scale * (to_upper - joint_stop_));
+      if (to_lower < joint_influence_) lo = std::max(lo, -scale * (to_lower - joint_stop_));
+      // Past a stop the damper may ask for more than the speed limit (or both sides meet): the limit wins.
+      hi = std::max(std::min(hi, limit), -limit);
+      lo = std::min(std::max(lo, -limit), hi);
+      qp.lb[i] = lo;
+      qp.ub[i] = hi;
+    }
+    qp.lb[n] = -v_max_;
+    qp.ub[n] = v_max_;
+    qp.lb[n + 1] = -omega_max_;
+    qp.ub[n + 1] = omega_max_;
+    w.lb = qp.lb;
+    w.ub = qp.ub;
+    const double dt = w.started ? in.t - w.last_t : 0.0;
+    if (dt > 0.0) {
+      for (int i = 0; i < nx; ++i) {
+        const double rate = i < n ? joint_accel_ : i == n ? linear_accel_ : angular_accel_;
+        double lo = std::max(qp.lb[i], w.last[i] - rate * dt);
+        double hi = std::min(qp.ub[i], w.last[i] + rate * dt);
+        // A band wholly beyond a bound (a damper tightened faster than the joint may brake): the bound wins.
+        if (lo > hi) lo = hi = w.last[i] > qp.ub[i] ? qp.ub[i] : qp.lb[i];
+        qp.lb[i] = lo;
+        qp.ub[i] = hi;
+      }
+    }
+
+    // Distance dampers, -grad' p_dot <= xi (d - d_s) / (d_i - d_s), at the EE and the hull's points.
+    if (field_ != nullptr) {
+      Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxVariables> a(1, nx);
+      Eigen::Vector3d gradient;
+      const Eigen::Vector3d ee = world_T_ee.translation();
+      double d = field_->distance_and_gradient(ee, gradient);
+      if (d < ee_influence_ && gradient.squaredNorm() > 0.25) {
+        a.noalias() = -gradient.transpose() * j.topRows<3>();
+        qp.add_row(a, xi_ * (d - ee_stop_) / (ee_influence_ - ee_stop_));
+      }
+      for (const Eigen::Vector3d& point : base_points_) {
+        const Eigen::Vector3d p = in.world_T_chassis * point;
+        d = field_->distance_and_gradient(p, gradient);
+        if (!(d < base_influence_) || gradient.squaredNorm() <= 0.25) continue;
+        a.setZero();
+        a[n] = -gradient.dot(forward);
+        a[n + 1] = -gradient.dot(up.cross(p - chassis));
+        qp.add_row(a, xi_ * (d - base_stop_) / (base_influence_ - base_stop_));
+      }
+    }
+
+    Status status = Status::kOk;
+    Qp::Result result = qp.solve(kMaxIterations);
+    if (result == Qp::Result::kInfeasible) {
+      // The dampers only forbid approaching, and the acceleration limits give way.
+      status = Status::kNotConverged;
+      qp.lb = w.lb;
+      qp.ub = w.ub;
+      for (int k = 0; k < qp.rows; ++k) qp.b[k] = std::max(qp.b[k], 0.0);
+      result = qp.solve(kMaxIterations);
+    }
+    if (result != Qp::Result::kOptimal) {  // the bounds alone are always consistent
+      status = Status::kNotConverged;
+      qp.rows = 0;
+      result = qp.solve(kMaxIterations);
+      if (result != Qp::Result::kOptimal) qp.x = qp.x.cwiseMax(qp.lb).cwiseMin(qp.ub);
+    }
+    if (!qp.x.allFinite()) return Status::kDiverged;
+    w.last = qp.x;
+    w.last_t = in.t;
+    w.started = true;
+    out.qdot_command = qp.x.head(n);
+    out.v = qp.x[n];
+    out.omega = qp.x[n + 1];
+    out.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return status;
+  }
+
+ private:
+  // 0.5 w ((v - v_d)^2 + (omega - omega_d)^2) towards the tracking law on the reference's base path
+  // (Kanayama et al. 1990, with a heading term that acts also at v_ref = 0).
+  void add_base_tracking(const Eigen::Isometry3d& world_T_chassis, const ReferenceSample& r, int n,
+                         Qp& qp) const {
+    const Eigen::Matrix3d& rc = world_T_chassis.linear();
+    const double yaw = std::atan2(rc(1, 0), rc(0, 0));
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    const double dx = r.base.x - world_T_chassis.translation().x();
+    const double dy = r.base.y - world_T_chassis.translation().y();
+    const double along = c * dx + s * dy, cross = -s * dx + c * dy;
+    const double heading = wrap_angle(r.base.yaw - yaw);
+    const double v_ref = std::cos(r.base.yaw) * r.base_rate.x() + std::sin(r.base.yaw) * r.base_rate.y();
+    const double v_d = v_ref * std::cos(heading) + along_gain_ * along;
+    const double omega_d = r.base_rate.z() + cross_gain_ * v_ref * cross + heading_gain_ * std::sin(heading);
+    qp.H(n, n) += base_weight_;
+    qp.H(n + 1, n + 1) += base_weight_;
+    qp.g[n] -= base_weight_ * v_d;
+    qp.g[n + 1] -= base_weight_ * omega_d;
+  }
+
+  const RobotModel* model_;
+  const DistanceField* field_ = nullptr;
+  std::vector<Eigen::Vector3d> base_points_;  // chassis frame
+  double k_p_, k_r_;
+  bool feedforward_;
+  double slack_, joint_weight_, linear_weight_, angular_weight_, lambda_m_;
+  double base_weight_, along_gain_, cross_gain_, heading_gain_;
+  double joint_influence_, joint_stop_, joint_gain_;
+  double xi_, ee_influence_, ee_stop_, base_influence_, base_stop_, base_height_;
+  double v_max_, omega_max_, linear_accel_, angular_accel_, joint_accel_, max_error_;
+};
+
+const PluginDescriptor kPlugins[] = {describe<Redyn>(
+    PluginKind::kController, "redyn",
+    "ReDyn baseline: whole-body reactive QP (Haviland's holistic controller, tracked base as v and omega): "
+    "EE servo with slack, manipulability gradient, joint-limit and EE/base distance dampers",
+    kParams)};
+
+}  // namespace
+}  // namespace emma
+
+EMMA_PLUGIN_LIBRARY("0.1.0", emma::kPlugins)

@@ -1,0 +1,17 @@
+# The paper's evaluation: the four simulations of Sec. IV (Table II, the Sec. IV-D sigma_la figure), the
+# experiments of Sec. V (Table III: success over seeded trials at three base speeds) and the control ablation
+# of Sec. V-C (Table IV). `emma eval --suite paper -o DIR` runs it; README, "Evaluation".
+name: paper
+description: EMMa's simulations (Sec. IV), experiments (Sec. V) and control ablation (Sec. V-C)
+methods:
+  # A row of the tables: a manifest and its controllers (empty: the scenario's execution section). A
+  # baseline is one more entry here.
+  - {name: EMMa, manifest: ../../robots/raigor_ur5e/manifest.yaml}
+  # The ReDyn baseline (issue 8): one whole-body reactive QP driving chassis and arm on the same plan.
+  - {name: ReDyn, manifest: ../../robots/raigor_ur5e/manifest.yaml, base_controller: none, arm_controller: redyn}
+entries:
+  - {scenario: ../obstacle_aware_grasping.yaml, label: IV-A obstacle-aware grasping, table: simulation}
+  - {scenario: ../grasping_during_locomotion.yaml, label: IV-B grasping during locomotion, table: simulation}
+  - {scenario: ../inspection_during_locomotion.yaml, label: IV-C inspection during locomotion, table: simulation}
+  - {scenario: ../payload_transport.yaml, label: IV-D payload over rugged terrain, table: simulation}
+  - {scenario: ../ablation_glass_holding.yaml, label: V-C glass holding, table: ablation}
