@@ -14,4 +14,8 @@ entries:
   - {scenario: ../grasping_during_locomotion.yaml, label: IV-B grasping during locomotion, table: simulation}
   - {scenario: ../inspection_during_locomotion.yaml, label: IV-C inspection during locomotion, table: simulation}
   - {scenario: ../payload_transport.yaml, label: IV-D payload over rugged terrain, table: simulation}
+  # Sec. V-A/B experiments: 5 seeded trials at each base speed limit (Table III).
+  - {scenario: ../experiments/grasp_easy.yaml, label: V grasping during locomotion (easy), table: experiment, v_max: [0.2, 0.3, 0.5], trials: 5}
+  - {scenario: ../experiments/grasp_hard.yaml, label: V grasping during locomotion (hard), table: experiment, v_max: [0.2, 0.3, 0.5], trials: 5}
+  - {scenario: ../experiments/inspection_rugged.yaml, label: V inspection on rugged terrain, table: experiment, v_max: [0.2, 0.3, 0.5], trials: 5}
   - {scenario: ../ablation_glass_holding.yaml, label: V-C glass holding, table: ablation}
