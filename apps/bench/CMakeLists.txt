@@ -43,3 +43,6 @@ add_dependencies(bench_base_mpc base_mpc)
 emma_add_benchmark(bench_redyn bench_redyn.cpp)
 add_dependencies(bench_redyn ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver nullspace_interpolator
                  f3b_controller tracked_plant base_mpc redyn_controller)
+emma_add_benchmark(bench_gp bench_gp.cpp)
+add_dependencies(bench_gp ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver nullspace_interpolator
+                 f3b_controller tracked_plant base_mpc redyn_controller gp_controller)

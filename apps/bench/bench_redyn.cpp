@@ -3,70 +3,16 @@
 // free space the EE rides on the chassis driving at 0.3 m/s; near obstacles the EE closes on a box and the
 // hull backs towards a wall, so the distance dampers add rows (tests/data/good/redyn_obstacles.yaml). The
 // chassis and the joints follow the commands exactly, so each tick sees the state its predecessor produced.
-#include <benchmark/benchmark.h>
-
-#include <cmath>
-
-#include "emma/controller.hpp"
-#include "emma/kernel/robot.hpp"
-#include "emma/kernel/scenario.hpp"
+#include "whole_body_bench.hpp"
 
 namespace {
 
-const emma::JointVector kQ0 = (emma::JointVector(6) << 0.0, -1.2, 1.6, -0.4, 1.5708, 0.0).finished();
+using whole_body_bench::free_space;
+using whole_body_bench::near_obstacles;
+using whole_body_bench::waypoint;
 
-const emma::Robot& free_space() {
-  static const std::unique_ptr<emma::Robot> r =
-      emma::Robot::load(EMMA_SOURCE_DIR "/robots/raigor_ur5e/manifest.yaml");
-  return *r;
-}
-
-const emma::Robot& near_obstacles() {
-  static const emma::Scenario s =
-      emma::load_scenario(EMMA_SOURCE_DIR "/tests/data/good/redyn_obstacles.yaml");
-  static const std::unique_ptr<emma::Robot> r = emma::load_robot(s);
-  return *r;
-}
-
-emma::Waypoint waypoint(const emma::RobotModel& model, double t, double base_x, double ee_shift) {
-  emma::Waypoint w;
-  w.t = t;
-  w.base = emma::Pose2{base_x, 0.0, 0.0};
-  w.q = kQ0;
-  w.ee = model.ee_pose_world(Eigen::Isometry3d::Identity(), kQ0);
-  w.ee.translation().x() += ee_shift;
-  return w;
-}
-
-// Ticks redyn along `path`, starting over from the chassis at the origin every `restart` ticks.
 void tick(benchmark::State& state, const emma::Robot& robot, const emma::Path& path, long restart) {
-  const auto* controller = robot.find<emma::Controller>("redyn");
-  auto ws = controller->make_workspace();
-  emma::ControllerInput in;
-  emma::ControllerOutput out;
-  emma::Pose2 base;
-  long k = 0, not_ok = 0;
-  for (auto _ : state) {
-    if (k % restart == 0) {
-      controller->reset(emma::view(path), *ws);
-      in.q = kQ0;
-      in.qdot = emma::JointVector::Zero(6);
-      in.chassis_twist.setZero();
-      base = emma::Pose2{};
-    }
-    in.t = 1e-3 * static_cast<double>(k % restart);
-    in.world_T_chassis = emma::to_isometry(base);
-    if (controller->tick(in, out, *ws) != emma::Status::kOk) ++not_ok;
-    in.q += 1e-3 * out.qdot_command;
-    in.qdot = out.qdot_command;
-    base.x += 1e-3 * out.v * std::cos(base.yaw);
-    base.y += 1e-3 * out.v * std::sin(base.yaw);
-    base.yaw += 1e-3 * out.omega;
-    in.chassis_twist << out.v * std::cos(base.yaw), out.v * std::sin(base.yaw), 0.0, 0.0, 0.0, out.omega;
-    benchmark::ClobberMemory();
-    ++k;
-  }
-  state.counters["not_ok_ticks"] = static_cast<double>(not_ok);
+  whole_body_bench::tick(state, robot, "redyn", path, restart, 1e-3);
 }
 
 // The chassis drives at 0.3 m/s carrying the EE (arm still), for 20 s at a time.

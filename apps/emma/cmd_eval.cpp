@@ -325,7 +325,7 @@ std::string failure_list(const std::vector<Outcome>& runs) {
 // The Sec. IV-D figure: sigma_la per simulation scenario, a bar per method.
 void sigma_figure(const std::string& file, const std::vector<Outcome>& runs, const Suite& suite) {
   BarSpec spec;
-  spec.title = "EE linear-acceleration deviation sigma_la per scenario (paper Sec. IV-D)";
+  spec.title = "sigma_la per scenario and method (paper Sec. IV-D)";
   spec.y_label = "sigma_la [m/s^2]";
   for (const Outcome& o : runs)
     if (o.table == SuiteTable::kSimulation && o.trial == 0 &&
@@ -345,6 +345,9 @@ void sigma_figure(const std::string& file, const std::vector<Outcome>& runs, con
     }
     spec.groups.push_back(g);
   }
+  // The x axis has room for a few characters per scenario: the label's first word (the section, in the
+  // paper suite); tables.md has the full names.
+  for (std::string& c : spec.categories) c = c.substr(0, c.find(' '));
   plot_bars(file, spec);
 }
 

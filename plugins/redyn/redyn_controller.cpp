@@ -44,11 +44,11 @@
 #include "emma/kernel/reference.hpp"
 #include "emma/kernel/robot_model.hpp"
 #include "emma/plugin_export.hpp"
+#include "whole_body.hpp"
 
 namespace emma {
 namespace {
 
-constexpr int kMaxBasePoints = 16;
 constexpr int kMaxVariables = kMaxDof + 2;
 constexpr int kMaxRows = 1 + kMaxBasePoints;
 constexpr int kMaxIterations = 100;
@@ -101,24 +101,17 @@ const ParamSpec kParams[] = {
     {"base_influence", ParamType::kDouble, "0.5", 1e-3, 10.0, 0, nullptr, "m", "d_i at the base points"},
     {"base_stop", ParamType::kDouble, "0.2", 0.0, 10.0, 0, nullptr, "m",
      "d_s at the base points (on the hull): eps_bd"},
-    {"base_points", ParamType::kVector,
-     "[0.0, 0.0, 0.55, 0.44, 0.55, -0.44, -0.55, 0.44, -0.55, -0.44, 0.55, 0.0, -0.55, 0.0, 0.0, 0.44, 0.0, "
-     "-0.44]",
-     -10.0, 10.0, 0, nullptr, "m",
-     "x, y pairs in the chassis frame where the base is watched (default: the Raigor hull's centre, corners "
-     "and side midpoints)"},
-    {"base_height", ParamType::kDouble, "0.23", -5.0, 5.0, 0, nullptr, "m",
-     "height of the base points in the chassis frame"},
-    {"v_max", ParamType::kDouble, "0.5", 1e-3, 10.0, 0, nullptr, "m/s", "limit |v| of the chassis"},
-    {"omega_max", ParamType::kDouble, "1.0", 1e-3, 10.0, 0, nullptr, "rad/s", "limit |omega| of the chassis"},
+    kBasePointsParam,
+    kBaseHeightParam,
+    kVMaxParam,
+    kOmegaMaxParam,
     {"linear_acceleration_max", ParamType::kDouble, "1.0", 1e-3, HUGE_VAL, 0, nullptr, "m/s^2",
      "largest change rate of the commanded v (the plant's limit)"},
     {"angular_acceleration_max", ParamType::kDouble, "2.0", 1e-3, HUGE_VAL, 0, nullptr, "rad/s^2",
      "largest change rate of the commanded omega"},
     {"joint_acceleration_max", ParamType::kDouble, "10.0", 1e-3, HUGE_VAL, 0, nullptr, "rad/s^2",
      "largest change rate of each commanded joint speed (the servos' limit)"},
-    {"max_position_error", ParamType::kDouble, "0.5", 1e-3, 100.0, 0, nullptr, "m",
-     "divergence guard: an EE this far from its reference stops chassis and arm"},
+    kMaxPositionErrorParam,
 };
 
 // Yoshikawa's manipulability of a 6 x n Jacobian, n >= 6.
@@ -162,7 +155,6 @@ class Redyn final : public Controller {
         ee_stop_(c.parameters().get_double("ee_stop")),
         base_influence_(c.parameters().get_double("base_influence")),
         base_stop_(c.parameters().get_double("base_stop")),
-        base_height_(c.parameters().get_double("base_height")),
         v_max_(c.parameters().get_double("v_max")),
         omega_max_(c.parameters().get_double("omega_max")),
         linear_accel_(c.parameters().get_double("linear_acceleration_max")),
@@ -174,18 +166,8 @@ class Redyn final : public Controller {
     if (model_->dof() < 6) throw std::runtime_error("redyn: the arm needs at least 6 joints");
     if (!(joint_stop_ < joint_influence_) || !(ee_stop_ < ee_influence_) || !(base_stop_ < base_influence_))
       throw std::runtime_error("redyn: every stop distance must be below its influence distance");
-    const std::string& field = c.parameters().get_string("field");
-    if (!field.empty()) {
-      field_ = static_cast<const DistanceField*>(c.find_instance(PluginKind::kDistanceField, field));
-      if (field_ == nullptr)
-        throw std::runtime_error("redyn: no DistanceField instance '" + field +
-                                 "' listed before it in the manifest");
-    }
-    const std::vector<double>& xy = c.parameters().get_vector("base_points");
-    if (xy.size() % 2 != 0 || static_cast<int>(xy.size()) > 2 * kMaxBasePoints)
-      throw std::runtime_error("redyn: base_points needs x, y pairs (chassis frame), at most " +
-                               std::to_string(kMaxBasePoints));
-    for (std::size_t k = 0; k < xy.size(); k += 2) base_points_.emplace_back(xy[k], xy[k + 1], base_height_);
+    field_ = find_field(c, "redyn");
+    base_points_ = read_base_points(c, "redyn");
   }
 
   std::uint8_t channels() const noexcept override { return kChannelBase | kChannelArm; }
@@ -374,7 +356,7 @@ class Redyn final : public Controller {
   double slack_, joint_weight_, linear_weight_, angular_weight_, lambda_m_;
   double base_weight_, along_gain_, cross_gain_, heading_gain_;
   double joint_influence_, joint_stop_, joint_gain_;
-  double xi_, ee_influence_, ee_stop_, base_influence_, base_stop_, base_height_;
+  double xi_, ee_influence_, ee_stop_, base_influence_, base_stop_;
   double v_max_, omega_max_, linear_accel_, angular_accel_, joint_accel_, max_error_;
 };
 

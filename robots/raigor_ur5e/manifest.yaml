@@ -120,6 +120,11 @@ plugins:
     library: f3b_controller
     kind: controller
     params: {kp: 3.0, kd: 0.1, n0: -0.3, ik: iterative_ik}
+  - name: f3b_no_lead           # F3B without Eq. (26)'s lead (N0 = 0): the ablation's best row, a method of the paper suite
+    plugin: f3b
+    library: f3b_controller
+    kind: controller
+    params: {kp: 3.0, kd: 0.1, n0: 0.0, ik: iterative_ik}
   - name: fb                    # the ablation's feedback-only arm controller (Sec. V-C): F3B without feedforward
     plugin: f3b
     library: f3b_controller
@@ -149,6 +154,41 @@ plugins:
       base_along_gain: 0.5
       base_cross_gain: 0.5
       base_heading_gain: 0.5
+      v_max: 0.5
+      omega_max: 1.0
+      field: field
+  # The GP baseline (paper Sec. V: Go Fetch! with perceptive MPC on OCS2, issue 8): a whole-body kinematic MPC
+  # (unicycle chassis + arm joints, horizon 10 x 0.1 s, two Gauss-Newton SQP iterations per solve at 100 Hz,
+  # the solved inputs played in between); it drives the chassis itself, so it runs with
+  # `base_controller: none`. Tuned on this plant for the best tracking and EE stability it gives (the four
+  # simulations of Sec. IV, first trial; one change at a time from a first guess, then combined):
+  # 100 Hz against 50 and 20 Hz (20 Hz: fixed windows 2.5-3 mm worse, sigma_la up to 26% higher); two
+  # iterations against one (one: sigma_la 1.47 against 0.53 on obstacle_aware_grasping, where the EE
+  # reference swings far); EE weights 100/m^2 and 10/rad^2 per step (x3 and x10 took 0.1-0.5 mm off the mean
+  # tracking error and raised sigma_la by 4-18%); fixed-window factor 20 (100: no better); rate weights 0.1
+  # (joints) and 1 (v, omega) (x0.1: sigma_la +8-48%); no pull to EMMa's planned base path (as in Go Fetch!,
+  # the MPC moves the chassis itself; a pull of 1/m^2 gave 0.6 mm more mean tracking error and a 15.8 against
+  # 12.6 mm window on grasping), the joints drawn lightly (0.01/rad^2) to the plan's joint path (0 or 0.001:
+  # level); horizon 10 (5: windows 1-3 mm worse; 15: level but 0.9 mm better on the grasp window, at 3x the
+  # solve time). Soft obstacle cost 1e4/m^2 below 0.12 m (EE) and 0.25 m (the hull's 9 points).
+  - name: gp
+    plugin: gp
+    library: gp_controller
+    kind: controller
+    params:
+      horizon: 10
+      dt: 0.1
+      rate_hz: 100
+      iterations: 2
+      position_weight: 100.0
+      orientation_weight: 10.0
+      fixed_weight_factor: 20.0
+      base_position_weight: 0.0
+      base_yaw_weight: 0.0
+      posture_weight: 0.01
+      obstacle_weight: 1.0e4
+      ee_clearance: 0.12
+      base_clearance: 0.25
       v_max: 0.5
       omega_max: 1.0
       field: field

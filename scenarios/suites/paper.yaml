@@ -7,8 +7,12 @@ methods:
   # A row of the tables: a manifest and its controllers (empty: the scenario's execution section). A
   # baseline is one more entry here.
   - {name: EMMa, manifest: ../../robots/raigor_ur5e/manifest.yaml}
+  # EMMa with F3B at N0 = 0 (Eq. 26 without its lead), the ablation's best row: one manifest instance.
+  - {name: EMMa N0=0, manifest: ../../robots/raigor_ur5e/manifest.yaml, arm_controller: f3b_no_lead}
   # The ReDyn baseline (issue 8): one whole-body reactive QP driving chassis and arm on the same plan.
   - {name: ReDyn, manifest: ../../robots/raigor_ur5e/manifest.yaml, base_controller: none, arm_controller: redyn}
+  # The GP baseline (issue 8): a whole-body kinematic MPC (Gauss-Newton SQP) driving chassis and arm.
+  - {name: GP, manifest: ../../robots/raigor_ur5e/manifest.yaml, base_controller: none, arm_controller: gp}
 entries:
   - {scenario: ../obstacle_aware_grasping.yaml, label: IV-A obstacle-aware grasping, table: simulation}
   - {scenario: ../grasping_during_locomotion.yaml, label: IV-B grasping during locomotion, table: simulation}

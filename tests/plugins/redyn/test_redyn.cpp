@@ -13,13 +13,15 @@
 #include "emma/kernel/robot.hpp"
 #include "emma/kernel/scenario.hpp"
 #include "sensor_faults.hpp"
+#include "whole_body_sim.hpp"
 
 namespace emma {
 namespace {
 
-constexpr double kDt = 1e-3;
+using test_support::Sim;
+
 const std::string kSource = EMMA_SOURCE_DIR;
-const JointVector kQ0 = (JointVector(6) << 0.0, -1.2, 1.6, -0.4, 1.5708, 0.0).finished();
+const JointVector kQ0 = test_support::kWholeBodyQ0;
 
 // The ablation's posture (EE 0.86 m ahead of the chassis centre, gripper forward) on a still or moving base.
 struct Fixture {
@@ -38,82 +40,21 @@ struct Fixture {
   const RobotModel& model() const { return robot->model(); }
 };
 
-// A reference whose base drives straight along x at `speed` (from `x0`) for `seconds`, the arm fixed at `q`
-// (the EE carried along), waypoints every 0.1 s.
 Path carried_path(const Fixture& f, const JointVector& q, double x0, double speed, double seconds) {
-  Path p;
-  for (int k = 0; k * 0.1 <= seconds + 1e-9; ++k) {
-    Waypoint w;
-    w.t = 0.1 * k;
-    w.base = Pose2{x0 + speed * w.t, 0.0, 0.0};
-    w.q = q;
-    w.ee = f.model().ee_pose_world(to_isometry(w.base), q);
-    p.push_back(w);
-  }
-  return p;
+  return test_support::carried_path(f.model(), q, x0, speed, seconds);
 }
 
-// The EE held in the world at its pose at t = 0 while the chassis' path stands for `start` s and then drives
-// straight on at 0.1 m/s, `seconds` long.
 Path held_path(const Fixture& f, double seconds, double start) {
-  std::vector<double> times;
-  for (int k = 0; k * 0.1 <= seconds + 1e-9; ++k) times.push_back(0.1 * k);
-  return held_ee_path(
-      *f.robot, std::vector<double>(kQ0.data(), kQ0.data() + 6), times,
-      [start](double t) {
-        return Pose2{0.1 * std::max(0.0, t - start), 0.0, 0.0};
-      },
-      "test");
+  return test_support::held_path(*f.robot, seconds, start);
 }
 
-struct Sim {
-  Pose2 base;
-  JointVector q;
-  double worst_error = 0.0;  // m, largest |EE - reference| after `skip`
-  double v_max = 0.0, omega_max = 0.0;
-};
-
-// Runs the controller for `seconds` on ideal kinematics from sim's state; `each(t, sim, reference EE)` is
-// called every tick before the step. Returns the first status other than kOk.
 template <class Each>
 Status simulate(const Fixture& f, const Path& path, Sim& s, double seconds, double skip, Each&& each) {
-  const Controller& c = *f.redyn;
-  std::unique_ptr<Workspace> ws = c.make_workspace();
-  EXPECT_EQ(c.reset(view(path), *ws), Status::kOk);
-  ControllerInput in;
-  ControllerOutput out;
-  JointVector qdot = JointVector::Zero(6);
-  double v = 0.0, omega = 0.0;
-  for (int k = 0; k * kDt <= seconds; ++k) {
-    in.t = k * kDt;
-    in.world_T_chassis = to_isometry(s.base);
-    in.chassis_twist << v * std::cos(s.base.yaw), v * std::sin(s.base.yaw), 0.0, 0.0, 0.0, omega;
-    in.q = s.q;
-    in.qdot = qdot;
-    const Status status = c.tick(in, out, *ws);
-    if (status != Status::kOk) return status;
-    EXPECT_EQ(out.channels, kChannelBase | kChannelArm);
-    ReferenceCursor cursor;
-    ReferenceSample r;
-    cursor.sample(view(path), in.t, r);
-    const Eigen::Isometry3d ee = f.model().ee_pose_world(in.world_T_chassis, s.q);
-    if (in.t >= skip) s.worst_error = std::max(s.worst_error, (ee.translation() - r.ee.translation()).norm());
-    each(in.t, s, ee);
-    qdot = out.qdot_command;
-    v = out.v;
-    omega = out.omega;
-    s.v_max = std::max(s.v_max, std::abs(v));
-    s.omega_max = std::max(s.omega_max, std::abs(omega));
-    s.q += kDt * qdot;
-    s.base.x += kDt * v * std::cos(s.base.yaw);  // a tracked chassis: no sideways motion
-    s.base.y += kDt * v * std::sin(s.base.yaw);
-    s.base.yaw += kDt * omega;
-  }
-  return Status::kOk;
+  return test_support::simulate(*f.redyn, f.model(), path, s, seconds, skip, each);
 }
 
 Status simulate(const Fixture& f, const Path& path, Sim& s, double seconds, double skip = 0.0) {
-  return simulate(f, path, s, seconds, skip, [](double, const Sim&, const Eigen::Isometry3d&) {});
+  return test_support::simulate(*f.redyn, f.model(), path, s, seconds, skip);
 }
 
 TEST(Redyn, DrivesTheChassisToCarryTheEeWithinTheSpeedLimits) {
@@ -168,19 +109,12 @@ TEST(Redyn, HoldsTheEeInTheWorldWhileTheChassisDrivesItsPath) {
 TEST(Redyn, HoldsTheEeClosedLoopOnThePlant) {
   Fixture f;
   // Standing for 0.5 s, then 0.1 m/s forward (through the plant's 0.25 s velocity lag, slip and cleats).
-  const Path path = held_path(f, 4.0, 0.5);
-  ExecutionSettings settings;
-  settings.base_controller = "none";
-  settings.arm_controller = "redyn";
-  settings.settle = 0.0;
-  const RunResult run = run_closed_loop(*f.robot, path, settings, "redyn", 3);
+  const test_support::PlantRun plant = test_support::run_on_plant(*f.robot, held_path(f, 4.0, 0.5), "redyn");
+  const RunResult& run = plant.run;
   ASSERT_EQ(run.status, Status::kOk) << run.stop_reason;
-  double worst = 0.0;
-  for (const RunSample& s : run.samples) {
-    worst = std::max(worst, (s.ee.translation() - s.ee_reference.translation()).norm());
-    ASSERT_LE(std::abs(s.v_command), 0.5 + 1e-9);
-  }
-  EXPECT_LT(worst, 0.015);  // 4 mm seen: the plant's lags, slip and cleat vibration against the servo
+  EXPECT_LE(plant.v_max, 0.5 + 1e-9);
+  EXPECT_LT(plant.worst_error,
+            0.015);  // 4 mm seen: the plant's lags, slip and cleat vibration against the servo
   EXPECT_GT(run.samples.back().chassis.translation().x(), 0.25);  // the whole-body command drove the plant
 }
 
@@ -206,14 +140,7 @@ TEST(Redyn, DistanceDampersKeepTheEeAndTheHullOutsideTheirStopDistances) {
   const auto* field = f.robot->find<DistanceField>("field");
   ASSERT_NE(field, nullptr);
   // The EE reference runs 0.5 m straight ahead into the box in front of it (the chassis still).
-  const Eigen::Isometry3d ee0 = f.model().ee_pose_world(Eigen::Isometry3d::Identity(), kQ0);
-  Path into(2);
-  for (int i = 0; i < 2; ++i) {
-    into[i].t = 5.0 * i;
-    into[i].q = kQ0;
-    into[i].ee = ee0;
-    into[i].ee.translation().x() += 0.5 * i;
-  }
+  const Path into = test_support::into_box_path(f.model(), 5.0);
   Sim s{Pose2{}, kQ0};
   double nearest = HUGE_VAL;
   EXPECT_EQ(simulate(f, into, s, 5.0, 0.0,
@@ -251,14 +178,7 @@ TEST(Redyn, NanInAnySensorStopsChassisAndArm) {
   in.q[1] += 0.05;
   ASSERT_EQ(f.redyn->tick(in, out, *ws), Status::kOk);
   ASSERT_GT(out.qdot_command.norm() + std::abs(out.v), 0.05);
-  for (int which = 0; which < test_support::kSensorFaults; ++which) {
-    EXPECT_EQ(f.redyn->tick(test_support::with_sensor_fault(in, which), out, *ws), Status::kDiverged)
-        << which;
-    EXPECT_EQ(out.qdot_command.size(), 6);
-    EXPECT_EQ(out.qdot_command.norm(), 0.0) << which;
-    EXPECT_EQ(out.v, 0.0) << which;
-    EXPECT_EQ(out.omega, 0.0) << which;
-  }
+  test_support::expect_sensor_faults_stop(*f.redyn, in, *ws);
 }
 
 TEST(Redyn, OneControllerPerChassis) {
