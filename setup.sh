@@ -58,9 +58,10 @@ case "$mode" in
     ctest --test-dir build --output-on-failure -j "$jobs"
     ;;
   asan)
-    # Line tables only (-g1): enough for file:line in the sanitizers' reports, and it halves the compile
-    # time of the Eigen-heavy files against -g (the GP controller: 68 s against 126 s here).
-    build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" \
+    # -O1 (the sanitizers' recommended level) and line tables only (-g1, enough for file:line in their
+    # reports): the Eigen-heavy files compile in a third of the time of -O2 -g (the GP controller: 38 s,
+    # against 58 s at -O2 -g1 and about twice that at -O2 -g).
+    build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
       -DEMMA_SANITIZE=ON -DEMMA_WARNINGS_AS_ERRORS=ON -DEMMA_BUILD_BENCHMARKS=OFF
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ctest --test-dir build-asan --output-on-failure -j "$jobs"
