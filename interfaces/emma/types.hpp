@@ -36,6 +36,20 @@ inline double wrap_angle(double a) {
   return a - M_PI;
 }
 
+// The yaw halfway from `from` to `to` along the shorter turn: the heading of the chord of a step of constant
+// curvature.
+inline double mean_yaw(const Pose2& from, const Pose2& to) {
+  return from.yaw + 0.5 * wrap_angle(to.yaw - from.yaw);
+}
+
+// The sideways offset (m) of `to` from `from` in the frame of their mean yaw, -sin(yaw_m) dx + cos(yaw_m) dy:
+// zero on every step a skid-steer chassis drives without sliding (straight, arcs, turning on the spot,
+// forwards or backwards).
+inline double sideways_offset(const Pose2& from, const Pose2& to) {
+  const double yaw = mean_yaw(from, to);
+  return -std::sin(yaw) * (to.x - from.x) + std::cos(yaw) * (to.y - from.y);
+}
+
 // R = Rz(yaw) Ry(pitch) Rx(roll), the URDF convention.
 inline Eigen::Matrix3d rpy_to_rotation(double roll, double pitch, double yaw) {
   return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *

@@ -325,9 +325,7 @@ struct Planner::Impl {
         c.max_base_acceleration =
             std::max(c.max_base_acceleration, (base_velocity - base_before).norm() / between);
       }
-      const double mean_yaw = p.base.yaw + 0.5 * wrap_angle(x.base.yaw - p.base.yaw);
-      const double sideways =
-          std::abs(-std::sin(mean_yaw) * (x.base.x - p.base.x) + std::cos(mean_yaw) * (x.base.y - p.base.y));
+      const double sideways = std::abs(sideways_offset(p.base, x.base));
       c.max_base_sideways = std::max(c.max_base_sideways, sideways);
       c.base_sideways_total += sideways;
       for (int j = 0; j < model.dof(); ++j) {

@@ -124,9 +124,9 @@ Status BaseNonholonomic::evaluate(const CostInput& in, double* r, double* const*
   const Pose2& previous = in.stencil[0]->base;
   const Pose2& current = in.stencil[1]->base;
   const double dx = current.x - previous.x, dy = current.y - previous.y;
-  const double yaw = previous.yaw + 0.5 * wrap_angle(current.yaw - previous.yaw);
+  const double yaw = mean_yaw(previous, current);
   const double s = std::sin(yaw), c = std::cos(yaw);
-  r[0] = -s * dx + c * dy;
+  r[0] = sideways_offset(previous, current);
   if (jacobians == nullptr) return Status::kOk;
   // d r / d yaw_m = -(c dx + s dy), the forward component; d yaw_m / d yaw_{i-1} = d yaw_m / d yaw_i = 1/2.
   const double half_forward = -0.5 * (c * dx + s * dy);

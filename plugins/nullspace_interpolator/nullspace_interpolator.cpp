@@ -215,7 +215,7 @@ class NullspaceInterpolator final : public Interpolator {
       // even slide (a slight heading error the base controller steers out) instead of the whole offset in
       // the last step into x_i+1, which the chassis cannot follow.
       const double lateral_target =
-          nonholonomic ? lateral_between(previous, b.base) / static_cast<double>(n - k + 2) : 0.0;
+          nonholonomic ? sideways_offset(previous, b.base) / static_cast<double>(n - k + 2) : 0.0;
       // Lines 7-9, Eq. (18)-(21): dq* = P dq~ with sJ at the current configuration.
       JointVector q_new = q + nullspace::project(constraint_rows(jb, world_T_chassis, previous, nonholonomic),
                                                  dq_tilde, rank_tolerance_);
@@ -290,12 +290,6 @@ class NullspaceInterpolator final : public Interpolator {
     r.head<3>() = nullspace::plane_residual(world_T_chassis);
     if (nonholonomic) r[3] = nullspace::lateral_residual(world_T_chassis, previous) - lateral_target;
     return r;
-  }
-
-  // The sideways offset of `to` from `from`, in the frame of their mean yaw (as lateral_residual).
-  static double lateral_between(const Pose2& from, const Pose2& to) {
-    const double mean_yaw = from.yaw + 0.5 * wrap_angle(to.yaw - from.yaw);
-    return -std::sin(mean_yaw) * (to.x - from.x) + std::cos(mean_yaw) * (to.y - from.y);
   }
   static nullspace::ConstraintJacobian correction_jacobian(const Jacobian& jb,
                                                            const Eigen::Isometry3d& world_T_chassis,

@@ -112,25 +112,23 @@ inline ConstraintJacobian plane_residual_jacobian(const Jacobian& base_jacobian,
 // on every step a skid-steer chassis drives without sliding (the chord of an arc points along its mean
 // heading; the cost base_nonholonomic uses the same residual). Eq. (18) keeps the base on the plane but lets
 // it slide sideways, which a tracked chassis cannot do.
-inline double lateral_residual(const Eigen::Isometry3d& world_T_chassis, const Pose2& previous) {
+inline Pose2 planar_pose(const Eigen::Isometry3d& world_T_chassis) {
   const Eigen::Matrix3d& r = world_T_chassis.linear();
-  const double yaw = std::atan2(r(1, 0), r(0, 0));
-  const double mean_yaw = previous.yaw + 0.5 * wrap_angle(yaw - previous.yaw);
-  const double dx = world_T_chassis.translation().x() - previous.x;
-  const double dy = world_T_chassis.translation().y() - previous.y;
-  return -std::sin(mean_yaw) * dx + std::cos(mean_yaw) * dy;
+  return {world_T_chassis.translation().x(), world_T_chassis.translation().y(), std::atan2(r(1, 0), r(0, 0))};
+}
+
+inline double lateral_residual(const Eigen::Isometry3d& world_T_chassis, const Pose2& previous) {
+  return sideways_offset(previous, planar_pose(world_T_chassis));
 }
 
 // d(lateral_residual)/dq from J_g^b: the sideways row of the linear part plus, through yaw_m (half the yaw
 // rate, the world z row of a level chassis), minus half the step's forward component.
 inline Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxDof> lateral_jacobian(
     const Jacobian& base_jacobian, const Eigen::Isometry3d& world_T_chassis, const Pose2& previous) {
-  const Eigen::Matrix3d& r = world_T_chassis.linear();
-  const double yaw = std::atan2(r(1, 0), r(0, 0));
-  const double mean_yaw = previous.yaw + 0.5 * wrap_angle(yaw - previous.yaw);
-  const double s = std::sin(mean_yaw), c = std::cos(mean_yaw);
-  const double dx = world_T_chassis.translation().x() - previous.x;
-  const double dy = world_T_chassis.translation().y() - previous.y;
+  const Pose2 current = planar_pose(world_T_chassis);
+  const double yaw = mean_yaw(previous, current);
+  const double s = std::sin(yaw), c = std::cos(yaw);
+  const double dx = current.x - previous.x, dy = current.y - previous.y;
   return -s * base_jacobian.row(0) + c * base_jacobian.row(1) -
          0.5 * (c * dx + s * dy) * base_jacobian.row(5);
 }
