@@ -25,62 +25,140 @@ void for_cells_in_box(const OccupancyGrid& g, const Eigen::Vector3d& lo, const E
       for (int ix = a[0]; ix <= b[0]; ++ix) f(ix, iy, iz);
 }
 
+// Restricts [t0, t1] to the t where p + t * e lies in [lo, hi].
+void clip_to_slab(double p, double e, double lo, double hi, double& t0, double& t1) {
+  if (std::abs(e) < 1e-12) {
+    if (p < lo || p > hi) t1 = t0 - 1.0;  // empty
+    return;
+  }
+  const double a = (lo - p) / e, b = (hi - p) / e;
+  t0 = std::max(t0, std::min(a, b));
+  t1 = std::min(t1, std::max(a, b));
+}
+
+// Restricts [t0, t1] to the t where |(p + t * e).xy| <= r.
+void clip_to_disc(const Eigen::Vector3d& p, const Eigen::Vector3d& e, double r, double& t0, double& t1) {
+  const double a = e.x() * e.x() + e.y() * e.y(), b = p.x() * e.x() + p.y() * e.y(),
+               c = p.x() * p.x() + p.y() * p.y() - r * r;
+  if (a < 1e-12) {
+    if (c > 0.0) t1 = t0 - 1.0;
+    return;
+  }
+  const double discriminant = b * b - a * c;
+  if (discriminant < -1e-9 * (b * b + std::abs(a * c))) {  // tangent within rounding: keep
+    t1 = t0 - 1.0;
+    return;
+  }
+  const double root = std::sqrt(std::max(0.0, discriminant));
+  t0 = std::max(t0, (-b - root) / a);
+  t1 = std::min(t1, (-b + root) / a);
+}
+
+// The t where the shape-frame point l0 + t * e is inside the shape, approximately (to rounding): every
+// primitive is convex, so this is one interval. Returns false if it is empty.
+bool inside_interval(const WorldShape& s, Eigen::Vector3d l0, const Eigen::Vector3d& e, double& t0,
+                     double& t1) {
+  const auto box = [&](const Eigen::Vector3d& half) {
+    for (int k = 0; k < 3; ++k) clip_to_slab(l0[k], e[k], -half[k], half[k], t0, t1);
+  };
+  switch (s.type) {
+    case WorldShape::Type::kBox:
+      box(s.size / 2);
+      break;
+    case WorldShape::Type::kSphere: {
+      const double a = e.squaredNorm(), b = l0.dot(e), c = l0.squaredNorm() - s.size[0] * s.size[0];
+      const double discriminant = b * b - a * c;
+      if (discriminant < -1e-9 * (b * b + std::abs(a * c))) return false;  // tangent within rounding: keep
+      const double root = std::sqrt(std::max(0.0, discriminant));
+      t0 = std::max(t0, (-b - root) / a);
+      t1 = std::min(t1, (-b + root) / a);
+      break;
+    }
+    case WorldShape::Type::kCylinder:
+      clip_to_disc(l0, e, s.size[0], t0, t1);
+      clip_to_slab(l0.z(), e.z(), -s.size[1] / 2, s.size[1] / 2, t0, t1);
+      break;
+    case WorldShape::Type::kPlane:
+      if (s.size[0] == 0.0) {
+        clip_to_slab(l0.z(), e.z(), -HUGE_VAL, 0.0, t0, t1);
+      } else {
+        l0.z() += s.size[2] / 2;
+        box(s.size / 2);
+      }
+      break;
+  }
+  return t0 <= t1;
+}
+
+// Calls f(first, last) with the cell index range of every x row run whose centres lie inside the shape
+// (signed_distance <= 0). The analytic interval of each row is widened by a cell and then trimmed with the
+// exact test, so the result is the per-cell test's, at a few evaluations per row instead of one per cell.
+template <class F>
+void for_rows_inside(const OccupancyGrid& g, const WorldShape& s, const F& f) {
+  Eigen::Vector3d lo = g.origin, hi = g.origin + g.resolution * Eigen::Vector3d(g.nx, g.ny, g.nz);
+  shape_box(s, 0.0, lo, hi);
+  int a[3], b[3];
+  const int n[3] = {g.nx, g.ny, g.nz};
+  for (int k = 0; k < 3; ++k) {
+    a[k] = std::max(0, static_cast<int>(std::floor((lo[k] - g.origin[k]) / g.resolution - 0.5)));
+    b[k] = std::min(n[k] - 1, static_cast<int>(std::ceil((hi[k] - g.origin[k]) / g.resolution - 0.5)));
+  }
+  const Eigen::Isometry3d shape_T_world = s.pose.inverse();
+  const Eigen::Vector3d e = shape_T_world.linear() * Eigen::Vector3d(g.resolution, 0, 0);
+  for (int iz = a[2]; iz <= b[2]; ++iz)
+    for (int iy = a[1]; iy <= b[1]; ++iy) {
+      const Eigen::Vector3d l0 = shape_T_world * g.centre(0, iy, iz);
+      double t0 = a[0], t1 = b[0];
+      if (!inside_interval(s, l0, e, t0, t1)) continue;
+      const auto inside = [&](int ix) { return signed_distance_local(s, l0 + ix * e) <= 0.0; };
+      int first = std::max(a[0], static_cast<int>(std::floor(t0)) - 1);
+      int last = std::min(b[0], static_cast<int>(std::ceil(t1)) + 1);
+      while (first <= last && !inside(first)) ++first;
+      while (last >= first && !inside(last)) --last;
+      if (first <= last) f(g.index(first, iy, iz), g.index(last, iy, iz));
+    }
+}
+
 }  // namespace
 
 double signed_distance(const WorldShape& s, const Eigen::Vector3d& p) {
   return signed_distance_local(s, s.pose.inverse() * p);
 }
 
-double signed_distance_local(const WorldShape& s, const Eigen::Vector3d& point) {
-  Eigen::Vector3d local = point;
-  const auto box_distance = [](const Eigen::Vector3d& q) {
-    return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
-  };
-  switch (s.type) {
-    case WorldShape::Type::kBox:
-      return box_distance(local.cwiseAbs() - s.size / 2);
-    case WorldShape::Type::kSphere:
-      return local.norm() - s.size[0];
-    case WorldShape::Type::kCylinder: {
-      const Eigen::Vector2d q(std::hypot(local.x(), local.y()) - s.size[0],
-                              std::abs(local.z()) - s.size[1] / 2);
-      return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
-    }
-    case WorldShape::Type::kPlane:
-      if (s.size[0] == 0.0) return local.z();  // half-space below the plane
-      local.z() += s.size[2] / 2;
-      return box_distance(local.cwiseAbs() - s.size / 2);
-  }
-  return 0.0;
+double signed_distance_local(const WorldShape& s, const Eigen::Vector3d& local) {
+  Eigen::Vector3d unused;
+  return signed_distance_local(s, local, unused);
 }
 
 namespace {
 
-// Gradient of a box's signed distance, local frame: towards the nearest face region outside, along the axis
-// of the nearest face inside.
-Eigen::Vector3d box_gradient(const Eigen::Vector3d& local, const Eigen::Vector3d& half) {
+// A box's signed distance and its gradient, local frame: towards the nearest face region outside, along the
+// axis of the nearest face inside.
+double box_distance(const Eigen::Vector3d& local, const Eigen::Vector3d& half, Eigen::Vector3d& gradient) {
   const Eigen::Vector3d q = local.cwiseAbs() - half;
-  const Eigen::Vector3d sign = local.unaryExpr([](double v) { return v < 0.0 ? -1.0 : 1.0; });
   if ((q.array() > 0.0).any()) {
-    const Eigen::Vector3d outside = q.cwiseMax(0.0).cwiseProduct(sign);
-    return outside.normalized();
+    const Eigen::Vector3d outside = q.cwiseMax(0.0);
+    const double d = outside.norm();
+    for (int k = 0; k < 3; ++k) gradient[k] = local[k] < 0.0 ? -outside[k] / d : outside[k] / d;
+    return d;
   }
-  Eigen::Vector3d g = Eigen::Vector3d::Zero();
   int axis = 0;
-  q.maxCoeff(&axis);
-  g[axis] = sign[axis];
-  return g;
+  const double d = q.maxCoeff(&axis);
+  gradient.setZero();
+  gradient[axis] = local[axis] < 0.0 ? -1.0 : 1.0;
+  return d;
 }
 
 }  // namespace
 
-Eigen::Vector3d signed_distance_gradient_local(const WorldShape& s, const Eigen::Vector3d& local) {
+double signed_distance_local(const WorldShape& s, const Eigen::Vector3d& local, Eigen::Vector3d& gradient) {
   switch (s.type) {
     case WorldShape::Type::kBox:
-      return box_gradient(local, s.size / 2);
+      return box_distance(local, s.size / 2, gradient);
     case WorldShape::Type::kSphere: {
       const double n = local.norm();
-      return n > 1e-12 ? Eigen::Vector3d(local / n) : Eigen::Vector3d::Zero();
+      gradient = n > 1e-12 ? Eigen::Vector3d(local / n) : Eigen::Vector3d::Zero();
+      return n - s.size[0];
     }
     case WorldShape::Type::kCylinder: {
       const double r = std::hypot(local.x(), local.y());
@@ -89,18 +167,27 @@ Eigen::Vector3d signed_distance_gradient_local(const WorldShape& s, const Eigen:
       const Eigen::Vector2d q(r - s.size[0], std::abs(local.z()) - s.size[1] / 2);
       const double axial_sign = local.z() < 0.0 ? -1.0 : 1.0;
       Eigen::Vector2d g2;  // (radial, axial) components
+      double d = 0.0;
       if ((q.array() > 0.0).any()) {
-        g2 = q.cwiseMax(0.0).normalized();
+        const Eigen::Vector2d outside = q.cwiseMax(0.0);
+        d = outside.norm();
+        g2 = outside / d;
       } else {
+        d = q.maxCoeff();
         g2 = q.x() > q.y() ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);
       }
-      return Eigen::Vector3d(g2.x() * radial.x(), g2.x() * radial.y(), g2.y() * axial_sign);
+      gradient = Eigen::Vector3d(g2.x() * radial.x(), g2.x() * radial.y(), g2.y() * axial_sign);
+      return d;
     }
     case WorldShape::Type::kPlane:
-      if (s.size[0] == 0.0) return Eigen::Vector3d::UnitZ();
-      return box_gradient(local + Eigen::Vector3d(0, 0, s.size[2] / 2), s.size / 2);
+      if (s.size[0] == 0.0) {  // half-space below the plane
+        gradient = Eigen::Vector3d::UnitZ();
+        return local.z();
+      }
+      return box_distance(local + Eigen::Vector3d(0, 0, s.size[2] / 2), s.size / 2, gradient);
   }
-  return Eigen::Vector3d::Zero();
+  gradient.setZero();
+  return 0.0;
 }
 
 bool shape_box(const WorldShape& s, double margin, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
@@ -139,7 +226,7 @@ double Terrain::height(double x, double y) const {
   return (1 - tv) * ((1 - tu) * h(i0, j0) + tu * h(i1, j0)) + tv * ((1 - tu) * h(i0, j1) + tu * h(i1, j1));
 }
 
-OccupancyGrid rasterize(const World& w) {
+OccupancyGrid rasterize(const World& w, std::vector<std::uint16_t>* shape_of_cell) {
   OccupancyGrid g;
   g.origin = w.bounds.min;
   g.resolution = w.resolution;
@@ -179,12 +266,18 @@ OccupancyGrid rasterize(const World& w) {
       }
     }
   }
-  for (const WorldShape& s : w.shapes) {
-    Eigen::Vector3d lo = w.bounds.min, hi = w.bounds.max;
-    shape_box(s, 0.0, lo, hi);
-    for_cells_in_box(g, lo, hi, [&](int ix, int iy, int iz) {
-      if (signed_distance(s, g.centre(ix, iy, iz)) <= 0.0)
-        g.cells[g.index(ix, iy, iz)] = OccupancyGrid::kOccupied;
+  if (shape_of_cell != nullptr) shape_of_cell->assign(g.cells.size(), kNoShape);
+  for (std::size_t k = 0; k < w.shapes.size(); ++k) {
+    const WorldShape& s = w.shapes[k];
+    const std::uint16_t label = k + 1 < kSeveralShapes ? static_cast<std::uint16_t>(k + 1) : kSeveralShapes;
+    for_rows_inside(g, s, [&](std::size_t first, std::size_t last) {
+      for (std::size_t i = first; i <= last; ++i) {
+        if (shape_of_cell != nullptr) {
+          std::uint16_t& l = (*shape_of_cell)[i];
+          l = g.cells[i] == OccupancyGrid::kOccupied ? kSeveralShapes : label;
+        }
+        g.cells[i] = OccupancyGrid::kOccupied;
+      }
     });
   }
   return g;

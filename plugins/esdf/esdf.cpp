@@ -4,11 +4,14 @@
 // Values live at cell centres: a free cell holds (sqrt(D_out) - 1/2) * resolution, an occupied one
 // -(sqrt(D_in) - 1/2) * resolution, where D_out / D_in are the squared centre distances (in cells) to the
 // nearest occupied / free cell; so the field crosses zero on the faces between free and occupied cells.
-// Near a primitive obstacle (within `exact_band`), where that primitive is the nearest obstacle, the cell
-// holds its exact analytic distance instead: the voxel staircase of a tilted or curved surface otherwise
-// bends the gradient by up to ~27 deg a few voxels out. Terrain and OctoMap occupancy have no analytic
-// surface and stay voxel-exact. Each cell also stores the field's gradient (central differences over the
-// neighbours, which averages the staircase ripple), interpolated like the distance.
+// That voxel field's gradient points at the nearest occupied cell, which on a tilted or curved surface can
+// sit 3-4 cells off the true nearest point (up to ~27 deg of error a few voxels out). So the transform also
+// carries, for every cell, which primitive obstacle its nearest occupied cell belongs to (a feature
+// transform of the rasteriser's labels), and the cell then holds that primitive's exact analytic distance
+// and gradient, one evaluation per cell, wherever it agrees with the voxel field to within its error (where
+// it does not, something else is nearer: a touching obstacle, terrain). Terrain and OctoMap occupancy have
+// no analytic surface and stay voxel-exact, with the gradient from central differences over the neighbours
+// (which averages the staircase ripple). The gradient is stored per cell and interpolated like the distance.
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -21,6 +24,7 @@
 #include "emma/kernel/world.hpp"
 #include "emma/plugin_export.hpp"
 #include "huge_buffer.hpp"
+#include "two_threads.hpp"
 
 namespace emma {
 namespace {
@@ -35,25 +39,19 @@ const ParamSpec kParams[] = {
      "0"},
     {"max_distance", ParamType::kDouble, "100.0", 0.0, 1e6, 0, nullptr, "m",
      "distances are capped here (also the answer everywhere in a world without obstacles)"},
-    {"exact_band", ParamType::kDouble, "0.5", 0.0, 10.0, 0, nullptr, "m",
-     "around primitive obstacles, cells this close hold the exact analytic distance and gradient (0: voxel only)"},
+    {"exact_band", ParamType::kDouble, "100.0", 0.0, 1e6, 0, nullptr, "m",
+     "cells this close to a primitive obstacle hold its exact analytic distance and gradient (0: voxel "
+     "only)"},
 };
 
 // One cell, 8 bytes: distance (m) and the gradient's direction in 1/127 steps (0.45 deg), together so a query
 // reads one line per corner pair and the 9.6 M-cell map takes 77 MB.
 struct Cell {
   float d;
-  std::int8_t gx, gy, gz, unused;
+  std::int8_t gx, gy, gz;
+  std::uint8_t exact;  // 1: d and the gradient are a primitive's analytic ones
 };
 static_assert(sizeof(Cell) == 8, "one cell is 8 bytes");
-
-// Runs body(z_begin, z_end) over [0, nz) on two threads: the grid passes are independent per z slab.
-template <class Body>
-void for_z_slabs(int nz, const Body& body) {
-  std::thread upper([&] { body(nz / 2, nz); });
-  body(0, nz / 2);
-  upper.join();
-}
 
 class Esdf final : public DistanceField {
  public:
@@ -66,7 +64,9 @@ class Esdf final : public DistanceField {
       return;
     }
     const auto start = std::chrono::steady_clock::now();
-    OccupancyGrid grid = rasterize(*world);
+    const double band = c.parameters().get_double("exact_band");
+    std::vector<std::uint16_t> shape_of_cell;  // empty: voxel only
+    OccupancyGrid grid = rasterize(*world, band > 0.0 && !world->shapes.empty() ? &shape_of_cell : nullptr);
     nx_ = grid.nx;
     ny_ = grid.ny;
     nz_ = grid.nz;
@@ -77,14 +77,7 @@ class Esdf final : public DistanceField {
     for (std::uint8_t& cell : grid.cells) {  // in place: 1 = solid
       cell = cell == OccupancyGrid::kOccupied || (unknown_occupied && cell == OccupancyGrid::kUnknown);
     }
-    HugeBuffer<float> voxel = voxel_field(grid.cells.data());
-    cells_ = HugeBuffer<Cell>(voxel.size());
-    for_z_slabs(nz_, [&](int z0, int z1) {
-      for (std::size_t i = slab_begin(z0); i < slab_begin(z1); ++i) cells_[i].d = voxel[i];
-    });
-    std::vector<std::uint8_t> exact;
-    refine_near_primitives(*world, c.parameters().get_double("exact_band"), voxel, exact);
-    store_gradient(exact);
+    build(*world, grid.cells.data(), shape_of_cell, band);
     logger().info("esdf '{}': {} x {} x {} cells at {} m in {:.3f} s", c.instance_name(), nx_, ny_, nz_,
                   resolution_,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -110,93 +103,82 @@ class Esdf final : public DistanceField {
            static_cast<std::size_t>(nx_) * (iy + static_cast<std::size_t>(ny_) * iz);
   }
 
-  // The voxel field (m) at cell centres from the solid mask: two one-sided transforms, one thread each (the
-  // result does not depend on timing).
-  HugeBuffer<float> voxel_field(const std::uint8_t* solid) const {
+  // The cells from the solid mask and, if not empty, the rasteriser's shape labels: the two one-sided
+  // transforms, then each cell's distance (exact near its primitive, see the top) and gradient.
+  void build(const World& world, const std::uint8_t* solid, std::vector<std::uint16_t>& shape_of_cell,
+             double band) {
     const std::size_t n = static_cast<std::size_t>(nx_) * ny_ * nz_;
+    const bool labelled = !shape_of_cell.empty();
     HugeBuffer<float> to_solid(n), to_free(n);
-    std::thread inside([&] { edt::squared_distance(solid, false, nx_, ny_, nz_, to_free.data()); });
-    edt::squared_distance(solid, true, nx_, ny_, nz_, to_solid.data());
-    inside.join();
+    HugeBuffer<std::uint16_t> nearest(labelled ? n : 0);
+    edt::squared_distance(solid, false, nx_, ny_, nz_, to_free.data());
+    edt::squared_distance(solid, true, nx_, ny_, nz_, to_solid.data(),
+                          labelled ? shape_of_cell.data() : nullptr, nearest.data());
+    std::vector<Eigen::Isometry3d> shape_T_world;
+    for (const WorldShape& shape : world.shapes) shape_T_world.push_back(shape.pose.inverse());
     const float res = static_cast<float>(resolution_), cap = static_cast<float>(max_distance_);
-    for_z_slabs(nz_, [&](int z0, int z1) {
-      for (std::size_t i = slab_begin(z0); i < slab_begin(z1); ++i) {
-        const float d =
-            solid[i] ? -(std::sqrt(to_free[i]) - 0.5f) * res : (std::sqrt(to_solid[i]) - 0.5f) * res;
-        to_solid[i] = std::max(-cap, std::min(cap, d));
-      }
-    });
-    return to_solid;
-  }
-
-  // Exact distances near primitives, where the primitive is (to within the voxel field's error of about one
-  // cell) the nearest obstacle; elsewhere something else (terrain, another obstacle) is nearer: keep the
-  // field.
-  // Marks the cells it sets in `refined` (their gradient is then the primitive's exact one).
-  void refine_near_primitives(const World& world, double band, const HugeBuffer<float>& voxel,
-                              std::vector<std::uint8_t>& refined) {
-    if (band <= 0.0 || world.shapes.empty()) return;
-    const float tolerance = static_cast<float>(1.5 * resolution_);
-    const float skip_above =
-        static_cast<float>(band) + tolerance;  // the voxel field is within a cell of exact
-    refined.assign(cells_.size(), 0);          // bytes, not bits: two threads write it
-    for (const WorldShape& shape : world.shapes) {
-      Eigen::Vector3d lo = origin_, hi = origin_ + resolution_ * Eigen::Vector3d(nx_, ny_, nz_);
-      Eigen::Vector3d shape_lo, shape_hi;
-      if (shape_box(shape, band, shape_lo, shape_hi)) {
-        lo = lo.cwiseMax(shape_lo);
-        hi = hi.cwiseMin(shape_hi);
-      }
-      int a[3], b[3];
-      const int n[3] = {nx_, ny_, nz_};
-      for (int k = 0; k < 3; ++k) {
-        a[k] = std::max(0, static_cast<int>(std::floor((lo[k] - origin_[k]) / resolution_)));
-        b[k] = std::min(n[k] - 1, static_cast<int>(std::ceil((hi[k] - origin_[k]) / resolution_)));
-      }
-      const Eigen::Isometry3d shape_T_world = shape.pose.inverse();
-      for_z_slabs(b[2] - a[2] + 1, [&](int z0, int z1) {
-        for (int iz = a[2] + z0; iz < a[2] + z1; ++iz)
-          for (int iy = a[1]; iy <= b[1]; ++iy)
-            for (int ix = a[0]; ix <= b[0]; ++ix) {
-              const std::size_t i = cell_index(ix, iy, iz);
-              if (voxel[i] > skip_above) continue;
-              const Eigen::Vector3d p = origin_ + resolution_ * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
-              const float d = static_cast<float>(signed_distance_local(shape, shape_T_world * p));
-              if (d > band || d > voxel[i] + tolerance) continue;
-              if (refined[i] && cells_[i].d <= d) continue;  // another primitive is nearer
-              cells_[i].d = d;
-              set_direction(cells_[i],
-                            shape.pose.linear() * signed_distance_gradient_local(shape, shape_T_world * p));
-              refined[i] = 1;
-            }
-      });
-    }
-  }
-
-  static void set_direction(Cell& cell, const Eigen::Vector3d& unit) {
-    cell.gx = static_cast<std::int8_t>(std::lround(127.0 * unit.x()));
-    cell.gy = static_cast<std::int8_t>(std::lround(127.0 * unit.y()));
-    cell.gz = static_cast<std::int8_t>(std::lround(127.0 * unit.z()));
-    cell.unused = 0;
-  }
-
-  // Central-difference gradient of the stored distances (one-sided on the map's faces), except where
-  // `exact` marks a cell whose exact gradient is already set.
-  void store_gradient(const std::vector<std::uint8_t>& exact) {
-    const std::size_t sy = static_cast<std::size_t>(nx_), sz = static_cast<std::size_t>(nx_) * ny_;
-    for_z_slabs(nz_, [&](int z0, int z1) {
+    // The voxel field is within ~0.9 cell of the true distance; an analytic value more than this above it
+    // belongs to a primitive that is not the nearest obstacle.
+    const double tolerance = 1.5 * resolution_;
+    cells_ = HugeBuffer<Cell>(n);
+    for_two_halves(nz_, [&](int z0, int z1) {
       for (int iz = z0; iz < z1; ++iz)
         for (int iy = 0; iy < ny_; ++iy)
           for (int ix = 0; ix < nx_; ++ix) {
             const std::size_t i = cell_index(ix, iy, iz);
-            if (!exact.empty() && exact[i]) continue;
+            Cell& cell = cells_[i];
+            const float voxel =
+                solid[i] ? -(std::sqrt(to_free[i]) - 0.5f) * res : (std::sqrt(to_solid[i]) - 0.5f) * res;
+            cell.d = std::clamp(voxel, -cap, cap);
+            cell.exact = 0;
+            const std::uint16_t label = !labelled ? kNoShape : solid[i] ? shape_of_cell[i] : nearest[i];
+            if (label == kNoShape || label == kSeveralShapes || std::abs(voxel) > band) continue;
+            const std::size_t k = label - 1u;
+            const Eigen::Vector3d local = shape_T_world[k] * centre(ix, iy, iz);
+            Eigen::Vector3d gradient;
+            const double exact = signed_distance_local(world.shapes[k], local, gradient);
+            if (exact > voxel + tolerance) continue;
+            cell.d = static_cast<float>(std::clamp(exact, -max_distance_, max_distance_));
+            set_direction(cell, world.shapes[k].pose.linear() * gradient);
+            cell.exact = 1;
+          }
+    });
+    store_gradient();
+  }
+
+  Eigen::Vector3d centre(int ix, int iy, int iz) const {
+    return origin_ + resolution_ * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
+  }
+
+  // The unit direction in 1/127 steps, rounded to nearest (by hand: std::lround is a libm call per axis).
+  static void set_direction(Cell& cell, const Eigen::Vector3d& unit) {
+    const auto quantise = [](double u) {
+      return static_cast<std::int8_t>(static_cast<int>(127.0 * u + (u < 0.0 ? -0.5 : 0.5)));
+    };
+    cell.gx = quantise(unit.x());
+    cell.gy = quantise(unit.y());
+    cell.gz = quantise(unit.z());
+  }
+
+  // Central-difference gradient of the stored distances (one-sided on the map's faces), except in cells whose
+  // exact gradient is already set.
+  void store_gradient() {
+    const std::size_t sy = static_cast<std::size_t>(nx_), sz = static_cast<std::size_t>(nx_) * ny_;
+    for_two_halves(nz_, [&](int z0, int z1) {
+      for (int iz = z0; iz < z1; ++iz)
+        for (int iy = 0; iy < ny_; ++iy)
+          for (int ix = 0; ix < nx_; ++ix) {
+            const std::size_t i = cell_index(ix, iy, iz);
+            if (cells_[i].exact) continue;
             const auto difference = [&](int index, int count, std::size_t stride) {
               const std::size_t lo = index > 0 ? i - stride : i, hi = index + 1 < count ? i + stride : i;
               return hi == lo ? 0.0f : (cells_[hi].d - cells_[lo].d) / static_cast<float>((hi - lo) / stride);
             };
-            const Eigen::Vector3d g(difference(ix, nx_, 1), difference(iy, ny_, sy), difference(iz, nz_, sz));
-            const double norm = g.norm();
-            set_direction(cells_[i], norm > 1e-12 ? Eigen::Vector3d(g / norm) : Eigen::Vector3d::Zero());
+            const float gx = difference(ix, nx_, 1), gy = difference(iy, ny_, sy),
+                        gz = difference(iz, nz_, sz);
+            const float norm = std::sqrt(gx * gx + gy * gy + gz * gz);
+            const double inverse = norm > 1e-12f ? 1.0 / norm : 0.0;
+            set_direction(cells_[i], Eigen::Vector3d(gx * inverse, gy * inverse, gz * inverse));
           }
     });
   }

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include <octomap/OcTree.h>
 
@@ -94,6 +95,56 @@ TEST(World, RasterisedVolumeMatchesTheShapes) {
   const double expected =
       0.6 * 0.4 * 0.8 + M_PI * 0.2 * 0.2 * 1.0 + 4.0 / 3.0 * M_PI * std::pow(0.35, 3) + 0.8 * 0.6 * 0.1;
   EXPECT_NEAR(volume, expected, 0.1 * expected);
+}
+
+// The rasteriser fills each row's inside run from an analytic interval; it must give exactly the per-cell
+// test (centre inside <=> signed_distance <= 0) for every shape type, tilted, including half-spaces, cells on
+// the map's faces and overlaps (labelled as several shapes).
+TEST(World, RasterisationIsThePerCellInsideTestAndLabelsEachCellsShape) {
+  World w;
+  w.resolution = 0.05;
+  w.bounds.min = Eigen::Vector3d(-1.0, -1.0, -0.5);
+  w.bounds.max = Eigen::Vector3d(1.0, 1.0, 1.0);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> position(-1.0, 1.0), size(0.05, 0.9), angle(-M_PI, M_PI);
+  const WorldShape::Type types[] = {WorldShape::Type::kBox, WorldShape::Type::kCylinder,
+                                    WorldShape::Type::kSphere, WorldShape::Type::kPlane};
+  for (int k = 0; k < 24; ++k) {
+    WorldShape s;
+    s.type = types[k % 4];
+    s.size = Eigen::Vector3d(size(rng), size(rng), size(rng) / 4);
+    if (s.type == WorldShape::Type::kSphere) s.size = Eigen::Vector3d(size(rng) / 2, 0, 0);
+    if (s.type == WorldShape::Type::kCylinder) s.size.z() = 0.0;
+    if (k == 23) s.size = Eigen::Vector3d::Zero();  // an unbounded half-space plane
+    s.pose = make_pose({position(rng), position(rng), position(rng)},
+                       {angle(rng) / 4, angle(rng) / 4, angle(rng)});
+    w.shapes.push_back(s);
+  }
+  std::vector<std::uint16_t> label;
+  const OccupancyGrid g = rasterize(w, &label);
+  ASSERT_EQ(label.size(), g.cells.size());
+  std::size_t occupied = 0, several = 0;
+  for (int iz = 0; iz < g.nz; ++iz)
+    for (int iy = 0; iy < g.ny; ++iy)
+      for (int ix = 0; ix < g.nx; ++ix) {
+        const Eigen::Vector3d c = g.centre(ix, iy, iz);
+        int inside = 0;
+        std::uint16_t expected = kNoShape;
+        for (std::size_t k = 0; k < w.shapes.size(); ++k)
+          if (signed_distance(w.shapes[k], c) <= 0.0) {
+            ++inside;
+            expected = static_cast<std::uint16_t>(k + 1);
+          }
+        if (inside > 1) expected = kSeveralShapes;
+        const std::size_t i = g.index(ix, iy, iz);
+        ASSERT_EQ(g.cells[i], inside > 0 ? OccupancyGrid::kOccupied : OccupancyGrid::kFree)
+            << "cell " << ix << " " << iy << " " << iz;
+        ASSERT_EQ(label[i], expected) << "cell " << ix << " " << iy << " " << iz;
+        occupied += inside > 0;
+        several += inside > 1;
+      }
+  EXPECT_GT(occupied, g.cells.size() / 10);  // the shapes are really there
+  EXPECT_GT(several, 0u);                    // and some overlap
 }
 
 TEST(World, OctomapSaveAndLoadGiveTheSameGrid) {

@@ -84,9 +84,9 @@ TEST(Esdf, WithinOneVoxelOfTheAnalyticDistanceOn10000SeededPoints) {
       worst, w.resolution, gradient_checked - gradient_bad, gradient_checked, worst_angle);
   EXPECT_LE(worst, w.resolution);
   EXPECT_GT(gradient_checked, 5000);
-  // Inside the exact band (0.5 m) distances and gradients are the primitives' own; beyond it the voxel field's
-  // nearest cell can sit 3-4 cells off the true nearest point of a curved rim, bending the gradient (measured:
-  // 99.7% within 10 deg, worst 15 deg; 100% with a band over the whole map). Asserted: what holds.
+  // Inside the exact band (0.5 m) distances and gradients are the primitives' own; beyond it the voxel
+  // field's nearest cell can sit 3-4 cells off the true nearest point of a curved rim, bending the gradient
+  // (measured: 99.7% within 10 deg, worst 15 deg; 100% with a band over the whole map). Asserted: what holds.
   EXPECT_GE(static_cast<double>(gradient_checked - gradient_bad) / gradient_checked, 0.995);
   EXPECT_LE(worst_angle, 20.0);
 }

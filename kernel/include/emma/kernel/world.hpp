@@ -34,10 +34,10 @@ struct WorldShape {
 EMMA_API double signed_distance(const WorldShape& shape, const Eigen::Vector3d& p);
 // The same for a point already in the shape's frame (shape.pose.inverse() * p): for loops over many points.
 EMMA_API double signed_distance_local(const WorldShape& shape, const Eigen::Vector3d& local);
-// The unit gradient of signed_distance_local at `local`, in the shape's frame (zero where it is undefined,
+// ... and with the distance's unit gradient at `local`, in the shape's frame (zero where it is undefined,
 // e.g. at a sphere's centre).
-EMMA_API Eigen::Vector3d signed_distance_gradient_local(const WorldShape& shape,
-                                                        const Eigen::Vector3d& local);
+EMMA_API double signed_distance_local(const WorldShape& shape, const Eigen::Vector3d& local,
+                                      Eigen::Vector3d& gradient);
 
 // The world-frame axis-aligned box around a shape, grown by `margin` (m); false, leaving lo/hi alone, for an
 // unbounded half-space.
@@ -86,9 +86,14 @@ struct OccupancyGrid {
   }
 };
 
+// Which primitive made an occupied cell: 1 + its index in World::shapes, or one of these.
+inline constexpr std::uint16_t kNoShape = 0;             // free, or made by terrain / octomap alone
+inline constexpr std::uint16_t kSeveralShapes = 0xFFFF;  // inside two or more obstacles (or shape 65534 on)
+
 // Rasterises shapes, terrain and octomap into the grid (cells whose centre is inside an obstacle are
-// occupied; octomap cells it has not observed are unknown).
-EMMA_API OccupancyGrid rasterize(const World& world);
+// occupied; octomap cells it has not observed are unknown). With `shape_of_cell`, also fills it (same
+// indexing as the cells) with the primitive each occupied cell lies in, as above.
+EMMA_API OccupancyGrid rasterize(const World& world, std::vector<std::uint16_t>* shape_of_cell = nullptr);
 
 // The grid as an OctoMap at the grid's resolution (free and occupied cells; unknown ones left out), pruned.
 EMMA_API std::shared_ptr<octomap::OcTree> to_octree(const OccupancyGrid& grid);
