@@ -40,20 +40,23 @@ const emma::World& world() {
   return *w;
 }
 
-std::unique_ptr<emma::Robot> robot_with_field(const std::string& band) {
+// The robot with the scenario's field: the esdf defaults, or voxel only (exact_band 0).
+std::unique_ptr<emma::Robot> robot_with_field(bool voxel_only) {
   emma::RobotLoadOptions o;
   o.world = &world();
-  o.overrides.push_back({"field", emma::RawParameter{"exact_band", band, "exact_band", {}}});
+  if (voxel_only) o.overrides.push_back({"field", emma::RawParameter{"exact_band", "0", "exact_band", {}}});
   return emma::Robot::load(EMMA_SOURCE_DIR "/robots/raigor_ur5e/manifest.yaml", o);
 }
 
+// The whole robot load (URDF, plugins: ~2 ms of it) with the field; the field's own stages are in its log.
 void BM_EsdfBuild(benchmark::State& state) {
-  const std::string band = state.range(0) == 0 ? "0" : "0.5";
+  const bool voxel_only = state.range(0) == 0;
   for (auto _ : state) {
-    auto robot = robot_with_field(band);  // URDF + plugins: ~2 ms of this
+    auto robot = robot_with_field(voxel_only);
     benchmark::DoNotOptimize(robot.get());
   }
-  state.SetLabel("exact_band " + band + " m, 9.6 M cells");
+  state.SetLabel(std::string(voxel_only ? "voxel only" : "defaults: exact near primitives") +
+                 ", 9.6 M cells");
 }
 BENCHMARK(BM_EsdfBuild)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
@@ -78,36 +81,95 @@ void BM_DynamicEdt3dFullUpdate(benchmark::State& state) {
 BENCHMARK(BM_DynamicEdt3dFullUpdate)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 const emma::DistanceField& field() {
-  static const std::unique_ptr<emma::Robot> robot = robot_with_field("0.5");
+  static const std::unique_ptr<emma::Robot> robot = robot_with_field(false);
   return *robot->find<emma::DistanceField>("field");
 }
 
-// Distance and gradient at each point of a ring of 65,536, as the planner asks for them.
-void query_points(benchmark::State& state, const std::vector<Eigen::Vector3d>& points) {
-  const auto& f = field();
-  std::size_t k = 0;
-  Eigen::Vector3d g;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(f.distance_and_gradient(points[k++ & 0xFFFF], g));
-    benchmark::DoNotOptimize(g);
-  }
+double field_query(const Eigen::Vector3d& p, Eigen::Vector3d& g) {
+  static const emma::DistanceField& f = field();
+  return f.distance_and_gradient(p, g);
 }
 
-void BM_EsdfQueryGradientRandom(benchmark::State& state) {
+std::vector<Eigen::Vector3d> random_points() {
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> xy(-10, 10), z(0, 3);
   std::vector<Eigen::Vector3d> points(1 << 16);
   for (auto& p : points) p = Eigen::Vector3d(xy(rng), xy(rng), z(rng));
-  query_points(state, points);
+  return points;
 }
-BENCHMARK(BM_EsdfQueryGradientRandom);
 
-void BM_EsdfQueryGradientAlongPath(benchmark::State& state) {
+std::vector<Eigen::Vector3d> path_points() {
   std::vector<Eigen::Vector3d> points(1 << 16);  // a straight path in 0.3 mm steps
   for (std::size_t i = 0; i < points.size(); ++i) points[i] = Eigen::Vector3d(-9.5 + 0.0003 * i, -2.0, 0.8);
-  query_points(state, points);
+  return points;
 }
-BENCHMARK(BM_EsdfQueryGradientAlongPath);
+
+// The reference the query targets were set against: the plainest dense lookup, a float per cell
+// (38 MB here), trilinear distance and the trilinear derivative as gradient, normalised, inline (no virtual
+// call). Random-point queries are DRAM-bound, so this says what this machine's memory allows today.
+class DenseFloatGrid {
+ public:
+  DenseFloatGrid() : n_{400, 400, 60}, d_(static_cast<std::size_t>(400) * 400 * 60) {
+    const auto& f = field();
+    for (int iz = 0; iz < n_[2]; ++iz)
+      for (int iy = 0; iy < n_[1]; ++iy)
+        for (int ix = 0; ix < n_[0]; ++ix)
+          d_[index(ix, iy, iz)] = static_cast<float>(f.distance(
+              Eigen::Vector3d(-10 + 0.05 * (ix + 0.5), -10 + 0.05 * (iy + 0.5), 0.05 * (iz + 0.5))));
+  }
+  double query(const Eigen::Vector3d& p, Eigen::Vector3d& g) const {
+    const double u[3] = {(p.x() + 10) / 0.05 - 0.5, (p.y() + 10) / 0.05 - 0.5, p.z() / 0.05 - 0.5};
+    int i[3];
+    double t[3];
+    for (int k = 0; k < 3; ++k) {
+      const double c = std::clamp(u[k], 0.0, n_[k] - 1.0);
+      i[k] = std::min(static_cast<int>(c), n_[k] - 2);
+      t[k] = c - i[k];
+    }
+    const float* c = &d_[index(i[0], i[1], i[2])];
+    const std::size_t sy = n_[0], sz = static_cast<std::size_t>(n_[0]) * n_[1];
+    const double c000 = c[0], c100 = c[1], c010 = c[sy], c110 = c[sy + 1], c001 = c[sz], c101 = c[sz + 1],
+                 c011 = c[sy + sz], c111 = c[sy + sz + 1];
+    const double x00 = c000 + t[0] * (c100 - c000), x10 = c010 + t[0] * (c110 - c010),
+                 x01 = c001 + t[0] * (c101 - c001), x11 = c011 + t[0] * (c111 - c011);
+    const double y0 = x00 + t[1] * (x10 - x00), y1 = x01 + t[1] * (x11 - x01);
+    const double dx0 = (c100 - c000) + t[1] * ((c110 - c010) - (c100 - c000)),
+                 dx1 = (c101 - c001) + t[1] * ((c111 - c011) - (c101 - c001));
+    g = Eigen::Vector3d(dx0 + t[2] * (dx1 - dx0), (x10 - x00) + t[2] * ((x11 - x01) - (x10 - x00)), y1 - y0);
+    g.normalize();
+    return y0 + t[2] * (y1 - y0);
+  }
+
+ private:
+  std::size_t index(int ix, int iy, int iz) const {
+    return ix + static_cast<std::size_t>(n_[0]) * (iy + static_cast<std::size_t>(n_[1]) * iz);
+  }
+  int n_[3];
+  std::vector<float> d_;
+};
+
+double dense_query(const Eigen::Vector3d& p, Eigen::Vector3d& g) {
+  static const DenseFloatGrid grid;
+  return grid.query(p, g);
+}
+
+// Distance and gradient (query(p, g)) at each point of a ring of 65,536, as the planner asks for them; the
+// field is built before the clock starts.
+template <class Query>
+void BM_QueryGradient(benchmark::State& state, Query query, std::vector<Eigen::Vector3d> (*make_points)()) {
+  const std::vector<Eigen::Vector3d> points = make_points();
+  Eigen::Vector3d g;
+  query(points[0], g);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(query(points[k++ & 0xFFFF], g));
+    benchmark::DoNotOptimize(g);
+  }
+}
+BENCHMARK_CAPTURE(BM_QueryGradient, esdf_random, field_query, random_points);
+BENCHMARK_CAPTURE(BM_QueryGradient, esdf_along_path, field_query, path_points);
+BENCHMARK_CAPTURE(BM_QueryGradient, dense_float_reference_random, dense_query, random_points);
+BENCHMARK_CAPTURE(BM_QueryGradient, dense_float_reference_along_path, dense_query, path_points);
 
 void BM_FclWholeBodyCheck(benchmark::State& state) {
   const emma::RobotModel model = emma::RobotModel::from_urdf_file(

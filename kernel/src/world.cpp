@@ -130,66 +130,6 @@ double signed_distance_local(const WorldShape& s, const Eigen::Vector3d& local) 
   return signed_distance_local(s, local, unused);
 }
 
-namespace {
-
-// A box's signed distance and its gradient, local frame: towards the nearest face region outside, along the
-// axis of the nearest face inside.
-double box_distance(const Eigen::Vector3d& local, const Eigen::Vector3d& half, Eigen::Vector3d& gradient) {
-  const Eigen::Vector3d q = local.cwiseAbs() - half;
-  if ((q.array() > 0.0).any()) {
-    const Eigen::Vector3d outside = q.cwiseMax(0.0);
-    const double d = outside.norm();
-    for (int k = 0; k < 3; ++k) gradient[k] = local[k] < 0.0 ? -outside[k] / d : outside[k] / d;
-    return d;
-  }
-  int axis = 0;
-  const double d = q.maxCoeff(&axis);
-  gradient.setZero();
-  gradient[axis] = local[axis] < 0.0 ? -1.0 : 1.0;
-  return d;
-}
-
-}  // namespace
-
-double signed_distance_local(const WorldShape& s, const Eigen::Vector3d& local, Eigen::Vector3d& gradient) {
-  switch (s.type) {
-    case WorldShape::Type::kBox:
-      return box_distance(local, s.size / 2, gradient);
-    case WorldShape::Type::kSphere: {
-      const double n = local.norm();
-      gradient = n > 1e-12 ? Eigen::Vector3d(local / n) : Eigen::Vector3d::Zero();
-      return n - s.size[0];
-    }
-    case WorldShape::Type::kCylinder: {
-      const double r = std::hypot(local.x(), local.y());
-      const Eigen::Vector2d radial =
-          r > 1e-12 ? Eigen::Vector2d(local.x() / r, local.y() / r) : Eigen::Vector2d::Zero();
-      const Eigen::Vector2d q(r - s.size[0], std::abs(local.z()) - s.size[1] / 2);
-      const double axial_sign = local.z() < 0.0 ? -1.0 : 1.0;
-      Eigen::Vector2d g2;  // (radial, axial) components
-      double d = 0.0;
-      if ((q.array() > 0.0).any()) {
-        const Eigen::Vector2d outside = q.cwiseMax(0.0);
-        d = outside.norm();
-        g2 = outside / d;
-      } else {
-        d = q.maxCoeff();
-        g2 = q.x() > q.y() ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);
-      }
-      gradient = Eigen::Vector3d(g2.x() * radial.x(), g2.x() * radial.y(), g2.y() * axial_sign);
-      return d;
-    }
-    case WorldShape::Type::kPlane:
-      if (s.size[0] == 0.0) {  // half-space below the plane
-        gradient = Eigen::Vector3d::UnitZ();
-        return local.z();
-      }
-      return box_distance(local + Eigen::Vector3d(0, 0, s.size[2] / 2), s.size / 2, gradient);
-  }
-  gradient.setZero();
-  return 0.0;
-}
-
 bool shape_box(const WorldShape& s, double margin, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
   Eigen::Vector3d half = Eigen::Vector3d::Zero(), centre_local = Eigen::Vector3d::Zero();
   switch (s.type) {
@@ -226,7 +166,7 @@ double Terrain::height(double x, double y) const {
   return (1 - tv) * ((1 - tu) * h(i0, j0) + tu * h(i1, j0)) + tv * ((1 - tu) * h(i0, j1) + tu * h(i1, j1));
 }
 
-OccupancyGrid rasterize(const World& w, std::vector<std::uint16_t>* shape_of_cell) {
+OccupancyGrid rasterize(const World& w, HugeVector<std::uint16_t>* shape_of_cell) {
   OccupancyGrid g;
   g.origin = w.bounds.min;
   g.resolution = w.resolution;

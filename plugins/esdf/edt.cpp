@@ -34,16 +34,13 @@ bool envelope(const Line& l, int lo, int hi, int a, int b) {
     const float fq = l.f[q * l.stride];
     if (fq >= kFar) continue;
     const float hq = fq + static_cast<float>(q) * q;
-    float s = -kFar;
-    while (k >= 0) {  // pop the parabolas the new one hides from their left intersection on
-      s = (hq - l.h[k]) / (2.0f * static_cast<float>(q - l.v[k]));
-      if (s > l.z[k]) break;
-      --k;
-    }
+    // Pop the parabolas the new one hides from their left intersection on: the intersection with parabola k
+    // is s = (hq - h[k]) / (2 (q - v[k])), and s <= z[k] is tested without the division (q > v[k]).
+    while (k >= 0 && hq - l.h[k] <= l.z[k] * (2.0f * static_cast<float>(q - l.v[k]))) --k;
     ++k;
+    l.z[k] = k == 0 ? -kFar : (hq - l.h[k - 1]) / (2.0f * static_cast<float>(q - l.v[k - 1]));
     l.v[k] = q;
     l.h[k] = hq;
-    l.z[k] = k == 0 ? -kFar : s;
   }
   if (k < 0) return false;
   l.z[k + 1] = kFar;

@@ -12,18 +12,23 @@
 // it does not, something else is nearer: a touching obstacle, terrain). Terrain and OctoMap occupancy have
 // no analytic surface and stay voxel-exact, with the gradient from central differences over the neighbours
 // (which averages the staircase ripple). The gradient is stored per cell and interpolated like the distance.
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <thread>
 
 #include "edt.hpp"
 #include "emma/distance_field.hpp"
+#include "emma/kernel/huge_pages.hpp"
 #include "emma/kernel/log.hpp"
 #include "emma/kernel/world.hpp"
 #include "emma/plugin_export.hpp"
-#include "huge_buffer.hpp"
 #include "two_threads.hpp"
 
 namespace emma {
@@ -37,27 +42,58 @@ const ParamSpec kParams[] = {
     {"outside_distance", ParamType::kDouble, "0.0", -100.0, 100.0, 0, nullptr, "m",
      "distance answered outside the map's bounds (0: the map's edge acts as an obstacle surface), gradient "
      "0"},
-    {"max_distance", ParamType::kDouble, "100.0", 0.0, 1e6, 0, nullptr, "m",
-     "distances are capped here (also the answer everywhere in a world without obstacles)"},
+    {"max_distance", ParamType::kDouble, "10.0", 0.01, 1000.0, 0, nullptr, "m",
+     "distances are capped here (also the answer everywhere in a world without obstacles); cells store "
+     "them in steps of max_distance / 32767 (0.3 mm at 10 m)"},
     {"exact_band", ParamType::kDouble, "100.0", 0.0, 1e6, 0, nullptr, "m",
      "cells this close to a primitive obstacle hold its exact analytic distance and gradient (0: voxel "
      "only)"},
 };
 
-// One cell, 8 bytes: distance (m) and the gradient's direction in 1/127 steps (0.45 deg), together so a query
-// reads one line per corner pair and the 9.6 M-cell map takes 77 MB.
+// One cell, 8 bytes: the distance in steps of max_distance / 32767 and the gradient's direction in 1/32767
+// steps, together so a query reads one cache line per corner pair, converts a cell to four floats in three
+// SSE2 instructions, and the 9.6 M-cell map takes 77 MB.
 struct Cell {
-  float d;
-  std::int8_t gx, gy, gz;
-  std::uint8_t exact;  // 1: d and the gradient are a primitive's analytic ones
+  std::int16_t d, gx, gy, gz;
 };
 static_assert(sizeof(Cell) == 8, "one cell is 8 bytes");
+
+// Four floats in one SSE register (GCC / Clang vector extensions).
+using Float4 = float __attribute__((vector_size(16)));
+
+// Cells c[0] and c[1] (neighbours along x) as four floats each: one 16-byte load and five SSE2 instructions.
+inline void load_pair(const Cell* c, Float4& first, Float4& second) noexcept {
+#if defined(__SSE2__)
+  const __m128i both = _mm_loadu_si128(reinterpret_cast<const __m128i*>(c));
+  first = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(both, both), 16));
+  second = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpackhi_epi16(both, both), 16));
+#else
+  first = Float4{float(c[0].d), float(c[0].gx), float(c[0].gy), float(c[0].gz)};
+  second = Float4{float(c[1].d), float(c[1].gx), float(c[1].gy), float(c[1].gz)};
+#endif
+}
+
+// 1 / sqrt(x) for x > 0 to ~1e-7: the estimate instruction and one Newton step, a third of sqrt + divide.
+inline float inverse_sqrt(float x) noexcept {
+#if defined(__SSE2__)
+  const float y = _mm_cvtss_f32(_mm_rsqrt_ss(_mm_set_ss(x)));
+  return y * (1.5f - 0.5f * x * y * y);
+#else
+  return 1.0f / std::sqrt(x);
+#endif
+}
+
+// Rounds to the nearest int16 step (by hand: std::lround is a libm call).
+inline std::int16_t quantise(double steps) {
+  return static_cast<std::int16_t>(static_cast<int>(steps + std::copysign(0.5, steps)));  // no branch
+}
 
 class Esdf final : public DistanceField {
  public:
   explicit Esdf(const PluginContext& c)
       : outside_distance_(c.parameters().get_double("outside_distance")),
-        max_distance_(c.parameters().get_double("max_distance")) {
+        max_distance_(c.parameters().get_double("max_distance")),
+        distance_step_(max_distance_ / 32767.0) {
     const World* world = c.world();
     if (world == nullptr) {  // no scenario (e.g. `emma info`): an empty map
       logger().debug("esdf '{}': no world; every query answers outside_distance", c.instance_name());
@@ -65,7 +101,7 @@ class Esdf final : public DistanceField {
     }
     const auto start = std::chrono::steady_clock::now();
     const double band = c.parameters().get_double("exact_band");
-    std::vector<std::uint16_t> shape_of_cell;  // empty: voxel only
+    HugeVector<std::uint16_t> shape_of_cell;  // empty: voxel only
     OccupancyGrid grid = rasterize(*world, band > 0.0 && !world->shapes.empty() ? &shape_of_cell : nullptr);
     nx_ = grid.nx;
     ny_ = grid.ny;
@@ -73,14 +109,22 @@ class Esdf final : public DistanceField {
     origin_ = grid.origin;
     resolution_ = grid.resolution;
     inverse_resolution_ = 1.0 / resolution_;
+    step_y_ = ny_ > 1 ? static_cast<std::size_t>(nx_) : 0;
+    axis_[0] = make_axis(nx_);
+    axis_[1] = make_axis(ny_);
+    axis_[2] = make_axis(nz_);
+    step_z_ = nz_ > 1 ? static_cast<std::size_t>(nx_) * ny_ : 0;
     const bool unknown_occupied = c.parameters().get_string("unknown_space") == "occupied";
     for (std::uint8_t& cell : grid.cells) {  // in place: 1 = solid
       cell = cell == OccupancyGrid::kOccupied || (unknown_occupied && cell == OccupancyGrid::kUnknown);
     }
-    build(*world, grid.cells.data(), shape_of_cell, band);
-    logger().info("esdf '{}': {} x {} x {} cells at {} m in {:.3f} s", c.instance_name(), nx_, ny_, nz_,
-                  resolution_,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    stage_ms_[0] = since(start);
+    build(*world, grid.cells, shape_of_cell, band);
+    logger().info(
+        "esdf '{}': {} x {} x {} cells at {} m in {:.3f} s (rasterise {:.0f} ms, transforms {:.0f} ms, exact "
+        "distances {:.0f} ms, gradients {:.0f} ms)",
+        c.instance_name(), nx_, ny_, nz_, resolution_, since(start) / 1e3, stage_ms_[0], stage_ms_[1],
+        stage_ms_[2], stage_ms_[3]);
   }
 
   FieldBounds bounds() const noexcept override {
@@ -104,75 +148,123 @@ class Esdf final : public DistanceField {
   }
 
   // The cells from the solid mask and, if not empty, the rasteriser's shape labels: the two one-sided
-  // transforms, then each cell's distance (exact near its primitive, see the top) and gradient.
-  void build(const World& world, const std::uint8_t* solid, std::vector<std::uint16_t>& shape_of_cell,
+  // transforms, then each cell's distance (exact near its primitive, see the top) and gradient. The mask's
+  // bytes are reused to mark the cells that got a primitive's exact gradient.
+  void build(const World& world, HugeVector<std::uint8_t>& solid, HugeVector<std::uint16_t>& shape_of_cell,
              double band) {
     const std::size_t n = static_cast<std::size_t>(nx_) * ny_ * nz_;
     const bool labelled = !shape_of_cell.empty();
-    HugeBuffer<float> to_solid(n), to_free(n);
-    HugeBuffer<std::uint16_t> nearest(labelled ? n : 0);
-    edt::squared_distance(solid, false, nx_, ny_, nz_, to_free.data());
-    edt::squared_distance(solid, true, nx_, ny_, nz_, to_solid.data(),
-                          labelled ? shape_of_cell.data() : nullptr, nearest.data());
+    std::uint16_t* label = labelled ? shape_of_cell.data() : nullptr;
+    const double res = resolution_, cap = max_distance_;
+    auto stage_start = std::chrono::steady_clock::now();
+    const auto end_stage = [&](int stage) {
+      stage_ms_[stage] = since(stage_start);
+      stage_start = std::chrono::steady_clock::now();
+    };
+    // Fresh memory costs a page clear per 2 MB (a fifth of the build), so one scratch serves both transforms:
+    // the inside one's distances go into the cells before the outside one overwrites it.
+    HugeBuffer<float> squared(n);
+    cells_ = HugeBuffer<Cell>(n + 1);  // + 1: the pair load at the last cell of a one-cell-wide map
+    cells_[n] = Cell{};
+    edt::squared_distance(solid.data(), false, nx_, ny_, nz_, squared.data());
+    for_two_halves(nz_, [&](int z0, int z1) {
+      for (std::size_t i = slab_begin(z0); i < slab_begin(z1); ++i)
+        cells_[i].d = solid[i] ? to_steps(-(std::sqrt(squared[i]) - 0.5) * res) : 0;
+    });
+    edt::squared_distance(solid.data(), true, nx_, ny_, nz_, squared.data(), label,
+                          label);  // labels in place
+    end_stage(1);
     std::vector<Eigen::Isometry3d> shape_T_world;
     for (const WorldShape& shape : world.shapes) shape_T_world.push_back(shape.pose.inverse());
-    const float res = static_cast<float>(resolution_), cap = static_cast<float>(max_distance_);
     // The voxel field is within ~0.9 cell of the true distance; an analytic value more than this above it
     // belongs to a primitive that is not the nearest obstacle.
     const double tolerance = 1.5 * resolution_;
-    cells_ = HugeBuffer<Cell>(n);
+    const std::size_t sy = static_cast<std::size_t>(nx_), sz = sy * ny_;
+    const auto is_primitive = [](std::uint16_t l) { return l != kNoShape && l != kSeveralShapes; };
     for_two_halves(nz_, [&](int z0, int z1) {
       for (int iz = z0; iz < z1; ++iz)
         for (int iy = 0; iy < ny_; ++iy)
           for (int ix = 0; ix < nx_; ++ix) {
             const std::size_t i = cell_index(ix, iy, iz);
             Cell& cell = cells_[i];
-            const float voxel =
-                solid[i] ? -(std::sqrt(to_free[i]) - 0.5f) * res : (std::sqrt(to_solid[i]) - 0.5f) * res;
-            cell.d = std::clamp(voxel, -cap, cap);
-            cell.exact = 0;
-            const std::uint16_t label = !labelled ? kNoShape : solid[i] ? shape_of_cell[i] : nearest[i];
-            if (label == kNoShape || label == kSeveralShapes || std::abs(voxel) > band) continue;
-            const std::size_t k = label - 1u;
-            const Eigen::Vector3d local = shape_T_world[k] * centre(ix, iy, iz);
-            Eigen::Vector3d gradient;
-            const double exact = signed_distance_local(world.shapes[k], local, gradient);
+            const bool inside = solid[i] != 0;
+            solid[i] = 0;  // from here on: 1 where the cell holds an exact gradient
+            const double voxel =
+                inside ? cell.d * distance_step_ : std::min(cap, (std::sqrt(squared[i]) - 0.5) * res);
+            cell.d = to_steps(voxel);
+            // A solid cell's label is its own shape's; a free one's, its nearest solid cell's. Next to a cell
+            // of another label (the medial surface between two obstacles) either may be the nearer: the cell
+            // takes the smaller of their exact distances, and that one's gradient.
+            if (!labelled || !is_primitive(label[i]) || std::abs(voxel) > band) continue;
+            std::uint16_t candidate[7] = {label[i]};
+            int candidates = 1;
+            const auto consider = [&](bool exists, std::size_t j) {
+              if (!exists || !is_primitive(label[j])) return;
+              for (int m = 0; m < candidates; ++m)
+                if (candidate[m] == label[j]) return;
+              candidate[candidates++] = label[j];
+            };
+            consider(ix > 0, i - 1);
+            consider(ix + 1 < nx_, i + 1);
+            consider(iy > 0, i - sy);
+            consider(iy + 1 < ny_, i + sy);
+            consider(iz > 0, i - sz);
+            consider(iz + 1 < nz_, i + sz);
+            const Eigen::Vector3d p = centre(ix, iy, iz);
+            double exact = HUGE_VAL;
+            Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+            for (int m = 0; m < candidates; ++m) {
+              const std::size_t k = candidate[m] - 1u;
+              Eigen::Vector3d g;
+              const double d = signed_distance_local(world.shapes[k], shape_T_world[k] * p, g);
+              if (d >= exact) continue;
+              exact = d;
+              gradient = world.shapes[k].pose.linear() * g;
+            }
             if (exact > voxel + tolerance) continue;
-            cell.d = static_cast<float>(std::clamp(exact, -max_distance_, max_distance_));
-            set_direction(cell, world.shapes[k].pose.linear() * gradient);
-            cell.exact = 1;
+            cell.d = to_steps(exact);
+            set_direction(cell, gradient);
+            solid[i] = 1;
           }
     });
-    store_gradient();
+    end_stage(2);
+    store_gradient(solid.data());
+    end_stage(3);
+  }
+
+  std::int16_t to_steps(double distance) const {
+    return quantise(std::clamp(distance, -max_distance_, max_distance_) * (32767.0 / max_distance_));
+  }
+
+  static double since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
 
   Eigen::Vector3d centre(int ix, int iy, int iz) const {
     return origin_ + resolution_ * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
   }
 
-  // The unit direction in 1/127 steps, rounded to nearest (by hand: std::lround is a libm call per axis).
   static void set_direction(Cell& cell, const Eigen::Vector3d& unit) {
-    const auto quantise = [](double u) {
-      return static_cast<std::int8_t>(static_cast<int>(127.0 * u + (u < 0.0 ? -0.5 : 0.5)));
-    };
-    cell.gx = quantise(unit.x());
-    cell.gy = quantise(unit.y());
-    cell.gz = quantise(unit.z());
+    cell.gx = quantise(32767.0 * unit.x());
+    cell.gy = quantise(32767.0 * unit.y());
+    cell.gz = quantise(32767.0 * unit.z());
   }
 
   // Central-difference gradient of the stored distances (one-sided on the map's faces), except in cells whose
   // exact gradient is already set.
-  void store_gradient() {
+  void store_gradient(const std::uint8_t* exact) {
     const std::size_t sy = static_cast<std::size_t>(nx_), sz = static_cast<std::size_t>(nx_) * ny_;
     for_two_halves(nz_, [&](int z0, int z1) {
       for (int iz = z0; iz < z1; ++iz)
         for (int iy = 0; iy < ny_; ++iy)
           for (int ix = 0; ix < nx_; ++ix) {
             const std::size_t i = cell_index(ix, iy, iz);
-            if (cells_[i].exact) continue;
+            if (exact[i]) continue;
             const auto difference = [&](int index, int count, std::size_t stride) {
               const std::size_t lo = index > 0 ? i - stride : i, hi = index + 1 < count ? i + stride : i;
-              return hi == lo ? 0.0f : (cells_[hi].d - cells_[lo].d) / static_cast<float>((hi - lo) / stride);
+              return hi == lo ? 0.0f
+                              : static_cast<float>(cells_[hi].d - cells_[lo].d) /
+                                    static_cast<float>((hi - lo) / stride);
             };
             const float gx = difference(ix, nx_, 1), gy = difference(iy, ny_, sy),
                         gz = difference(iz, nz_, sz);
@@ -184,7 +276,8 @@ class Esdf final : public DistanceField {
   }
 
   // Trilinear interpolation between cell centres; near the map's faces the outer half cell repeats the edge.
-  // Written out in scalars: this is the planner's innermost call.
+  // The planner's innermost call: the four channels (distance, gradient) of a cell are blended at once, as
+  // seven lerps of four floats.
   template <bool kGradient>
   double interpolate(const Eigen::Vector3d& p, Eigen::Vector3d& gradient) const noexcept {
     const double ux = (p.x() - origin_.x()) * inverse_resolution_,
@@ -195,56 +288,59 @@ class Esdf final : public DistanceField {
       return outside_distance_;
     }
     int ix, iy, iz;
-    double tx, ty, tz;
-    corner(ux, nx_, ix, tx);
-    corner(uy, ny_, iy, ty);
-    corner(uz, nz_, iz, tz);
-    const std::size_t sx = nx_ > 1 ? 1 : 0, sy = ny_ > 1 ? static_cast<std::size_t>(nx_) : 0,
-                      sz = nz_ > 1 ? static_cast<std::size_t>(nx_) * ny_ : 0;
+    float tx, ty, tz;
+    corner(ux, axis_[0], ix, tx);
+    corner(uy, axis_[1], iy, ty);
+    corner(uz, axis_[2], iz, tz);
+    // x neighbours are adjacent in memory: a one-cell-wide map is padded (see build) so the pair load works.
     const Cell* c = &cells_[cell_index(ix, iy, iz)];
-    const Cell& c000 = c[0];
-    const Cell& c100 = c[sx];
-    const Cell& c010 = c[sy];
-    const Cell& c110 = c[sx + sy];
-    const Cell& c001 = c[sz];
-    const Cell& c101 = c[sx + sz];
-    const Cell& c011 = c[sy + sz];
-    const Cell& c111 = c[sx + sy + sz];
-    const double w000 = (1 - tx) * (1 - ty) * (1 - tz), w100 = tx * (1 - ty) * (1 - tz);
-    const double w010 = (1 - tx) * ty * (1 - tz), w110 = tx * ty * (1 - tz);
-    const double w001 = (1 - tx) * (1 - ty) * tz, w101 = tx * (1 - ty) * tz;
-    const double w011 = (1 - tx) * ty * tz, w111 = tx * ty * tz;
-#define EMMA_BLEND(m)                                                                              \
-  (w000 * c000.m + w100 * c100.m + w010 * c010.m + w110 * c110.m + w001 * c001.m + w101 * c101.m + \
-   w011 * c011.m + w111 * c111.m)
+    const std::size_t sy = step_y_, sz = step_z_;
+    Float4 c000, c100, c010, c110, c001, c101, c011, c111;
+    load_pair(c, c000, c100);
+    load_pair(c + sy, c010, c110);
+    load_pair(c + sz, c001, c101);
+    load_pair(c + sy + sz, c011, c111);
+    if (nx_ == 1) c100 = c000, c110 = c010, c101 = c001, c111 = c011;
+    const auto lerp = [](Float4 a, Float4 b, float t) { return a + (b - a) * t; };
+    const Float4 v = lerp(lerp(lerp(c000, c100, tx), lerp(c010, c110, tx), ty),
+                          lerp(lerp(c001, c101, tx), lerp(c011, c111, tx), ty), tz);
     if constexpr (kGradient) {
-      const double gx = EMMA_BLEND(gx), gy = EMMA_BLEND(gy), gz = EMMA_BLEND(gz);
-      const double norm2 = gx * gx + gy * gy + gz * gz;
-      if (norm2 > 1e-24) {
-        const double inverse = 1.0 / std::sqrt(norm2);
-        gradient = Eigen::Vector3d(gx * inverse, gy * inverse, gz * inverse);
+      const float norm2 = v[1] * v[1] + v[2] * v[2] + v[3] * v[3];
+      if (norm2 > 1e-6f) {  // in steps of 1/32767
+        const float inverse = inverse_sqrt(norm2);
+        gradient = Eigen::Vector3d(v[1] * inverse, v[2] * inverse, v[3] * inverse);
       } else {
         gradient.setZero();
       }
     }
-    return EMMA_BLEND(d);
-#undef EMMA_BLEND
+    return v[0] * distance_step_;
   }
 
-  // Lower corner index and fraction along one axis, clamped to the centres' span.
-  static void corner(double u, int n, int& i, double& t) {
-    const double c = std::clamp(u - 0.5, 0.0, static_cast<double>(n > 1 ? n - 1 : 0));
-    i = std::min(static_cast<int>(c), n > 1 ? n - 2 : 0);
-    t = n > 1 ? c - i : 0.0;
+  // Per axis, the span of the cell centres (u - 0.5 in [0, last]) and the highest lower corner index.
+  struct Axis {
+    double last = 0.0;
+    int top = 0;
+  };
+  static Axis make_axis(int n) { return {static_cast<double>(std::max(n - 1, 0)), std::max(n - 2, 0)}; }
+
+  // Lower corner index and fraction along one axis (u in [0, n]), clamped to the centres' span.
+  static void corner(double u, const Axis& a, int& i, float& t) {
+    const double c = std::clamp(u - 0.5, 0.0, a.last);
+    i = std::min(static_cast<int>(c), a.top);
+    t = static_cast<float>(c - i);  // 0 on a one-cell axis (c = 0)
   }
 
   double outside_distance_;
   double max_distance_;
+  double distance_step_;  // m per step of Cell::d
   int nx_ = 0, ny_ = 0, nz_ = 0;
+  std::size_t step_y_ = 0, step_z_ = 0;  // to the next corner along y and z (0 if one cell)
+  Axis axis_[3];
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   double resolution_ = 0.0;
   double inverse_resolution_ = 0.0;
   HugeBuffer<Cell> cells_;
+  double stage_ms_[4] = {};  // the build's stages, for the log
 };
 
 const PluginDescriptor kPlugins[] = {describe<Esdf>(

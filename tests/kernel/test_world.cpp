@@ -120,7 +120,7 @@ TEST(World, RasterisationIsThePerCellInsideTestAndLabelsEachCellsShape) {
                        {angle(rng) / 4, angle(rng) / 4, angle(rng)});
     w.shapes.push_back(s);
   }
-  std::vector<std::uint16_t> label;
+  HugeVector<std::uint16_t> label;
   const OccupancyGrid g = rasterize(w, &label);
   ASSERT_EQ(label.size(), g.cells.size());
   std::size_t occupied = 0, several = 0;

@@ -60,6 +60,7 @@ TEST(Esdf, WithinOneVoxelOfTheAnalyticDistanceOn10000SeededPoints) {
   double worst = 0.0;
   int gradient_checked = 0, gradient_bad = 0;
   double worst_angle = 0.0;
+  double worst_over = 0.0;  // how far the field reads above the exact distance, beyond 0.15 m
   for (int k = 0; k < 10000; ++k) {
     const Eigen::Vector3d p(x(rng), y(rng), z(rng));
     double nearest = 0.0, second = 0.0;
@@ -68,6 +69,7 @@ TEST(Esdf, WithinOneVoxelOfTheAnalyticDistanceOn10000SeededPoints) {
     const double d = l.field->distance_and_gradient(p, gradient);
     EXPECT_DOUBLE_EQ(d, l.field->distance(p));
     worst = std::max(worst, std::abs(d - nearest));
+    if (nearest > 0.15) worst_over = std::max(worst_over, d - nearest);
     // Gradient where the distance exceeds two voxels and the nearest obstacle is unambiguous (away from the
     // medial surface, where the analytic gradient jumps).
     if (nearest > 2 * w.resolution && second - nearest > 2 * w.resolution) {
@@ -79,16 +81,20 @@ TEST(Esdf, WithinOneVoxelOfTheAnalyticDistanceOn10000SeededPoints) {
     }
   }
   std::printf(
-      "[ esdf ] worst distance error %.4f m (voxel %.2f m); gradient within 10 deg at %d of %d points, "
-      "worst %.2f deg\n",
-      worst, w.resolution, gradient_checked - gradient_bad, gradient_checked, worst_angle);
+      "[ esdf ] worst distance error %.4f m (voxel %.2f m), reads at most %.4f m over beyond 0.15 m; "
+      "gradient "
+      "within 10 deg at %d of %d points, worst %.2f deg\n",
+      worst, w.resolution, worst_over, gradient_checked - gradient_bad, gradient_checked, worst_angle);
   EXPECT_LE(worst, w.resolution);
   EXPECT_GT(gradient_checked, 5000);
-  // Inside the exact band (0.5 m) distances and gradients are the primitives' own; beyond it the voxel
-  // field's nearest cell can sit 3-4 cells off the true nearest point of a curved rim, bending the gradient
-  // (measured: 99.7% within 10 deg, worst 15 deg; 100% with a band over the whole map). Asserted: what holds.
-  EXPECT_GE(static_cast<double>(gradient_checked - gradient_bad) / gradient_checked, 0.995);
-  EXPECT_LE(worst_angle, 20.0);
+  // Every cell holds its nearest primitive's exact distance and gradient (measured: all points within
+  // 10 deg, worst 7.8 deg; distance error 0.030 m).
+  EXPECT_EQ(gradient_bad, 0);
+  EXPECT_LE(worst_angle, 10.0);
+  // Clearance is what the planner reads here: trilinear interpolation of a convex obstacle's distance reads a
+  // little over it near edges (measured 3.3 mm; the manifests' base margin allows 3 mm over eps_bd), and
+  // where two obstacles' labels meet the cell takes the nearer (before that: 26 mm over on medial surfaces).
+  EXPECT_LE(worst_over, 0.005);
 }
 
 TEST(Esdf, OutsideTheMapAnswersTheConfiguredValueWithNoGradient) {

@@ -2,6 +2,7 @@
 // occupancy grid they rasterise to (what the distance field and the octree are built from).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "emma/kernel/errors.hpp"
 #include "emma/kernel/export.hpp"
+#include "emma/kernel/huge_pages.hpp"
 #include "emma/types.hpp"
 
 namespace octomap {
@@ -35,9 +37,9 @@ EMMA_API double signed_distance(const WorldShape& shape, const Eigen::Vector3d& 
 // The same for a point already in the shape's frame (shape.pose.inverse() * p): for loops over many points.
 EMMA_API double signed_distance_local(const WorldShape& shape, const Eigen::Vector3d& local);
 // ... and with the distance's unit gradient at `local`, in the shape's frame (zero where it is undefined,
-// e.g. at a sphere's centre).
-EMMA_API double signed_distance_local(const WorldShape& shape, const Eigen::Vector3d& local,
-                                      Eigen::Vector3d& gradient);
+// e.g. at a sphere's centre). Inline: the distance field calls it for every cell of its grid.
+inline double signed_distance_local(const WorldShape& shape, const Eigen::Vector3d& local,
+                                    Eigen::Vector3d& gradient);
 
 // The world-frame axis-aligned box around a shape, grown by `margin` (m); false, leaving lo/hi alone, for an
 // unbounded half-space.
@@ -76,7 +78,7 @@ struct OccupancyGrid {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   double resolution = 0.0;
   int nx = 0, ny = 0, nz = 0;
-  std::vector<std::uint8_t> cells;  // index ix + nx * (iy + ny * iz)
+  HugeVector<std::uint8_t> cells;  // index ix + nx * (iy + ny * iz)
   std::size_t index(int ix, int iy, int iz) const {
     return static_cast<std::size_t>(ix) +
            static_cast<std::size_t>(nx) * (iy + static_cast<std::size_t>(ny) * iz);
@@ -93,12 +95,74 @@ inline constexpr std::uint16_t kSeveralShapes = 0xFFFF;  // inside two or more o
 // Rasterises shapes, terrain and octomap into the grid (cells whose centre is inside an obstacle are
 // occupied; octomap cells it has not observed are unknown). With `shape_of_cell`, also fills it (same
 // indexing as the cells) with the primitive each occupied cell lies in, as above.
-EMMA_API OccupancyGrid rasterize(const World& world, std::vector<std::uint16_t>* shape_of_cell = nullptr);
+EMMA_API OccupancyGrid rasterize(const World& world, HugeVector<std::uint16_t>* shape_of_cell = nullptr);
 
 // The grid as an OctoMap at the grid's resolution (free and occupied cells; unknown ones left out), pruned.
 EMMA_API std::shared_ptr<octomap::OcTree> to_octree(const OccupancyGrid& grid);
 
 // Writes to_octree(grid) as .bt (binary) or .ot (full), complete or not at all; throws emma::Error.
 EMMA_API void save_octree(const OccupancyGrid& grid, const std::string& path);
+
+namespace detail {
+
+// A box's signed distance and its gradient, local frame: towards the nearest face region outside, along the
+// axis of the nearest face inside.
+inline double box_distance(const Eigen::Vector3d& local, const Eigen::Vector3d& half,
+                           Eigen::Vector3d& gradient) {
+  const Eigen::Vector3d q = local.cwiseAbs() - half;
+  if ((q.array() > 0.0).any()) {
+    const Eigen::Vector3d outside = q.cwiseMax(0.0);
+    const double d = outside.norm(), inverse = 1.0 / d;
+    for (int k = 0; k < 3; ++k) gradient[k] = std::copysign(outside[k] * inverse, local[k]);
+    return d;
+  }
+  int axis = 0;
+  const double d = q.maxCoeff(&axis);
+  gradient.setZero();
+  gradient[axis] = local[axis] < 0.0 ? -1.0 : 1.0;
+  return d;
+}
+
+}  // namespace detail
+
+inline double signed_distance_local(const WorldShape& s, const Eigen::Vector3d& local,
+                                    Eigen::Vector3d& gradient) {
+  switch (s.type) {
+    case WorldShape::Type::kBox:
+      return detail::box_distance(local, s.size / 2, gradient);
+    case WorldShape::Type::kSphere: {
+      const double n = local.norm();
+      gradient = n > 1e-12 ? Eigen::Vector3d(local / n) : Eigen::Vector3d::Zero();
+      return n - s.size[0];
+    }
+    case WorldShape::Type::kCylinder: {
+      const double r = std::hypot(local.x(), local.y());
+      const Eigen::Vector2d radial =
+          r > 1e-12 ? Eigen::Vector2d(local.x() / r, local.y() / r) : Eigen::Vector2d::Zero();
+      const Eigen::Vector2d q(r - s.size[0], std::abs(local.z()) - s.size[1] / 2);
+      const double axial_sign = local.z() < 0.0 ? -1.0 : 1.0;
+      Eigen::Vector2d g2;  // (radial, axial) components
+      double d = 0.0;
+      if ((q.array() > 0.0).any()) {
+        const Eigen::Vector2d outside = q.cwiseMax(0.0);
+        d = outside.norm();
+        g2 = outside / d;
+      } else {
+        d = q.maxCoeff();
+        g2 = q.x() > q.y() ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);
+      }
+      gradient = Eigen::Vector3d(g2.x() * radial.x(), g2.x() * radial.y(), g2.y() * axial_sign);
+      return d;
+    }
+    case WorldShape::Type::kPlane:
+      if (s.size[0] == 0.0) {  // half-space below the plane
+        gradient = Eigen::Vector3d::UnitZ();
+        return local.z();
+      }
+      return detail::box_distance(local + Eigen::Vector3d(0, 0, s.size[2] / 2), s.size / 2, gradient);
+  }
+  gradient.setZero();
+  return 0.0;
+}
 
 }  // namespace emma
