@@ -54,19 +54,21 @@ void clip_to_disc(const Eigen::Vector3d& p, const Eigen::Vector3d& e, double r, 
   t1 = std::min(t1, (-b + root) / a);
 }
 
-// The t where the shape-frame point l0 + t * e is inside the shape, approximately (to rounding): every
-// primitive is convex, so this is one interval. Returns false if it is empty.
-bool inside_interval(const WorldShape& s, Eigen::Vector3d l0, const Eigen::Vector3d& e, double& t0,
-                     double& t1) {
+// An interval of t holding every t where the shape-frame point l0 + t * e is within `margin` of the shape
+// (exactly the inside, to rounding, for margin 0; a box's corners are rounded only in the exact test): every
+// primitive and its offset are convex, so this is one interval. Returns false if it is empty.
+bool inside_interval(const WorldShape& s, double margin, Eigen::Vector3d l0, const Eigen::Vector3d& e,
+                     double& t0, double& t1) {
   const auto box = [&](const Eigen::Vector3d& half) {
-    for (int k = 0; k < 3; ++k) clip_to_slab(l0[k], e[k], -half[k], half[k], t0, t1);
+    for (int k = 0; k < 3; ++k) clip_to_slab(l0[k], e[k], -half[k] - margin, half[k] + margin, t0, t1);
   };
   switch (s.type) {
     case WorldShape::Type::kBox:
       box(s.size / 2);
       break;
     case WorldShape::Type::kSphere: {
-      const double a = e.squaredNorm(), b = l0.dot(e), c = l0.squaredNorm() - s.size[0] * s.size[0];
+      const double r = s.size[0] + margin;
+      const double a = e.squaredNorm(), b = l0.dot(e), c = l0.squaredNorm() - r * r;
       const double discriminant = b * b - a * c;
       if (discriminant < -1e-9 * (b * b + std::abs(a * c))) return false;  // tangent within rounding: keep
       const double root = std::sqrt(std::max(0.0, discriminant));
@@ -75,12 +77,12 @@ bool inside_interval(const WorldShape& s, Eigen::Vector3d l0, const Eigen::Vecto
       break;
     }
     case WorldShape::Type::kCylinder:
-      clip_to_disc(l0, e, s.size[0], t0, t1);
-      clip_to_slab(l0.z(), e.z(), -s.size[1] / 2, s.size[1] / 2, t0, t1);
+      clip_to_disc(l0, e, s.size[0] + margin, t0, t1);
+      clip_to_slab(l0.z(), e.z(), -s.size[1] / 2 - margin, s.size[1] / 2 + margin, t0, t1);
       break;
     case WorldShape::Type::kPlane:
       if (s.size[0] == 0.0) {
-        clip_to_slab(l0.z(), e.z(), -HUGE_VAL, 0.0, t0, t1);
+        clip_to_slab(l0.z(), e.z(), -HUGE_VAL, margin, t0, t1);
       } else {
         l0.z() += s.size[2] / 2;
         box(s.size / 2);
@@ -90,13 +92,14 @@ bool inside_interval(const WorldShape& s, Eigen::Vector3d l0, const Eigen::Vecto
   return t0 <= t1;
 }
 
-// Calls f(first, last) with the cell index range of every x row run whose centres lie inside the shape
-// (signed_distance <= 0). The analytic interval of each row is widened by a cell and then trimmed with the
-// exact test, so the result is the per-cell test's, at a few evaluations per row instead of one per cell.
+// Calls f(first, last) with the cell index range of every x row run whose centres lie within `margin` (m) of
+// the shape (signed_distance <= margin; 0: inside). The analytic interval of each row is widened by a cell
+// and then trimmed with the exact test, so the result is the per-cell test's, at a few evaluations per row
+// instead of one per cell.
 template <class F>
-void for_rows_inside(const OccupancyGrid& g, const WorldShape& s, const F& f) {
+void for_rows_within(const OccupancyGrid& g, const WorldShape& s, double margin, const F& f) {
   Eigen::Vector3d lo = g.origin, hi = g.origin + g.resolution * Eigen::Vector3d(g.nx, g.ny, g.nz);
-  shape_box(s, 0.0, lo, hi);
+  shape_box(s, margin, lo, hi);
   int a[3], b[3];
   const int n[3] = {g.nx, g.ny, g.nz};
   for (int k = 0; k < 3; ++k) {
@@ -109,8 +112,8 @@ void for_rows_inside(const OccupancyGrid& g, const WorldShape& s, const F& f) {
     for (int iy = a[1]; iy <= b[1]; ++iy) {
       const Eigen::Vector3d l0 = shape_T_world * g.centre(0, iy, iz);
       double t0 = a[0], t1 = b[0];
-      if (!inside_interval(s, l0, e, t0, t1)) continue;
-      const auto inside = [&](int ix) { return signed_distance_local(s, l0 + ix * e) <= 0.0; };
+      if (!inside_interval(s, margin, l0, e, t0, t1)) continue;
+      const auto inside = [&](int ix) { return signed_distance_local(s, l0 + ix * e) <= margin; };
       int first = std::max(a[0], static_cast<int>(std::floor(t0)) - 1);
       int last = std::min(b[0], static_cast<int>(std::ceil(t1)) + 1);
       while (first <= last && !inside(first)) ++first;
@@ -206,17 +209,38 @@ OccupancyGrid rasterize(const World& w, HugeVector<std::uint16_t>* shape_of_cell
       }
     }
   }
+  const auto label_of = [](std::size_t k) {
+    return k + 1 < kSeveralShapes ? static_cast<std::uint16_t>(k + 1) : kSeveralShapes;
+  };
   if (shape_of_cell != nullptr) shape_of_cell->assign(g.cells.size(), kNoShape);
   for (std::size_t k = 0; k < w.shapes.size(); ++k) {
-    const WorldShape& s = w.shapes[k];
-    const std::uint16_t label = k + 1 < kSeveralShapes ? static_cast<std::uint16_t>(k + 1) : kSeveralShapes;
-    for_rows_inside(g, s, [&](std::size_t first, std::size_t last) {
+    for_rows_within(g, w.shapes[k], 0.0, [&](std::size_t first, std::size_t last) {
       for (std::size_t i = first; i <= last; ++i) {
         if (shape_of_cell != nullptr) {
           std::uint16_t& l = (*shape_of_cell)[i];
-          l = g.cells[i] == OccupancyGrid::kOccupied ? kSeveralShapes : label;
+          l = g.cells[i] == OccupancyGrid::kOccupied ? kSeveralShapes : label_of(k);
         }
         g.cells[i] = OccupancyGrid::kOccupied;
+      }
+    });
+  }
+  if (shape_of_cell == nullptr) return g;
+  // Free cells touched by a primitive: the nearer one's label (a tie goes to the first).
+  const double touch = kTouchingCell * g.resolution;
+  for (std::size_t k = 0; k < w.shapes.size(); ++k) {
+    const WorldShape& s = w.shapes[k];
+    for_rows_within(g, s, touch, [&](std::size_t first, std::size_t last) {
+      for (std::size_t i = first; i <= last; ++i) {
+        if (g.cells[i] == OccupancyGrid::kOccupied) continue;
+        std::uint16_t& l = (*shape_of_cell)[i];
+        if (l != kNoShape && l != kSeveralShapes) {
+          const std::size_t ix = i % g.nx, iy = (i / g.nx) % g.ny,
+                            iz = i / (static_cast<std::size_t>(g.nx) * g.ny);
+          const Eigen::Vector3d c =
+              g.centre(static_cast<int>(ix), static_cast<int>(iy), static_cast<int>(iz));
+          if (signed_distance(w.shapes[l - 1u], c) <= signed_distance(s, c)) continue;
+        }
+        l = label_of(k);
       }
     });
   }

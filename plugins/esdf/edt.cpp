@@ -130,25 +130,25 @@ void transform_axis(float* data, std::uint16_t* labels, int n, std::size_t strid
 
 }  // namespace
 
-void squared_distance(const std::uint8_t* solid, bool sites_solid, int nx, int ny, int nz, float* out,
+void squared_distance(const std::uint8_t* mask, std::uint8_t non_site, int nx, int ny, int nz, float* out,
                       const std::uint16_t* site_label, std::uint16_t* nearest_label) {
   const bool labelled = site_label != nullptr && nearest_label != nullptr;
   // Along x (contiguous): exact squared distance to the nearest site on the row, two sweeps.
   for_two_halves(ny * nz, [&](int begin, int end) {
     for (std::size_t row = begin; row < static_cast<std::size_t>(end); ++row) {
-      const std::uint8_t* s = &solid[row * nx];
+      const std::uint8_t* s = &mask[row * nx];
       float* o = &out[row * nx];
       const std::uint16_t* in = labelled ? &site_label[row * nx] : nullptr;
       std::uint16_t* lab = labelled ? &nearest_label[row * nx] : nullptr;
       int last = -1;
       for (int i = 0; i < nx; ++i) {
-        if ((s[i] != 0) == sites_solid) last = i;
+        if (s[i] != non_site) last = i;
         o[i] = last < 0 ? kFar : static_cast<float>(i - last) * (i - last);
         if (labelled) lab[i] = last < 0 ? 0 : in[last];
       }
       last = -1;
       for (int i = nx - 1; i >= 0; --i) {
-        if ((s[i] != 0) == sites_solid) last = i;
+        if (s[i] != non_site) last = i;
         if (last < 0) continue;
         const float d = static_cast<float>(last - i) * (last - i);
         if (d < o[i]) {

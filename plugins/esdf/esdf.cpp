@@ -5,13 +5,16 @@
 // -(sqrt(D_in) - 1/2) * resolution, where D_out / D_in are the squared centre distances (in cells) to the
 // nearest occupied / free cell; so the field crosses zero on the faces between free and occupied cells.
 // That voxel field's gradient points at the nearest occupied cell, which on a tilted or curved surface can
-// sit 3-4 cells off the true nearest point (up to ~27 deg of error a few voxels out). So the transform also
-// carries, for every cell, which primitive obstacle its nearest occupied cell belongs to (a feature
-// transform of the rasteriser's labels), and the cell then holds that primitive's exact analytic distance
-// and gradient, one evaluation per cell, wherever it agrees with the voxel field to within its error (where
-// it does not, something else is nearer: a touching obstacle, terrain). Terrain and OctoMap occupancy have
-// no analytic surface and stay voxel-exact, with the gradient from central differences over the neighbours
-// (which averages the staircase ripple). The gradient is stored per cell and interpolated like the distance.
+// sit 3-4 cells off the true nearest point (up to ~27 deg of error a few voxels out), and an obstacle thinner
+// than a cell occupies none. So the rasteriser labels each occupied cell with its primitive, and each free
+// cell touching one (within half a cell's diagonal) with the nearest; the transform carries the labels to
+// every cell (a feature transform), and a cell then holds its primitive's exact analytic distance and
+// gradient, one evaluation per cell (two where labels meet), wherever that agrees with the voxel field to
+// within its error (where it does not, something else is nearer: a touching obstacle, terrain). Terrain and
+// OctoMap occupancy have no analytic surface and stay voxel-exact, with the gradient from central differences
+// over the neighbours (which averages the staircase ripple). Free cells are then lowered by the trilinear
+// blend's convexity bound, so the field does not read more clearance than there is. The gradient is stored
+// per cell and interpolated like the distance.
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -57,6 +60,9 @@ struct Cell {
   std::int16_t d, gx, gy, gz;
 };
 static_assert(sizeof(Cell) == 8, "one cell is 8 bytes");
+
+// The build's mask of cells: solid (occupied), free, or free and touching a primitive (kTouchingCell).
+enum : std::uint8_t { kFree = 0, kSolid = 1, kTouched = 2 };
 
 // Four floats in one SSE register (GCC / Clang vector extensions).
 using Float4 = float __attribute__((vector_size(16)));
@@ -115,8 +121,13 @@ class Esdf final : public DistanceField {
     axis_[2] = make_axis(nz_);
     step_z_ = nz_ > 1 ? static_cast<std::size_t>(nx_) * ny_ : 0;
     const bool unknown_occupied = c.parameters().get_string("unknown_space") == "occupied";
-    for (std::uint8_t& cell : grid.cells) {  // in place: 1 = solid
-      cell = cell == OccupancyGrid::kOccupied || (unknown_occupied && cell == OccupancyGrid::kUnknown);
+    for (std::size_t i = 0; i < grid.cells.size(); ++i) {  // in place: the mask of kFree, kSolid, kTouched
+      const std::uint8_t cell = grid.cells[i];
+      if (cell == OccupancyGrid::kOccupied || (unknown_occupied && cell == OccupancyGrid::kUnknown)) {
+        grid.cells[i] = kSolid;
+      } else {
+        grid.cells[i] = !shape_of_cell.empty() && shape_of_cell[i] != kNoShape ? kTouched : kFree;
+      }
     }
     stage_ms_[0] = since(start);
     build(*world, grid.cells, shape_of_cell, band);
@@ -166,13 +177,14 @@ class Esdf final : public DistanceField {
     HugeBuffer<float> squared(n);
     cells_ = HugeBuffer<Cell>(n + 1);  // + 1: the pair load at the last cell of a one-cell-wide map
     cells_[n] = Cell{};
-    edt::squared_distance(solid.data(), false, nx_, ny_, nz_, squared.data());
+    edt::squared_distance(solid.data(), kSolid, nx_, ny_, nz_, squared.data());  // sites: free cells
     for_two_halves(nz_, [&](int z0, int z1) {
       for (std::size_t i = slab_begin(z0); i < slab_begin(z1); ++i)
-        cells_[i].d = solid[i] ? to_steps(-(std::sqrt(squared[i]) - 0.5) * res) : 0;
+        cells_[i].d = solid[i] == kSolid ? to_steps(-(std::sqrt(squared[i]) - 0.5) * res) : 0;
     });
-    edt::squared_distance(solid.data(), true, nx_, ny_, nz_, squared.data(), label,
-                          label);  // labels in place
+    // Sites: solid cells and the free ones touching a primitive (a primitive thinner than a cell has only
+    // those). The labels are transformed in place.
+    edt::squared_distance(solid.data(), kFree, nx_, ny_, nz_, squared.data(), label, label);
     end_stage(1);
     std::vector<Eigen::Isometry3d> shape_T_world;
     for (const WorldShape& shape : world.shapes) shape_T_world.push_back(shape.pose.inverse());
@@ -187,10 +199,10 @@ class Esdf final : public DistanceField {
           for (int ix = 0; ix < nx_; ++ix) {
             const std::size_t i = cell_index(ix, iy, iz);
             Cell& cell = cells_[i];
-            const bool inside = solid[i] != 0;
+            const bool inside = solid[i] == kSolid;
             solid[i] = 0;  // from here on: 1 where the cell holds an exact gradient
             const double voxel =
-                inside ? cell.d * distance_step_ : std::min(cap, (std::sqrt(squared[i]) - 0.5) * res);
+                inside ? cell.d * distance_step_ : std::clamp((std::sqrt(squared[i]) - 0.5) * res, 0.0, cap);
             cell.d = to_steps(voxel);
             // A solid cell's label is its own shape's; a free one's, its nearest solid cell's. Next to a cell
             // of another label (the medial surface between two obstacles) either may be the nearer: the cell
@@ -228,7 +240,7 @@ class Esdf final : public DistanceField {
           }
     });
     end_stage(2);
-    store_gradient(solid.data());
+    finish_cells(solid.data(), squared);
     end_stage(3);
   }
 
@@ -250,28 +262,43 @@ class Esdf final : public DistanceField {
     cell.gz = quantise(32767.0 * unit.z());
   }
 
-  // Central-difference gradient of the stored distances (one-sided on the map's faces), except in cells whose
-  // exact gradient is already set.
-  void store_gradient(const std::uint8_t* exact) {
+  // Two things that need a cell's neighbours, so they follow the per-cell pass:
+  // - the gradient where no primitive gave an exact one: central differences of the stored distances
+  //   (one-sided on the map's faces);
+  // - conservative interpolation. Outside a convex obstacle the distance is convex, so the trilinear blend
+  //   of exact samples reads over it between them, by up to h^2/8 * (f_xx + f_yy + f_zz) at a cell's centre
+  //   (3 mm at 0.2 m from an edge, 12 mm at 5 cm here). Each free cell is lowered by that bound, taken from
+  //   its own second differences along the axes (the convex ones only), so the field does not read more
+  //   clearance than there is.
+  // `scratch` (a float per cell, free by now) holds the lowered distances until every cell has been read.
+  void finish_cells(const std::uint8_t* exact, HugeBuffer<float>& scratch) {
     const std::size_t sy = static_cast<std::size_t>(nx_), sz = static_cast<std::size_t>(nx_) * ny_;
     for_two_halves(nz_, [&](int z0, int z1) {
       for (int iz = z0; iz < z1; ++iz)
         for (int iy = 0; iy < ny_; ++iy)
           for (int ix = 0; ix < nx_; ++ix) {
             const std::size_t i = cell_index(ix, iy, iz);
+            const int d = cells_[i].d;
+            float g[3];
+            int convexity = 0;  // sum of the positive second differences, in steps
+            const int index[3] = {ix, iy, iz}, count[3] = {nx_, ny_, nz_};
+            const std::size_t stride[3] = {1, sy, sz};
+            for (int k = 0; k < 3; ++k) {
+              const bool has_lo = index[k] > 0, has_hi = index[k] + 1 < count[k];
+              const int lo = has_lo ? cells_[i - stride[k]].d : d, hi = has_hi ? cells_[i + stride[k]].d : d;
+              g[k] = has_lo && has_hi ? 0.5f * static_cast<float>(hi - lo) : static_cast<float>(hi - lo);
+              if (has_lo && has_hi) convexity += std::max(0, lo + hi - 2 * d);
+            }
+            scratch[i] = static_cast<float>(d > 0 ? std::max(0, d - (convexity + 7) / 8) : d);
             if (exact[i]) continue;
-            const auto difference = [&](int index, int count, std::size_t stride) {
-              const std::size_t lo = index > 0 ? i - stride : i, hi = index + 1 < count ? i + stride : i;
-              return hi == lo ? 0.0f
-                              : static_cast<float>(cells_[hi].d - cells_[lo].d) /
-                                    static_cast<float>((hi - lo) / stride);
-            };
-            const float gx = difference(ix, nx_, 1), gy = difference(iy, ny_, sy),
-                        gz = difference(iz, nz_, sz);
-            const float norm = std::sqrt(gx * gx + gy * gy + gz * gz);
+            const float norm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
             const double inverse = norm > 1e-12f ? 1.0 / norm : 0.0;
-            set_direction(cells_[i], Eigen::Vector3d(gx * inverse, gy * inverse, gz * inverse));
+            set_direction(cells_[i], Eigen::Vector3d(g[0] * inverse, g[1] * inverse, g[2] * inverse));
           }
+    });
+    for_two_halves(nz_, [&](int z0, int z1) {
+      for (std::size_t i = slab_begin(z0); i < slab_begin(z1); ++i)
+        cells_[i].d = static_cast<std::int16_t>(scratch[i]);
     });
   }
 

@@ -91,8 +91,7 @@ plugins:
     weight: 100
     params:
       ee_margin: 0.1       # m: tube_envelope's EE radius 0.05 + eps_ed 0.05 (Table I)
-      base_margin: 0.203   # m: eps_bd + 3 mm (near an edge the trilinear field reads a few mm over the exact
-                           # distance: 3.3 mm measured); the points below lie on the hull (1.1 m x 0.88 m): corners, side midpoints
+      base_margin: 0.2     # m: eps_bd; the points below lie on the hull (1.1 m x 0.88 m): corners, side midpoints
       base_points: [0.0, 0.0, 0.55, 0.44, 0.55, -0.44, -0.55, 0.44, -0.55, -0.44, 0.55, 0.0, -0.55, 0.0, 0.0, 0.44, 0.0, -0.44]
   - name: obstacle_velocity     # Eq. (17), Omega_ov = 1e2
     plugin: obstacle_velocity

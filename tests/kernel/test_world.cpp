@@ -99,7 +99,8 @@ TEST(World, RasterisedVolumeMatchesTheShapes) {
 
 // The rasteriser fills each row's inside run from an analytic interval; it must give exactly the per-cell
 // test (centre inside <=> signed_distance <= 0) for every shape type, tilted, including half-spaces, cells on
-// the map's faces and overlaps (labelled as several shapes).
+// the map's faces and overlaps (labelled as several shapes); free cells within kTouchingCell of shapes carry
+// the nearest one's label.
 TEST(World, RasterisationIsThePerCellInsideTestAndLabelsEachCellsShape) {
   World w;
   w.resolution = 0.05;
@@ -123,19 +124,27 @@ TEST(World, RasterisationIsThePerCellInsideTestAndLabelsEachCellsShape) {
   HugeVector<std::uint16_t> label;
   const OccupancyGrid g = rasterize(w, &label);
   ASSERT_EQ(label.size(), g.cells.size());
-  std::size_t occupied = 0, several = 0;
+  std::size_t occupied = 0, several = 0, touched = 0;
   for (int iz = 0; iz < g.nz; ++iz)
     for (int iy = 0; iy < g.ny; ++iy)
       for (int ix = 0; ix < g.nx; ++ix) {
         const Eigen::Vector3d c = g.centre(ix, iy, iz);
         int inside = 0;
         std::uint16_t expected = kNoShape;
-        for (std::size_t k = 0; k < w.shapes.size(); ++k)
-          if (signed_distance(w.shapes[k], c) <= 0.0) {
-            ++inside;
+        double nearest =
+            kTouchingCell * g.resolution;  // a free cell touching shapes: the nearest one's label
+        for (std::size_t k = 0; k < w.shapes.size(); ++k) {
+          const double d = signed_distance(w.shapes[k], c);
+          if (d <= 0.0) {
+            if (inside++ == 0) nearest = -HUGE_VAL;
+            expected = static_cast<std::uint16_t>(k + 1);
+          } else if (inside == 0 && d < nearest) {
+            nearest = d;
             expected = static_cast<std::uint16_t>(k + 1);
           }
+        }
         if (inside > 1) expected = kSeveralShapes;
+        touched += inside == 0 && expected != kNoShape;
         const std::size_t i = g.index(ix, iy, iz);
         ASSERT_EQ(g.cells[i], inside > 0 ? OccupancyGrid::kOccupied : OccupancyGrid::kFree)
             << "cell " << ix << " " << iy << " " << iz;
@@ -145,6 +154,7 @@ TEST(World, RasterisationIsThePerCellInsideTestAndLabelsEachCellsShape) {
       }
   EXPECT_GT(occupied, g.cells.size() / 10);  // the shapes are really there
   EXPECT_GT(several, 0u);                    // and some overlap
+  EXPECT_GT(touched, 0u);
 }
 
 TEST(World, OctomapSaveAndLoadGiveTheSameGrid) {

@@ -38,7 +38,8 @@ void expect_brute_force(const Grid& g, int seed, bool sites_solid) {
         if (site) sites.push_back({x, y, z, label[i]});
       }
   std::vector<float> d(n);
-  edt::squared_distance(solid.data(), sites_solid, g.nx, g.ny, g.nz, d.data(), label.data(), nearest.data());
+  edt::squared_distance(solid.data(), sites_solid ? 0 : 1, g.nx, g.ny, g.nz, d.data(), label.data(),
+                        nearest.data());
   for (int z = 0; z < g.nz; ++z)
     for (int y = 0; y < g.ny; ++y)
       for (int x = 0; x < g.nx; ++x) {

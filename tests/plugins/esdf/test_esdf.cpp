@@ -1,12 +1,15 @@
 // The esdf plugin against the analytic distance to the scenario's primitives.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
 
 #include "emma/distance_field.hpp"
+#include "emma/kernel/robot.hpp"
 #include "emma/kernel/scenario.hpp"
+#include "emma/kernel/world.hpp"
 
 #include <octomap/OcTree.h>
 
@@ -60,7 +63,7 @@ TEST(Esdf, WithinOneVoxelOfTheAnalyticDistanceOn10000SeededPoints) {
   double worst = 0.0;
   int gradient_checked = 0, gradient_bad = 0;
   double worst_angle = 0.0;
-  double worst_over = 0.0;  // how far the field reads above the exact distance, beyond 0.15 m
+  double worst_over = 0.0;  // how far the field reads above the exact distance, beyond 0.05 m
   for (int k = 0; k < 10000; ++k) {
     const Eigen::Vector3d p(x(rng), y(rng), z(rng));
     double nearest = 0.0, second = 0.0;
@@ -69,7 +72,7 @@ TEST(Esdf, WithinOneVoxelOfTheAnalyticDistanceOn10000SeededPoints) {
     const double d = l.field->distance_and_gradient(p, gradient);
     EXPECT_DOUBLE_EQ(d, l.field->distance(p));
     worst = std::max(worst, std::abs(d - nearest));
-    if (nearest > 0.15) worst_over = std::max(worst_over, d - nearest);
+    if (nearest > 0.05) worst_over = std::max(worst_over, d - nearest);
     // Gradient where the distance exceeds two voxels and the nearest obstacle is unambiguous (away from the
     // medial surface, where the analytic gradient jumps).
     if (nearest > 2 * w.resolution && second - nearest > 2 * w.resolution) {
@@ -81,7 +84,7 @@ TEST(Esdf, WithinOneVoxelOfTheAnalyticDistanceOn10000SeededPoints) {
     }
   }
   std::printf(
-      "[ esdf ] worst distance error %.4f m (voxel %.2f m), reads at most %.4f m over beyond 0.15 m; "
+      "[ esdf ] worst distance error %.4f m (voxel %.2f m), reads at most %.4f m over beyond 0.05 m; "
       "gradient "
       "within 10 deg at %d of %d points, worst %.2f deg\n",
       worst, w.resolution, worst_over, gradient_checked - gradient_bad, gradient_checked, worst_angle);
@@ -95,6 +98,39 @@ TEST(Esdf, WithinOneVoxelOfTheAnalyticDistanceOn10000SeededPoints) {
   // little over it near edges (measured 3.3 mm; the manifests' base margin allows 3 mm over eps_bd), and
   // where two obstacles' labels meet the cell takes the nearer (before that: 26 mm over on medial surfaces).
   EXPECT_LE(worst_over, 0.005);
+}
+
+// A table top 4 cm thick lying between two layers of cell centres occupies no cell: the field still sees it
+// exactly (the cells it touches carry it), on both sides, as the grasping scenarios' tables need.
+TEST(Esdf, SeesAnObstacleThinnerThanACell) {
+  World w;
+  w.resolution = 0.05;
+  w.bounds.min = Eigen::Vector3d(-1.0, -1.0, 0.0);
+  w.bounds.max = Eigen::Vector3d(1.0, 1.0, 1.5);
+  WorldShape top;
+  top.type = WorldShape::Type::kBox;
+  top.size = Eigen::Vector3d(1.2, 0.6, 0.04);
+  top.pose = make_pose({0.0, 0.0, 0.70}, {0.0, 0.0, 0.0});  // z 0.68..0.72; centres at 0.675 and 0.725
+  w.shapes.push_back(top);
+  const OccupancyGrid grid = rasterize(w);
+  ASSERT_EQ(std::count(grid.cells.begin(), grid.cells.end(), OccupancyGrid::kOccupied), 0);
+  RobotLoadOptions o;
+  o.world = &w;
+  const auto robot = Robot::load(kSource + "/robots/raigor_ur5e/manifest.yaml", o);
+  const DistanceField& field = *robot->find<DistanceField>("field");
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> x(-0.5, 0.5), y(-0.25, 0.25), gap(0.05, 0.3);
+  for (int k = 0; k < 200; ++k) {
+    const double above = gap(rng);
+    for (const double side : {1.0, -1.0}) {
+      const Eigen::Vector3d p(x(rng), y(rng), 0.70 + side * (0.02 + above));
+      Eigen::Vector3d gradient;
+      const double d = field.distance_and_gradient(p, gradient);
+      ASSERT_NEAR(d, above, 0.002) << "at " << p.transpose();
+      ASSERT_LE(d, above + 5e-4);  // never more clearance than there is (to the 0.3 mm storage step)
+      ASSERT_GT(gradient.z() * side, 0.99);
+    }
+  }
 }
 
 TEST(Esdf, OutsideTheMapAnswersTheConfiguredValueWithNoGradient) {

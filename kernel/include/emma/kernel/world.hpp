@@ -92,9 +92,14 @@ struct OccupancyGrid {
 inline constexpr std::uint16_t kNoShape = 0;             // free, or made by terrain / octomap alone
 inline constexpr std::uint16_t kSeveralShapes = 0xFFFF;  // inside two or more obstacles (or shape 65534 on)
 
+// A free cell whose centre is within this many cells (half the cell's diagonal) of a primitive touches it.
+inline constexpr double kTouchingCell = 0.8660254037844386;
+
 // Rasterises shapes, terrain and octomap into the grid (cells whose centre is inside an obstacle are
 // occupied; octomap cells it has not observed are unknown). With `shape_of_cell`, also fills it (same
-// indexing as the cells) with the primitive each occupied cell lies in, as above.
+// indexing as the cells) with the primitive each occupied cell lies in, as above, and each free cell that
+// touches a primitive with the nearest such primitive: so a primitive thinner than a cell, which occupies no
+// cell, is still labelled where it is.
 EMMA_API OccupancyGrid rasterize(const World& world, HugeVector<std::uint16_t>* shape_of_cell = nullptr);
 
 // The grid as an OctoMap at the grid's resolution (free and occupied cells; unknown ones left out), pruned.
