@@ -50,7 +50,7 @@ const ParamSpec kParams[] = {
      "them in steps of max_distance / 32767 (0.3 mm at 10 m)"},
     {"exact_band", ParamType::kDouble, "100.0", 0.0, 1e6, 0, nullptr, "m",
      "cells this close to a primitive obstacle hold its exact analytic distance and gradient (0: voxel "
-     "only)"},
+     "only, where an obstacle thinner than a cell can vanish)"},
 };
 
 // One cell, 8 bytes: the distance in steps of max_distance / 32767 and the gradient's direction in 1/32767
