@@ -92,10 +92,10 @@ bool inside_interval(const WorldShape& s, double margin, Eigen::Vector3d l0, con
   return t0 <= t1;
 }
 
-// Calls f(first, last) with the cell index range of every x row run whose centres lie within `margin` (m) of
-// the shape (signed_distance <= margin; 0: inside). The analytic interval of each row is widened by a cell
-// and then trimmed with the exact test, so the result is the per-cell test's, at a few evaluations per row
-// instead of one per cell.
+// Calls f(first, last, iy, iz) with the x range of every row run (iy, iz) whose centres lie within `margin`
+// (m) of the shape (signed_distance <= margin; 0: inside). The analytic interval of each row is widened by a
+// cell and then trimmed with the exact test, so the result is the per-cell test's, at a few evaluations per
+// row instead of one per cell.
 template <class F>
 void for_rows_within(const OccupancyGrid& g, const WorldShape& s, double margin, const F& f) {
   Eigen::Vector3d lo = g.origin, hi = g.origin + g.resolution * Eigen::Vector3d(g.nx, g.ny, g.nz);
@@ -118,7 +118,7 @@ void for_rows_within(const OccupancyGrid& g, const WorldShape& s, double margin,
       int last = std::min(b[0], static_cast<int>(std::ceil(t1)) + 1);
       while (first <= last && !inside(first)) ++first;
       while (last >= first && !inside(last)) --last;
-      if (first <= last) f(g.index(first, iy, iz), g.index(last, iy, iz));
+      if (first <= last) f(first, last, iy, iz);
     }
 }
 
@@ -214,8 +214,8 @@ OccupancyGrid rasterize(const World& w, HugeVector<std::uint16_t>* shape_of_cell
   };
   if (shape_of_cell != nullptr) shape_of_cell->assign(g.cells.size(), kNoShape);
   for (std::size_t k = 0; k < w.shapes.size(); ++k) {
-    for_rows_within(g, w.shapes[k], 0.0, [&](std::size_t first, std::size_t last) {
-      for (std::size_t i = first; i <= last; ++i) {
+    for_rows_within(g, w.shapes[k], 0.0, [&](int first, int last, int iy, int iz) {
+      for (std::size_t i = g.index(first, iy, iz); i <= g.index(last, iy, iz); ++i) {
         if (shape_of_cell != nullptr) {
           std::uint16_t& l = (*shape_of_cell)[i];
           l = g.cells[i] == OccupancyGrid::kOccupied ? kSeveralShapes : label_of(k);
@@ -229,15 +229,13 @@ OccupancyGrid rasterize(const World& w, HugeVector<std::uint16_t>* shape_of_cell
   const double touch = kTouchingCell * g.resolution;
   for (std::size_t k = 0; k < w.shapes.size(); ++k) {
     const WorldShape& s = w.shapes[k];
-    for_rows_within(g, s, touch, [&](std::size_t first, std::size_t last) {
-      for (std::size_t i = first; i <= last; ++i) {
+    for_rows_within(g, s, touch, [&](int first, int last, int iy, int iz) {
+      for (int ix = first; ix <= last; ++ix) {
+        const std::size_t i = g.index(ix, iy, iz);
         if (g.cells[i] == OccupancyGrid::kOccupied) continue;
         std::uint16_t& l = (*shape_of_cell)[i];
         if (l != kNoShape && l != kSeveralShapes) {
-          const std::size_t ix = i % g.nx, iy = (i / g.nx) % g.ny,
-                            iz = i / (static_cast<std::size_t>(g.nx) * g.ny);
-          const Eigen::Vector3d c =
-              g.centre(static_cast<int>(ix), static_cast<int>(iy), static_cast<int>(iz));
+          const Eigen::Vector3d c = g.centre(ix, iy, iz);
           if (signed_distance(w.shapes[l - 1u], c) <= signed_distance(s, c)) continue;
         }
         l = label_of(k);

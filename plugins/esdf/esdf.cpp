@@ -130,7 +130,7 @@ class Esdf final : public DistanceField {
       }
     }
     stage_ms_[0] = since(start);
-    build(*world, grid.cells, shape_of_cell, band);
+    build(*world, grid, shape_of_cell, band);
     logger().info(
         "esdf '{}': {} x {} x {} cells at {} m in {:.3f} s (rasterise {:.0f} ms, transforms {:.0f} ms, exact "
         "distances {:.0f} ms, gradients {:.0f} ms)",
@@ -158,11 +158,12 @@ class Esdf final : public DistanceField {
            static_cast<std::size_t>(nx_) * (iy + static_cast<std::size_t>(ny_) * iz);
   }
 
-  // The cells from the solid mask and, if not empty, the rasteriser's shape labels: the two one-sided
-  // transforms, then each cell's distance (exact near its primitive, see the top) and gradient. The mask's
-  // bytes are reused to mark the cells that got a primitive's exact gradient.
-  void build(const World& world, HugeVector<std::uint8_t>& solid, HugeVector<std::uint16_t>& shape_of_cell,
-             double band) {
+  // The cells from the grid (its cells turned into the kFree / kSolid / kTouched mask) and, if not empty,
+  // the rasteriser's shape labels: the two one-sided transforms, then each cell's distance (exact near its
+  // primitive, see the top) and gradient. The mask's bytes are reused to mark the cells that got a
+  // primitive's exact gradient.
+  void build(const World& world, OccupancyGrid& grid, HugeVector<std::uint16_t>& shape_of_cell, double band) {
+    HugeVector<std::uint8_t>& solid = grid.cells;
     const std::size_t n = static_cast<std::size_t>(nx_) * ny_ * nz_;
     const bool labelled = !shape_of_cell.empty();
     std::uint16_t* label = labelled ? shape_of_cell.data() : nullptr;
@@ -222,7 +223,7 @@ class Esdf final : public DistanceField {
             consider(iy + 1 < ny_, i + sy);
             consider(iz > 0, i - sz);
             consider(iz + 1 < nz_, i + sz);
-            const Eigen::Vector3d p = centre(ix, iy, iz);
+            const Eigen::Vector3d p = grid.centre(ix, iy, iz);
             double exact = HUGE_VAL;
             Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
             for (int m = 0; m < candidates; ++m) {
@@ -250,10 +251,6 @@ class Esdf final : public DistanceField {
 
   static double since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  }
-
-  Eigen::Vector3d centre(int ix, int iy, int iz) const {
-    return origin_ + resolution_ * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
   }
 
   static void set_direction(Cell& cell, const Eigen::Vector3d& unit) {
