@@ -50,6 +50,16 @@ const ParamSpec kObstacleDistanceParams[] = {
     {"base_points", ParamType::kVector, "[0.0, 0.0]", -10.0, 10.0, 0, nullptr, "m",
      "x, y pairs in the chassis frame where the base is watched; [0, 0] is the paper's base position"},
 };
+const ParamSpec kEeChordParams[] = {
+    {"samples", ParamType::kInt, "7", 1, 100, 0, nullptr, "",
+     "points per segment, at s = k / (samples + 1); Algorithm 2's n puts them where it inserts waypoints"},
+    {"floor", ParamType::kDouble, "0.01", 1e-6, 1.0, 0, nullptr, "m",
+     "smallest distance (1/SDF is at most 1/floor)"},
+    {"ee_margin", ParamType::kDouble, "0.0", 0.0, 2.0, 0, nullptr, "m",
+     "subtracted from the field: the gripper's radius plus the clearance to keep"},
+    {"reach", ParamType::kDouble, "0.05", 1e-3, 10.0, 0, nullptr, "m",
+     "margin beyond which the term is zero (1/d - 1/reach below it)"},
+};
 const ParamSpec kObstacleVelocityParams[] = {
     {"min_segment", ParamType::kDouble, "1e-4", 0.0, 1.0, 0, nullptr, "m", "shorter steps have no direction"},
     {"base_height", ParamType::kDouble, "0.23", -5.0, 5.0, 0, nullptr, "m",
@@ -82,6 +92,10 @@ const PluginDescriptor kPlugins[] = {
     describe<ObstacleDistance>(PluginKind::kCost, "obstacle_distance",
                                "Eq. (16): 1 / SDF at the EE and the base points, on marked waypoints",
                                kObstacleDistanceParams),
+    describe<EeChordClearance>(
+        PluginKind::kCost, "ee_chord_clearance",
+        "not in the paper: Eq. (16)'s EE barrier on the chord between waypoints, where Algorithm 2 inserts",
+        kEeChordParams),
     describe<ObstacleVelocity>(
         PluginKind::kCost, "obstacle_velocity",
         "Eq. (17): motion direction against the SDF gradient at the EE and the base, on "

@@ -25,6 +25,17 @@ void write_point_derivative(double* row, int point, const Eigen::Vector3d& v) {
   }
 }
 
+// Eq. (16)'s barrier on a margin d (the field's distance minus body radius and clearance): 1 / d, continued
+// below `floor` as its tangent line (PAPER_NOTES item 7). Returns the residual and writes d residual / d d.
+double barrier(double d, double floor, double& de_dd) {
+  if (d > floor) {
+    de_dd = -1.0 / (d * d);
+    return 1.0 / d;
+  }
+  de_dd = -1.0 / (floor * floor);
+  return 1.0 / floor + (floor - d) / (floor * floor);
+}
+
 }  // namespace
 
 bool marked(const PathView& path, int i) {
@@ -68,13 +79,7 @@ Status ObstacleDistance::evaluate(const CostInput& in, double* r, double* const*
     Eigen::Vector3d gradient;
     const double d = in.field->distance_and_gradient(point, gradient) - margin_[k == 0 ? 0 : 1];
     double de_dd;
-    if (d > floor_) {
-      r[k] = 1.0 / d;
-      de_dd = -1.0 / (d * d);
-    } else {
-      r[k] = 1.0 / floor_ + (floor_ - d) / (floor_ * floor_);
-      de_dd = -1.0 / (floor_ * floor_);
-    }
+    r[k] = barrier(d, floor_, de_dd);
     if (j == nullptr) continue;
     double* row = j + k * kWaypointTangentDim;
     const Eigen::Vector3d v = de_dd * gradient;
@@ -83,6 +88,41 @@ Status ObstacleDistance::evaluate(const CostInput& in, double* r, double* const*
     } else {
       write_point_derivative(row, 1, v);
       row[8] = v.dot(d_yaw);
+    }
+  }
+  return Status::kOk;
+}
+
+EeChordClearance::EeChordClearance(const PluginContext& c)
+    : samples_(static_cast<int>(c.parameters().get_int("samples"))),
+      floor_(c.parameters().get_double("floor")),
+      margin_(c.parameters().get_double("ee_margin")),
+      reach_(c.parameters().get_double("reach")) {}
+
+// The chord points p(s) = (1 - s) p_i + s p_{i+1} at s = k / (samples + 1), k = 1..samples: with samples = n
+// of Algorithm 2 (7) they are exactly the EE positions it would insert on the segment. Unlike Eq. (16) the
+// term ends at a margin of `reach` (1 / d - 1 / reach, zero beyond, so its square is smooth there): the chord
+// is kept off the obstacles, not pushed ever further away, which with seven points per segment would
+// outweigh the path's other terms.
+Status EeChordClearance::evaluate(const CostInput& in, double* r, double* const* jacobians,
+                                  Workspace&) const noexcept {
+  if (in.field == nullptr) return Status::kInvalidInput;
+  const Eigen::Vector3d a = in.stencil[0]->ee.translation(), b = in.stencil[1]->ee.translation();
+  for (int s = 0; s < 2; ++s) {
+    if (jacobians && jacobians[s])
+      std::fill(jacobians[s], jacobians[s] + samples_ * kWaypointTangentDim, 0.0);
+  }
+  for (int k = 0; k < samples_; ++k) {
+    const double s = static_cast<double>(k + 1) / (samples_ + 1);
+    Eigen::Vector3d gradient;
+    const double d = in.field->distance_and_gradient((1.0 - s) * a + s * b, gradient) - margin_;
+    double de_dd = 0.0;
+    r[k] = d < reach_ ? barrier(d, floor_, de_dd) - 1.0 / reach_ : 0.0;
+    if (jacobians == nullptr || d >= reach_) continue;
+    const double share[2] = {1.0 - s, s};
+    for (int e = 0; e < 2; ++e) {
+      if (jacobians[e] != nullptr)
+        write_point_derivative(jacobians[e] + k * kWaypointTangentDim, 0, share[e] * de_dd * gradient);
     }
   }
   return Status::kOk;

@@ -27,6 +27,25 @@ class ObstacleDistance final : public Cost {
   std::vector<Eigen::Vector2d> base_points_;  // chassis frame
 };
 
+// Not in the paper: Eq. (16)'s EE barrier at `samples` points on the chord from x_i to x_{i+1}, on segments
+// with a marked end. Algorithm 2 inserts its waypoints on that chord (EE position linear in SE(3)), so a
+// chord kept clear keeps every inserted waypoint's EE clear; Eq. (16) alone sees only the waypoints.
+class EeChordClearance final : public Cost {
+ public:
+  explicit EeChordClearance(const PluginContext& context);
+  CostShape shape() const noexcept override { return {samples_, 0, 1}; }
+  std::unique_ptr<Workspace> make_workspace(int) const override { return std::make_unique<Workspace>(); }
+  bool applies(const PathView& path, int i, const Workspace&) const noexcept override {
+    return marked(path, i) || marked(path, i + 1);
+  }
+  Status evaluate(const CostInput& input, double* residuals, double* const* jacobians,
+                  Workspace& workspace) const noexcept override;
+
+ private:
+  int samples_;
+  double floor_, margin_, reach_;
+};
+
 // Eq. (17): 1 - (unit displacement) . grad SDF at the EE and at the base (2 residuals).
 class ObstacleVelocity final : public Cost {
  public:

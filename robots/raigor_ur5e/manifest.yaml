@@ -93,6 +93,12 @@ plugins:
       ee_margin: 0.1       # m: tube_envelope's EE radius 0.05 + eps_ed 0.05 (Table I)
       base_margin: 0.2     # m: eps_bd; the points below lie on the hull (1.1 m x 0.88 m): corners, side midpoints
       base_points: [0.0, 0.0, 0.55, 0.44, 0.55, -0.44, -0.55, 0.44, -0.55, -0.44, 0.55, 0.0, -0.55, 0.0, 0.0, 0.44, 0.0, -0.44]
+  - name: ee_chord_clearance    # not in the paper (see README): Eq. (16)'s EE term where Algorithm 2 inserts, Omega = 1e2
+    plugin: ee_chord_clearance
+    library: emma_costs
+    kind: cost
+    weight: 100
+    params: {samples: 7, ee_margin: 0.1}   # Algorithm 2's n; the EE margin of obstacle_distance
   - name: obstacle_velocity     # Eq. (17), Omega_ov = 1e2
     plugin: obstacle_velocity
     library: emma_costs

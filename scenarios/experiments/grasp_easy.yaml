@@ -8,9 +8,8 @@
 # - the table: 1.2 x 0.6 m, top at 0.72 m (an ordinary table; a 4 cm top on four 5 cm legs set 0.1 m in
 #   from its edges, so it overhangs like a real one), its near edge 0.62 m right of the line (the chassis,
 #   0.38 m tall and 0.44 m half wide, passes 0.18 m beside and 0.30 m below the top's edge, 0.28 m from
-#   the legs). The 4 cm top (0.68-0.72 m) holds no cell centre of the 5 cm grid; the esdf plugin's exact
-#   band gives its distance (every point near the top is within 0.5 m of a leg). A 5 cm top, in the grid,
-#   changes the plan enough that the closed loop misses the window by 21-31 mm at every speed;
+#   the legs). The 4 cm top (0.68-0.72 m) holds no cell centre of the 5 cm grid; the esdf plugin still
+#   sees it (the cells it touches carry it, and hold its exact distance);
 # - the can (radius 0.033 m, 0.12 m tall, not an obstacle: the gripper closes on it) at (0, -1.29), 7 cm
 #   inside the edge, 0.69 m beside the line;
 # - the grasp pose: top-down, gripper frame 0.12 m above the table top (the EE obstacle margin of 0.1 m and

@@ -17,3 +17,9 @@ plugins:
     kind: cost
     weight: 100
     params: {hessian_step: 1.0e-5}
+  - name: ee_chord_clearance
+    plugin: ee_chord_clearance
+    library: emma_costs
+    kind: cost
+    weight: 100
+    params: {samples: 3, reach: 1.0}   # active over the whole test region

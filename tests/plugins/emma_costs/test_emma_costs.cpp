@@ -259,7 +259,7 @@ TEST(EmmaCosts, ObstacleJacobiansMatchCentralFiniteDifferencesOnAnAnalyticField)
   const BallField ball;
   g_field = &ball;
   Fixture f;
-  for (const char* name : {"obstacle_distance", "obstacle_velocity"}) {
+  for (const char* name : {"obstacle_distance", "obstacle_velocity", "ee_chord_clearance"}) {
     SCOPED_TRACE(name);
     const auto* cost = robot->find<Cost>(name);
     ASSERT_NE(cost, nullptr);
@@ -301,6 +301,40 @@ TEST(EmmaCosts, ObstacleTermsApplyToMarkedWaypointsAndGrowNearObstacles) {
   const Evaluated inside = evaluate(*cost, near, 1, 2, 0.1, *ws);
   EXPECT_NEAR(inside.residuals[0], 1.0 / 0.01 + (0.01 + 0.1) / (0.01 * 0.01), 1e-6);
   EXPECT_LT(inside.jacobians[0][2], 0.0) << "moving up (out of the ball) lowers the cost";
+  g_field = nullptr;
+}
+
+// The chord term sees an obstacle between two waypoints that are both clear of it: the points Algorithm 2
+// would insert on the segment. It is zero once the chord keeps `reach` of margin, and applies to segments
+// with a marked end.
+TEST(EmmaCosts, ChordClearanceSeesAnObstacleBetweenClearWaypoints) {
+  const auto robot = Robot::load(std::string(EMMA_SOURCE_DIR) + "/tests/data/good/obstacle_costs.yaml");
+  const BallField ball;  // radius 0.3 m round (1.0, 0.5, 0.4)
+  g_field = &ball;
+  const auto* chord = robot->find<Cost>("ee_chord_clearance");
+  const auto* point = robot->find<Cost>("obstacle_distance");
+  ASSERT_NE(chord, nullptr);
+  auto ws = chord->make_workspace(3);
+  Path path(3);
+  path[1].flags = kWaypointMarked;
+  EXPECT_TRUE(chord->applies(view(path), 0, *ws)) << "the segment ending at the marked waypoint";
+  EXPECT_TRUE(chord->applies(view(path), 1, *ws)) << "the segment starting at it";
+  path[1].flags = 0;
+  EXPECT_FALSE(chord->applies(view(path), 0, *ws));
+  // A segment passing the ball 2 cm above its top, its ends 0.6 m either side: each end is 0.38 m clear.
+  std::vector<Waypoint> segment(2);
+  segment[0].ee.translation() = Eigen::Vector3d(0.4, 0.5, 0.72);
+  segment[1].ee.translation() = Eigen::Vector3d(1.6, 0.5, 0.72);
+  const Evaluated near = evaluate(*chord, segment, 0, 3, 0.1, *ws);
+  // samples 3: s = 0.25, 0.5, 0.75; the middle one is 2 cm above the ball: 1 / 0.02 - 1 / reach (1 m).
+  EXPECT_NEAR(near.residuals[1], 1.0 / 0.02 - 1.0, 1e-9);
+  EXPECT_GT(near.residuals[1], near.residuals[0]);
+  std::vector<Waypoint> end{segment[0]};
+  EXPECT_LT(evaluate(*point, end, 0, 3, 0.1, *ws).residuals[0], 1.0 / 0.3) << "the waypoint itself is clear";
+  // Lifted 1.5 m clear, beyond reach: nothing.
+  for (Waypoint& w : segment) w.ee.translation().z() += 1.5;
+  const Evaluated far = evaluate(*chord, segment, 0, 3, 0.1, *ws);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(far.residuals[k], 0.0);
   g_field = nullptr;
 }
 
