@@ -32,7 +32,8 @@ class EMMA_INTERFACE CollisionEnvelope : public Plugin {
   PluginKind kind() const noexcept final { return kKind; }
   virtual int point_capacity() const noexcept = 0;
   virtual std::unique_ptr<Workspace> make_workspace() const = 0;
-  // world_T_chassis is the full SE(3) base pose; q the arm joints.
+  // world_T_chassis is the full SE(3) base pose; q the arm joints. Points of part kBase lie on the chassis:
+  // they depend on world_T_chassis alone (Algorithm 1 reads them once for all IK branches of a waypoint).
   virtual Status sample(const Eigen::Isometry3d& world_T_chassis, const JointVector& q, EnvelopeSample& out,
                         Workspace& workspace) const noexcept = 0;
 };

@@ -125,14 +125,25 @@ struct Planner::Impl {
     int safe = 0, best = -1;
     bool best_keeps = false;
     double best_alignment = -std::numeric_limits<double>::infinity();
+    const auto clear = [&](const EnvelopePoint& p) {
+      return field->distance(p.position) - p.radius > clearance(p.part);
+    };
+    // The chassis' points depend on its pose alone, the same for every branch: read once. A chassis too
+    // close to an obstacle leaves no branch safe.
+    int base_clear = -1;  // not read yet
     for (int j = 0; j < solutions.count; ++j) {
       EnvelopeSample sample{points.data(), 0, {}, {}};
       if (envelope->sample(world_T_chassis, solutions.items[j].q, sample, *envelope_ws) != Status::kOk)
         continue;
+      if (base_clear < 0) {
+        base_clear = 1;
+        for (int k = 0; k < sample.count && base_clear == 1; ++k)
+          if (sample.points[k].part == BodyPart::kBase && !clear(sample.points[k])) base_clear = 0;
+      }
+      if (base_clear == 0) break;
       bool ok = true;
       for (int k = 0; k < sample.count && ok; ++k)
-        ok = field->distance(sample.points[k].position) - sample.points[k].radius >
-             clearance(sample.points[k].part);
+        ok = sample.points[k].part == BodyPart::kBase || clear(sample.points[k]);
       if (!ok) continue;
       ++safe;
       Eigen::Vector3d n_o = Eigen::Vector3d::Zero();

@@ -57,8 +57,8 @@ const ParamSpec kEeChordParams[] = {
      "smallest distance (1/SDF is at most 1/floor)"},
     {"ee_margin", ParamType::kDouble, "0.0", 0.0, 2.0, 0, nullptr, "m",
      "subtracted from the field: the gripper's radius plus the clearance to keep"},
-    {"reach", ParamType::kDouble, "0.05", 1e-3, 10.0, 0, nullptr, "m",
-     "margin beyond which the term is zero (1/d - 1/reach below it)"},
+    {"reach", ParamType::kDouble, "0.1", 1e-3, 10.0, 0, nullptr, "m",
+     "margin beyond which the term is zero ((reach - d)^2 / (d reach^2) below it)"},
 };
 const ParamSpec kObstacleVelocityParams[] = {
     {"min_segment", ParamType::kDouble, "1e-4", 0.0, 1.0, 0, nullptr, "m", "shorter steps have no direction"},

@@ -58,8 +58,8 @@ ObstacleDistance::ObstacleDistance(const PluginContext& c)
 // sitting on a flat top. Distances are margins: the field at the point minus the body's radius and the
 // clearance it must keep (Table I), so the term is a barrier at the clearance, not at contact.
 // The base is watched at `base_points` (chassis frame): the paper's base position is [0, 0]; the default
-// manifests add the hull's corners and side midpoints, so a chassis turning its corner into an obstacle is
-// seen (Algorithm 1's footprint check sees it, the centre point does not).
+// manifests add the hull's corners and every quarter of its sides, so a chassis turning its corner into an
+// obstacle is seen (Algorithm 1's footprint check sees it, the centre point does not).
 Status ObstacleDistance::evaluate(const CostInput& in, double* r, double* const* jacobians,
                                   Workspace&) const noexcept {
   if (in.field == nullptr) return Status::kInvalidInput;
@@ -99,11 +99,18 @@ EeChordClearance::EeChordClearance(const PluginContext& c)
       margin_(c.parameters().get_double("ee_margin")),
       reach_(c.parameters().get_double("reach")) {}
 
+// (reach - d)^2 / (d reach^2) = (1/d - 1/reach)(1 - d/reach): 1/d near contact, like Eq. (16), and zero
+// with a zero slope at d = reach, so the Gauss-Newton model does not jump where a point leaves the band (a
+// plain 1/d - 1/reach cut-off there slowed warm replans from 8 to 73 LM steps). Writes d r / d d.
+double EeChordClearance::faded_barrier(double d, double& de_dd) const {
+  de_dd = -(1.0 / (d * d) - 1.0 / (reach_ * reach_));
+  return (reach_ - d) * (reach_ - d) / (d * reach_ * reach_);
+}
+
 // The chord points p(s) = (1 - s) p_i + s p_{i+1} at s = k / (samples + 1), k = 1..samples: with samples = n
 // of Algorithm 2 (7) they are exactly the EE positions it would insert on the segment. Unlike Eq. (16) the
-// term ends at a margin of `reach` (1 / d - 1 / reach, zero beyond, so its square is smooth there): the chord
-// is kept off the obstacles, not pushed ever further away, which with seven points per segment would
-// outweigh the path's other terms.
+// term ends at a margin of `reach` (zero beyond): the chord is kept off the obstacles, not pushed ever
+// further away, which with seven points per segment would outweigh the path's other terms.
 Status EeChordClearance::evaluate(const CostInput& in, double* r, double* const* jacobians,
                                   Workspace&) const noexcept {
   if (in.field == nullptr) return Status::kInvalidInput;
@@ -117,7 +124,10 @@ Status EeChordClearance::evaluate(const CostInput& in, double* r, double* const*
     Eigen::Vector3d gradient;
     const double d = in.field->distance_and_gradient((1.0 - s) * a + s * b, gradient) - margin_;
     double de_dd = 0.0;
-    r[k] = d < reach_ ? barrier(d, floor_, de_dd) - 1.0 / reach_ : 0.0;
+    r[k] = d < reach_ ? faded_barrier(std::max(d, floor_), de_dd) : 0.0;
+    if (d < floor_) {  // below the floor, its tangent line (as Eq. 16's barrier)
+      r[k] += de_dd * (d - floor_);
+    }
     if (jacobians == nullptr || d >= reach_) continue;
     const double share[2] = {1.0 - s, s};
     for (int e = 0; e < 2; ++e) {

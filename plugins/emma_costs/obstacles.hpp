@@ -42,6 +42,8 @@ class EeChordClearance final : public Cost {
                   Workspace& workspace) const noexcept override;
 
  private:
+  double faded_barrier(double d, double& de_dd) const;
+
   int samples_;
   double floor_, margin_, reach_;
 };

@@ -91,8 +91,8 @@ plugins:
     weight: 100
     params:
       ee_margin: 0.1       # m: tube_envelope's EE radius 0.05 + eps_ed 0.05 (Table I)
-      base_margin: 0.2     # m: eps_bd; the points below lie on the hull (1.1 m x 0.88 m): corners, side midpoints
-      base_points: [0.0, 0.0, 0.55, 0.44, 0.55, -0.44, -0.55, 0.44, -0.55, -0.44, 0.55, 0.0, -0.55, 0.0, 0.0, 0.44, 0.0, -0.44]
+      base_margin: 0.2     # m: eps_bd; the points below lie on the hull (1.1 m x 0.88 m): centre, corners, and every quarter of each side
+      base_points: [0.0, 0.0, 0.55, 0.44, 0.55, -0.44, -0.55, 0.44, -0.55, -0.44, -0.275, 0.44, -0.275, -0.44, 0.0, 0.44, 0.0, -0.44, 0.275, 0.44, 0.275, -0.44, 0.55, -0.22, -0.55, -0.22, 0.55, 0.0, -0.55, 0.0, 0.55, 0.22, -0.55, 0.22]
   - name: ee_chord_clearance    # not in the paper (see README): Eq. (16)'s EE term where Algorithm 2 inserts, Omega = 1e2
     plugin: ee_chord_clearance
     library: emma_costs

@@ -326,8 +326,9 @@ TEST(EmmaCosts, ChordClearanceSeesAnObstacleBetweenClearWaypoints) {
   segment[0].ee.translation() = Eigen::Vector3d(0.4, 0.5, 0.72);
   segment[1].ee.translation() = Eigen::Vector3d(1.6, 0.5, 0.72);
   const Evaluated near = evaluate(*chord, segment, 0, 3, 0.1, *ws);
-  // samples 3: s = 0.25, 0.5, 0.75; the middle one is 2 cm above the ball: 1 / 0.02 - 1 / reach (1 m).
-  EXPECT_NEAR(near.residuals[1], 1.0 / 0.02 - 1.0, 1e-9);
+  // samples 3: s = 0.25, 0.5, 0.75; the middle one is 2 cm above the ball: (reach - d)^2 / (d reach^2), reach
+  // 1 m.
+  EXPECT_NEAR(near.residuals[1], (1.0 - 0.02) * (1.0 - 0.02) / 0.02, 1e-9);
   EXPECT_GT(near.residuals[1], near.residuals[0]);
   std::vector<Waypoint> end{segment[0]};
   EXPECT_LT(evaluate(*point, end, 0, 3, 0.1, *ws).residuals[0], 1.0 / 0.3) << "the waypoint itself is clear";
