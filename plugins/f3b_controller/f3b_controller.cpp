@@ -19,7 +19,12 @@
 //    chassis) that alone would cancel the very motion the plan asks for and leave the feedback to drag the EE
 //    along. So the relative twist is mapped: qdot_ff = J^-1 R^T (v_ref - v_ind). Where the EE is held
 //    (Eq. 13 windows, the ablation) v_ref = 0 and this is the paper's Eq. (23) exactly.
-//  * J^-1 is the damped right pseudo-inverse J^T (J J^T + lambda^2 I)^-1 (exact away from singularities).
+//  * J^-1 is the damped right pseudo-inverse J^T (J J^T + lambda^2 I)^-1 (exact away from singularities),
+//    its damping raised near a singularity (singular_damping, singular_threshold): without it the elbow flip
+//    of obstacle-aware grasping (through full extension, where J^+ grows as 1 / s) turned the chassis
+//    twist's noise into joint commands of +-1.4 rad/s that held the arm at the straight elbow until the
+//    divergence guard stopped the run.
+#include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -51,6 +56,11 @@ const ParamSpec kParams[] = {
      "first-order filter on the measured chassis twist before Eq. (22) (0 = none): trades lag for noise"},
     {"pinv_damping", ParamType::kDouble, "1e-3", 0.0, 1.0, 0, nullptr, "",
      "lambda of the damped pseudo-inverse of the arm Jacobian"},
+    {"singular_damping", ParamType::kDouble, "0.05", 0.0, 1.0, 0, nullptr, "",
+     "lambda added as the arm nears a singularity: lambda^2 += singular_damping^2 (1 - (s / "
+     "singular_threshold)^2) where the Jacobian's smallest singular value s is below the threshold"},
+    {"singular_threshold", ParamType::kDouble, "0.05", 0.0, 10.0, 0, nullptr, "",
+     "smallest singular value of the arm Jacobian below which the added damping starts (0: never)"},
     {"branch_jump", ParamType::kDouble, "0.3", 1e-3, 10.0, 0, nullptr, "rad",
      "an IK solution seeded by q*_r this far from q in any joint is re-solved from the last q_des"},
     {"max_joint_error", ParamType::kDouble, "0.5", 1e-3, 10.0, 0, nullptr, "rad",
@@ -72,6 +82,8 @@ class F3bWorkspace final : public Workspace {
   PathView path;
   JointVector q_des, error, error_rate, integral, qdot_ind, qdot_ind_rate;
   Twist twist = Twist::Zero();  // the measured chassis twist, filtered
+  // Unit estimate of the eigenvector of J J^T with the smallest eigenvalue (see the singularity damping).
+  Eigen::Matrix<double, 6, 1> singular_direction;
   double last_t = 0.0;
   bool started = false;
 };
@@ -88,6 +100,8 @@ class F3b final : public Controller {
         filter_tau_(c.parameters().get_double("derivative_time_constant")),
         twist_tau_(c.parameters().get_double("twist_time_constant")),
         damping_(c.parameters().get_double("pinv_damping")),
+        singular_damping_(c.parameters().get_double("singular_damping")),
+        singular_threshold_(c.parameters().get_double("singular_threshold")),
         branch_jump_(c.parameters().get_double("branch_jump")),
         max_error_(c.parameters().get_double("max_joint_error")) {
     if (model_ == nullptr) throw std::runtime_error("f3b needs the robot model (load it through a manifest)");
@@ -119,6 +133,7 @@ class F3b final : public Controller {
     w.cursor.reset();
     for (JointVector* v : {&w.error_rate, &w.integral, &w.qdot_ind, &w.qdot_ind_rate}) v->setZero();
     w.q_des = reference[0].q;
+    w.singular_direction.setConstant(1.0 / std::sqrt(6.0));
     w.started = false;
     return Status::kOk;
   }
@@ -184,10 +199,26 @@ class F3b final : public Controller {
       induced << linear + angular.cross(chassis_T_ee.translation()), angular;
       Twist reference;
       reference << chassis_R_world * r.ee_twist.head<3>(), chassis_R_world * r.ee_twist.tail<3>();
-      // Eq. (23) by the damped right pseudo-inverse: one factorisation for both twists.
+      // Eq. (23) by the damped right pseudo-inverse: one factorisation for both twists. Near a singularity
+      // (an elbow flip through full extension, which Algorithm 2 plans with the EE held) J^+ grows as 1 / s
+      // and turns the measured chassis twist's noise into joint commands that swamp the feedback: the damping
+      // grows there (Nakamura and Hanafusa's singularity-robust inverse), so the feedforward fades and the
+      // feedback carries the arm through along q_des.
+      // s^2 is read as the Rayleigh quotient of J J^T along w.singular_direction, its smallest eigenvector
+      // as tracked by one step of inverse iteration per tick (the arm moves little in a millisecond): an
+      // eigen-solve per tick would double the tick's time.
       Eigen::Matrix<double, 6, 6> jjt = jacobian * jacobian.transpose();
-      jjt.diagonal().array() += damping_ * damping_;
+      double lambda2 = damping_ * damping_;
+      if (!w.started)  // the first tick finds the direction exactly; later ticks follow it
+        w.singular_direction =
+            Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(jjt).eigenvectors().col(0);
+      const double s2 = w.singular_direction.dot(jjt * w.singular_direction);
+      const double t2 = singular_threshold_ * singular_threshold_;
+      if (s2 < t2) lambda2 += singular_damping_ * singular_damping_ * (1.0 - s2 / t2);
+      jjt.diagonal().array() += lambda2;
       const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> factor(jjt);
+      const Eigen::Matrix<double, 6, 1> next = factor.solve(w.singular_direction);
+      if (next.allFinite() && next.norm() > 0.0) w.singular_direction = next.normalized();
       const JointVector qdot_ind = jacobian.transpose() * factor.solve(induced);
       const JointVector qdot_ref = jacobian.transpose() * factor.solve(reference);
       if (dt > 0.0) low_pass(w.qdot_ind_rate, (qdot_ind - w.qdot_ind) / dt, dt, filter_tau_);
@@ -214,7 +245,7 @@ class F3b final : public Controller {
   const IkSolver* ik_ = nullptr;
   double kp_, ki_, kd_, n0_;
   bool feedforward_;
-  double filter_tau_, twist_tau_, damping_, branch_jump_, max_error_;
+  double filter_tau_, twist_tau_, damping_, singular_damping_, singular_threshold_, branch_jump_, max_error_;
 };
 
 const PluginDescriptor kPlugins[] = {describe<F3b>(

@@ -168,8 +168,8 @@ TEST_P(FeasibleScenario, PlansCollisionFreeWithTableIClearances) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, FeasibleScenario,
-                         ::testing::Values("grasping_during_locomotion", "inspection_during_locomotion",
-                                           "payload_transport"));
+                         ::testing::Values("obstacle_aware_grasping", "grasping_during_locomotion",
+                                           "inspection_during_locomotion", "payload_transport"));
 
 // Must-show 2, first part: driving the initial path as it is hits the platform, and the planner says so.
 TEST(Planner, ObstacleAwareGraspingReportsTheInitialPathsCollision) {
@@ -181,6 +181,38 @@ TEST(Planner, ObstacleAwareGraspingReportsTheInitialPathsCollision) {
   EXPECT_NE(r.initial_validation.first_violation_reason.find("arm"), std::string::npos)
       << r.initial_validation.first_violation_reason;
   EXPECT_EQ(r.feasible, r.violations.empty());
+}
+
+// Must-show 2, the rest: the arm starts elbow-down and grasps elbow-up, and it changes branch only between
+// waypoints Algorithm 2 inserted (an interpolated flip within the 0.2 rad steps, not a jump), with D <= eps_ew
+// there too (FeasibleScenario checks Eq. 12, the clearances and the speeds on every waypoint); the grasp pose
+// is reached.
+TEST(Planner, ObstacleAwareGraspingFlipsTheElbowThroughAlgorithm2) {
+  const Scenario scenario = load_scenario(kSource + "/scenarios/obstacle_aware_grasping.yaml");
+  const std::unique_ptr<Robot> robot = load_robot(scenario);
+  Planner planner(*robot);
+  const PlanResult r = planner.plan(*scenario.task);
+  ASSERT_TRUE(r.feasible) << (r.violations.empty() ? "" : r.violations.front());
+  const Path& path = r.path;
+  EXPECT_GT(path.front().q[2], 0.0) << "elbow-down start (q3 > 0 on this arm)";
+  int flips = 0, held = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if ((path[i].q[2] > 0.0) != (path[i - 1].q[2] > 0.0)) {
+      ++flips;
+      EXPECT_TRUE((path[i].flags | path[i - 1].flags) & kWaypointInserted)
+          << "the elbow changes branch between waypoints " << i - 1 << " and " << i
+          << ", neither inserted by Algorithm 2";
+    }
+    if (path[i].flags & kWaypointFixed) {
+      ++held;
+      EXPECT_LT(path[i].q[2], 0.0) << "elbow-up over the grasp window, waypoint " << i;
+      const Eigen::Isometry3d fk = robot->model().ee_pose_world(to_isometry(path[i].base), path[i].q);
+      EXPECT_LT((fk.translation() - scenario.task->fixed_poses[0].pose.translation()).norm(), 1e-9);
+    }
+  }
+  EXPECT_GE(flips, 1);
+  EXPECT_GE(held, 5);
+  EXPECT_LE(r.constraints.max_joint_step, 0.2 + 1e-9);
 }
 
 TEST(Planner, WarmStartContinuesFromTheRobotsStateAndHoldsIt) {

@@ -94,6 +94,32 @@ TEST(F3b, FeedforwardHoldsTheEeWhileTheChassisTurnsAndFeedbackAloneLags) {
   EXPECT_GT(without, 10.0 * with_ff);
 }
 
+// At the straight elbow (an elbow flip through full extension, as Algorithm 2 plans for obstacle-aware
+// grasping) the Jacobian's smallest singular value is ~3e-3: a pseudo-inverse damped only by pinv_damping
+// maps a 0.1 m/s chassis motion to tens of rad/s. The singularity damping keeps the feedforward's command
+// small there.
+TEST(F3b, FeedforwardStaysBoundedAtTheStraightElbow) {
+  Fixture f;
+  const auto* f3b = f.robot->find<Controller>("f3b");
+  f.q0[2] = 0.02;  // elbow almost straight
+  const Path path = hold_path(f, 1.0);
+  std::unique_ptr<Workspace> ws = f3b->make_workspace();
+  ASSERT_EQ(f3b->reset(view(path), *ws), Status::kOk);
+  ControllerInput in;
+  ControllerOutput out;
+  double largest = 0.0;
+  for (int k = 0; k < 20; ++k) {  // 20 ms: the chassis drives 2 mm along its x axis, the arm stays put
+    in.t = k * kDt;
+    in.world_T_chassis = chassis_at(in.t, 0.1, 0.0);
+    in.chassis_twist = chassis_twist(in.t, 0.1, 0.0);
+    in.q = f.q0;
+    in.qdot = JointVector::Zero(6);
+    f3b->tick(in, out, *ws);
+    largest = std::max(largest, out.qdot_command.cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(largest, 1.0) << "rad/s";
+}
+
 TEST(F3b, MovingReferenceIsFollowedNotCancelled) {
   Fixture f;
   const auto* f3b = f.robot->find<Controller>("f3b");
