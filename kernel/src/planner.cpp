@@ -1,6 +1,7 @@
 #include "emma/kernel/planner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -122,15 +123,38 @@ struct Planner::Impl {
     // whole arm around (a pi jump in q1 or q5) for a marginally better aligned elbow.
     constexpr std::uint32_t kKeep = kBranchShoulderLeft | kBranchWristFlip;
     const std::uint32_t reference_branch = branch & kKeep;
-    int safe = 0, best = -1;
-    bool best_keeps = false;
-    double best_alignment = -std::numeric_limits<double>::infinity();
     const auto clear = [&](const EnvelopePoint& p) {
       return field->distance(p.position) - p.radius > clearance(p.part);
+    };
+    // A branch's arm and EE points, the first of them (the arm's base) read first: the field changes by at
+    // most the distance travelled (1-Lipschitz), so when that point is clear of obstacles by more than the
+    // reach of every other point (plus their radii and clearances, plus two cells for the sampled field's
+    // interpolation), all of them are, and the other points are not read.
+    const double slack = 2.0 * field->bounds().resolution;
+    const auto arm_clear = [&](const EnvelopeSample& sample) {
+      int first = 0;
+      while (first < sample.count && sample.points[first].part == BodyPart::kBase) ++first;
+      if (first == sample.count) return true;
+      const Eigen::Vector3d& origin = sample.points[first].position;
+      double reach = 0.0;
+      for (int k = first; k < sample.count; ++k) {
+        const EnvelopePoint& p = sample.points[k];
+        if (p.part != BodyPart::kBase)
+          reach = std::max(reach, (p.position - origin).norm() + p.radius + clearance(p.part));
+      }
+      if (field->distance(origin) > reach + slack) return true;
+      for (int k = first; k < sample.count; ++k)
+        if (sample.points[k].part != BodyPart::kBase && !clear(sample.points[k])) return false;
+      return true;
     };
     // The chassis' points depend on its pose alone, the same for every branch: read once. A chassis too
     // close to an obstacle leaves no branch safe.
     int base_clear = -1;  // not read yet
+    // The safe branches' elbow midlines n_k and their origins (Fig. 4): compared only when some branch is
+    // unsafe.
+    int safe = 0;
+    std::array<int, kMaxIkSolutions> safe_branch{};
+    std::array<Eigen::Vector3d, kMaxIkSolutions> midline, midline_origin;
     for (int j = 0; j < solutions.count; ++j) {
       EnvelopeSample sample{points.data(), 0, {}, {}};
       if (envelope->sample(world_T_chassis, solutions.items[j].q, sample, *envelope_ws) != Status::kOk)
@@ -141,16 +165,24 @@ struct Planner::Impl {
           if (sample.points[k].part == BodyPart::kBase && !clear(sample.points[k])) base_clear = 0;
       }
       if (base_clear == 0) break;
-      bool ok = true;
-      for (int k = 0; k < sample.count && ok; ++k)
-        ok = sample.points[k].part == BodyPart::kBase || clear(sample.points[k]);
-      if (!ok) continue;
+      if (!arm_clear(sample)) continue;
+      safe_branch[safe] = j;
+      midline[safe] = sample.elbow_midline;
+      midline_origin[safe] = sample.midline_origin;
       ++safe;
+    }
+    if (safe == 0) return Safety::kUnsafe;
+    if (safe == solutions.count) return Safety::kAllSafe;
+    int best = -1;
+    bool best_keeps = false;
+    double best_alignment = -std::numeric_limits<double>::infinity();
+    for (int s = 0; s < safe; ++s) {
+      const int j = safe_branch[s];
       Eigen::Vector3d n_o = Eigen::Vector3d::Zero();
-      field->distance_and_gradient(sample.midline_origin, n_o);
+      field->distance_and_gradient(midline_origin[s], n_o);
       // cos(delta), both unit vectors. Of equals, the first wins: the one nearest the reference (ur_ik sorts
       // by distance to the seed).
-      const double alignment = sample.elbow_midline.dot(n_o);
+      const double alignment = midline[s].dot(n_o);
       const bool keeps = (solutions.items[j].branch & kKeep) == reference_branch;
       if ((keeps && !best_keeps) || (keeps == best_keeps && alignment > best_alignment + 1e-9)) {
         best_alignment = alignment;
@@ -158,8 +190,6 @@ struct Planner::Impl {
         best_keeps = keeps;
       }
     }
-    if (safe == 0) return Safety::kUnsafe;
-    if (safe == solutions.count) return Safety::kAllSafe;
     chosen = solutions.items[best].q;
     branch = solutions.items[best].branch;
     return Safety::kPartlySafe;
