@@ -212,6 +212,11 @@ TEST(Planner, ObstacleAwareGraspingFlipsTheElbowThroughAlgorithm2) {
   }
   EXPECT_GE(flips, 1);
   EXPECT_GE(held, 5);
+  // Algorithm 1: far from the platform every branch is safe; near it only some are (Line 14 chooses), and
+  // none of the final pass's waypoints is without a safe branch.
+  EXPECT_GT(r.avoidance.all_safe, 0);
+  EXPECT_GT(r.avoidance.partly_safe, 0);
+  EXPECT_EQ(r.avoidance.unsafe, 0);
   EXPECT_LE(r.constraints.max_joint_step, 0.2 + 1e-9);
 }
 
