@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace emma::costs {
 namespace {
@@ -97,11 +98,16 @@ EeChordClearance::EeChordClearance(const PluginContext& c)
     : samples_(static_cast<int>(c.parameters().get_int("samples"))),
       floor_(c.parameters().get_double("floor")),
       margin_(c.parameters().get_double("ee_margin")),
-      reach_(c.parameters().get_double("reach")) {}
+      reach_(c.parameters().get_double("reach")) {
+  if (!(reach_ > floor_))
+    throw std::runtime_error("reach (" + std::to_string(reach_) + " m) must exceed floor (" +
+                             std::to_string(floor_) + " m): the term fades out between them");
+}
 
 // (reach - d)^2 / (d reach^2) = (1/d - 1/reach)(1 - d/reach): 1/d near contact, like Eq. (16), and zero
-// with a zero slope at d = reach, so the Gauss-Newton model does not jump where a point leaves the band (a
-// plain 1/d - 1/reach cut-off there slowed warm replans from 8 to 73 LM steps). Writes d r / d d.
+// with a zero slope at d = reach, so the Gauss-Newton model does not jump where a point leaves the band (with
+// a plain 1/d - 1/reach cut-off, a warm replan of the grasping scenario took 73 LM steps instead of 24).
+// Writes d r / d d.
 double EeChordClearance::faded_barrier(double d, double& de_dd) const {
   de_dd = -(1.0 / (d * d) - 1.0 / (reach_ * reach_));
   return (reach_ - d) * (reach_ - d) / (d * reach_ * reach_);
