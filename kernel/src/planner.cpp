@@ -126,23 +126,29 @@ struct Planner::Impl {
     const auto clear = [&](const EnvelopePoint& p) {
       return field->distance(p.position) - p.radius > clearance(p.part);
     };
-    // A branch's arm and EE points, the first of them (the arm's base) read first: the field changes by at
-    // most the distance travelled (1-Lipschitz), so when that point is clear of obstacles by more than the
-    // reach of every other point (plus their radii and clearances, plus two cells for the sampled field's
-    // interpolation), all of them are, and the other points are not read.
-    const double slack = 2.0 * field->bounds().resolution;
+    // A branch's arm and EE points, the first of them (the arm's base) read first. The true distance
+    // changes by at most the distance travelled (1-Lipschitz) and the field is within a cell of it (the
+    // trilinear blend itself is not 1-Lipschitz within a cell), so when that point is clear of obstacles by
+    // more than the reach of every other point (plus their radii and clearances, plus two cells), all of them
+    // are, and the other points are not read. Not where a point leaves the map, whose outside answers
+    // `outside_distance`.
+    const FieldBounds map = field->bounds();
+    const double slack = 2.0 * map.resolution;
     const auto arm_clear = [&](const EnvelopeSample& sample) {
       int first = 0;
       while (first < sample.count && sample.points[first].part == BodyPart::kBase) ++first;
       if (first == sample.count) return true;
       const Eigen::Vector3d& origin = sample.points[first].position;
       double reach = 0.0;
+      bool inside = true;
       for (int k = first; k < sample.count; ++k) {
         const EnvelopePoint& p = sample.points[k];
-        if (p.part != BodyPart::kBase)
-          reach = std::max(reach, (p.position - origin).norm() + p.radius + clearance(p.part));
+        if (p.part == BodyPart::kBase) continue;
+        reach = std::max(reach, (p.position - origin).norm() + p.radius + clearance(p.part));
+        inside = inside && (p.position.array() >= map.min.array()).all() &&
+                 (p.position.array() <= map.max.array()).all();
       }
-      if (field->distance(origin) > reach + slack) return true;
+      if (inside && field->distance(origin) > reach + slack) return true;
       for (int k = first; k < sample.count; ++k)
         if (sample.points[k].part != BodyPart::kBase && !clear(sample.points[k])) return false;
       return true;
