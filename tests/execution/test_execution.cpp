@@ -1,6 +1,6 @@
 // The closed loop on the real plugins (tracked_plant, base_mpc, f3b): the paper's ablation ordering
-// (Sec. V-C, Table IV), the feedforward against a step in base velocity, the sensor-fault stop, and a planned
-// scenario executed within its success criteria.
+// (Sec. V-C, Table IV), the feedforward against a step in base velocity, the sensor-fault stop, and planned
+// scenarios executed within their success criteria.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -148,6 +148,27 @@ TEST(Execution, PayloadTransportRunsCollisionFreeAndRepeats) {
   ASSERT_EQ(again.samples.size(), run.samples.size());
   for (std::size_t k = 0; k < run.samples.size(); ++k)
     ASSERT_TRUE(again.samples[k].ee.matrix() == run.samples[k].ee.matrix()) << k;
+}
+
+// Paper Sec. IV-A closed loop: F3B carries the arm through the planned elbow flip at full extension (where
+// its pseudo-inverse needs the singularity damping) and holds the grasp window within the scenario's 2 cm.
+TEST(Execution, ObstacleAwareGraspingFlipsTheElbowAndHoldsTheGrasp) {
+  const Scenario scenario = load_scenario(kScenarios + "obstacle_aware_grasping.yaml");
+  const std::unique_ptr<Robot> robot = load_robot(scenario);
+  Planner planner(*robot);
+  const PlanResult plan = planner.plan(*scenario.task);
+  ASSERT_TRUE(plan.feasible);
+  const ExecutionSettings settings = scenario.execution ? *scenario.execution : ExecutionSettings{};
+  const RunResult run = run_closed_loop(*robot, plan.path, settings, settings.arm_controller, scenario.seed);
+  ASSERT_EQ(run.status, Status::kOk) << run.stop_reason;
+  EXPECT_LT(run.samples.back().q[2], 0.0) << "the arm ends elbow-up";
+  const CollisionValidator validator(robot->model(), *robot->world(), robot->manifest().clearances);
+  const RunMetrics m = compute_metrics(run, settings, &validator);
+  EXPECT_TRUE(m.collision_free) << m.first_collision;
+  EXPECT_GE(m.fixed_position_error_max, 0.0) << "the run passes the grasp window";
+  EXPECT_LT(m.fixed_position_error_max, settings.position_tolerance);
+  EXPECT_TRUE(m.success);
+  for (const std::string& f : m.failures) ADD_FAILURE() << f;
 }
 
 }  // namespace
