@@ -123,8 +123,12 @@ struct Planner::Impl {
     // whole arm around (a pi jump in q1 or q5) for a marginally better aligned elbow.
     constexpr std::uint32_t kKeep = kBranchShoulderLeft | kBranchWristFlip;
     const std::uint32_t reference_branch = branch & kKeep;
+    // A point at `distance` from the obstacles keeps its clearance (Table I) beyond its radius.
+    const auto keeps_clearance = [&](const EnvelopePoint& p, double distance) {
+      return distance - p.radius > clearance(p.part);
+    };
     const auto clear = [&](const EnvelopePoint& p) {
-      return field->distance(p.position) - p.radius > clearance(p.part);
+      return keeps_clearance(p, field->distance(p.position));
     };
     // A branch's arm and EE points, the first of them (the arm's base) read first. The true distance
     // changes by at most the distance travelled (1-Lipschitz) and the field is within a cell of it (the
@@ -148,8 +152,10 @@ struct Planner::Impl {
         inside = inside && (p.position.array() >= map.min.array()).all() &&
                  (p.position.array() <= map.max.array()).all();
       }
-      if (inside && field->distance(origin) > reach + slack) return true;
-      for (int k = first; k < sample.count; ++k)
+      const double origin_distance = field->distance(origin);
+      if (inside && origin_distance > reach + slack) return true;
+      if (!keeps_clearance(sample.points[first], origin_distance)) return false;
+      for (int k = first + 1; k < sample.count; ++k)
         if (sample.points[k].part != BodyPart::kBase && !clear(sample.points[k])) return false;
       return true;
     };

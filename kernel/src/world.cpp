@@ -36,14 +36,8 @@ void clip_to_slab(double p, double e, double lo, double hi, double& t0, double& 
   t1 = std::min(t1, std::max(a, b));
 }
 
-// Restricts [t0, t1] to the t where |(p + t * e).xy| <= r.
-void clip_to_disc(const Eigen::Vector3d& p, const Eigen::Vector3d& e, double r, double& t0, double& t1) {
-  const double a = e.x() * e.x() + e.y() * e.y(), b = p.x() * e.x() + p.y() * e.y(),
-               c = p.x() * p.x() + p.y() * p.y() - r * r;
-  if (a < 1e-12) {
-    if (c > 0.0) t1 = t0 - 1.0;
-    return;
-  }
+// Restricts [t0, t1] to the t where a t^2 + 2 b t + c <= 0, for a > 0.
+void clip_to_quadratic(double a, double b, double c, double& t0, double& t1) {
   const double discriminant = b * b - a * c;
   if (discriminant < -1e-9 * (b * b + std::abs(a * c))) {  // tangent within rounding: keep
     t1 = t0 - 1.0;
@@ -52,6 +46,17 @@ void clip_to_disc(const Eigen::Vector3d& p, const Eigen::Vector3d& e, double r, 
   const double root = std::sqrt(std::max(0.0, discriminant));
   t0 = std::max(t0, (-b - root) / a);
   t1 = std::min(t1, (-b + root) / a);
+}
+
+// Restricts [t0, t1] to the t where |(p + t * e).xy| <= r.
+void clip_to_disc(const Eigen::Vector3d& p, const Eigen::Vector3d& e, double r, double& t0, double& t1) {
+  const double a = e.x() * e.x() + e.y() * e.y(), b = p.x() * e.x() + p.y() * e.y(),
+               c = p.x() * p.x() + p.y() * p.y() - r * r;
+  if (a < 1e-12) {
+    if (c > 0.0) t1 = t0 - 1.0;
+    return;
+  }
+  clip_to_quadratic(a, b, c, t0, t1);
 }
 
 // An interval of t holding every t where the shape-frame point l0 + t * e is within `margin` of the shape
@@ -68,12 +73,7 @@ bool inside_interval(const WorldShape& s, double margin, Eigen::Vector3d l0, con
       break;
     case WorldShape::Type::kSphere: {
       const double r = s.size[0] + margin;
-      const double a = e.squaredNorm(), b = l0.dot(e), c = l0.squaredNorm() - r * r;
-      const double discriminant = b * b - a * c;
-      if (discriminant < -1e-9 * (b * b + std::abs(a * c))) return false;  // tangent within rounding: keep
-      const double root = std::sqrt(std::max(0.0, discriminant));
-      t0 = std::max(t0, (-b - root) / a);
-      t1 = std::min(t1, (-b + root) / a);
+      clip_to_quadratic(e.squaredNorm(), l0.dot(e), l0.squaredNorm() - r * r, t0, t1);
       break;
     }
     case WorldShape::Type::kCylinder:

@@ -82,7 +82,8 @@ class F3bWorkspace final : public Workspace {
   PathView path;
   JointVector q_des, error, error_rate, integral, qdot_ind, qdot_ind_rate;
   Twist twist = Twist::Zero();  // the measured chassis twist, filtered
-  // Unit estimate of the eigenvector of J J^T with the smallest eigenvalue (see the singularity damping).
+  // Unit estimate of the eigenvector of J J^T with the smallest eigenvalue (see the singularity damping),
+  // found on the first tick after a reset (started false).
   Eigen::Matrix<double, 6, 1> singular_direction;
   double last_t = 0.0;
   bool started = false;
@@ -133,7 +134,6 @@ class F3b final : public Controller {
     w.cursor.reset();
     for (JointVector* v : {&w.error_rate, &w.integral, &w.qdot_ind, &w.qdot_ind_rate}) v->setZero();
     w.q_des = reference[0].q;
-    w.singular_direction.setConstant(1.0 / std::sqrt(6.0));
     w.started = false;
     return Status::kOk;
   }

@@ -123,20 +123,38 @@ TEST(Execution, SensorNanStopsTheArmWithinOneTickAndKeepsTheLog) {
   }
 }
 
+// A scenario of scenarios/ planned and run closed loop with its execution section, as `emma run` does, and
+// measured under FCL at the executed poses.
+struct PlannedRun {
+  Scenario scenario;
+  std::unique_ptr<Robot> robot;
+  PlanResult plan;
+  ExecutionSettings settings;
+  RunResult run;
+  RunMetrics metrics;
+};
+
+PlannedRun plan_and_run(const std::string& file) {
+  PlannedRun r;
+  r.scenario = load_scenario(kScenarios + file);
+  r.robot = load_robot(r.scenario);
+  Planner planner(*r.robot);
+  r.plan = planner.plan(*r.scenario.task);
+  r.settings = r.scenario.execution ? *r.scenario.execution : ExecutionSettings{};
+  r.run = run_closed_loop(*r.robot, r.plan.path, r.settings, r.settings.arm_controller, r.scenario.seed);
+  const CollisionValidator validator(r.robot->model(), *r.robot->world(), r.robot->manifest().clearances);
+  r.metrics = compute_metrics(r.run, r.settings, &validator);
+  return r;
+}
+
 // The payload scenario (paper Sec. IV-D) planned and executed over its rugged terrain: collision-free under
 // FCL at the executed SE(3) poses, the EE within a few cm of its reference throughout, and repeatable.
 TEST(Execution, PayloadTransportRunsCollisionFreeAndRepeats) {
-  const Scenario scenario = load_scenario(kScenarios + "payload_transport.yaml");
-  const std::unique_ptr<Robot> robot = load_robot(scenario);
-  Planner planner(*robot);
-  const PlanResult plan = planner.plan(*scenario.task);
-  ASSERT_TRUE(plan.feasible);
-  const ExecutionSettings settings = scenario.execution ? *scenario.execution : ExecutionSettings{};
-  const RunResult run = run_closed_loop(*robot, plan.path, settings, settings.arm_controller, scenario.seed);
-  ASSERT_EQ(run.status, Status::kOk) << run.stop_reason;
-  EXPECT_NEAR(run.samples.back().t, plan.path.back().t + settings.settle, 1e-3);  // to the last tick
-  const CollisionValidator validator(robot->model(), *robot->world(), robot->manifest().clearances);
-  const RunMetrics m = compute_metrics(run, settings, &validator);
+  const PlannedRun r = plan_and_run("payload_transport.yaml");
+  ASSERT_TRUE(r.plan.feasible);
+  ASSERT_EQ(r.run.status, Status::kOk) << r.run.stop_reason;
+  EXPECT_NEAR(r.run.samples.back().t, r.plan.path.back().t + r.settings.settle, 1e-3);  // to the last tick
+  const RunMetrics& m = r.metrics;
   EXPECT_TRUE(m.collision_free) << m.first_collision;
   EXPECT_LT(m.position_error_max, 0.1);
   EXPECT_LT(m.position_error_mean, 0.03);
@@ -144,29 +162,23 @@ TEST(Execution, PayloadTransportRunsCollisionFreeAndRepeats) {
   for (const std::string& f : m.failures) ADD_FAILURE() << f;
   // Same seed, same run, to the bit.
   const RunResult again =
-      run_closed_loop(*robot, plan.path, settings, settings.arm_controller, scenario.seed);
-  ASSERT_EQ(again.samples.size(), run.samples.size());
-  for (std::size_t k = 0; k < run.samples.size(); ++k)
-    ASSERT_TRUE(again.samples[k].ee.matrix() == run.samples[k].ee.matrix()) << k;
+      run_closed_loop(*r.robot, r.plan.path, r.settings, r.settings.arm_controller, r.scenario.seed);
+  ASSERT_EQ(again.samples.size(), r.run.samples.size());
+  for (std::size_t k = 0; k < r.run.samples.size(); ++k)
+    ASSERT_TRUE(again.samples[k].ee.matrix() == r.run.samples[k].ee.matrix()) << k;
 }
 
 // Paper Sec. IV-A closed loop: F3B carries the arm through the planned elbow flip at full extension (where
 // its pseudo-inverse needs the singularity damping) and holds the grasp window within the scenario's 2 cm.
 TEST(Execution, ObstacleAwareGraspingFlipsTheElbowAndHoldsTheGrasp) {
-  const Scenario scenario = load_scenario(kScenarios + "obstacle_aware_grasping.yaml");
-  const std::unique_ptr<Robot> robot = load_robot(scenario);
-  Planner planner(*robot);
-  const PlanResult plan = planner.plan(*scenario.task);
-  ASSERT_TRUE(plan.feasible);
-  const ExecutionSettings settings = scenario.execution ? *scenario.execution : ExecutionSettings{};
-  const RunResult run = run_closed_loop(*robot, plan.path, settings, settings.arm_controller, scenario.seed);
-  ASSERT_EQ(run.status, Status::kOk) << run.stop_reason;
-  EXPECT_LT(run.samples.back().q[2], 0.0) << "the arm ends elbow-up";
-  const CollisionValidator validator(robot->model(), *robot->world(), robot->manifest().clearances);
-  const RunMetrics m = compute_metrics(run, settings, &validator);
+  const PlannedRun r = plan_and_run("obstacle_aware_grasping.yaml");
+  ASSERT_TRUE(r.plan.feasible);
+  ASSERT_EQ(r.run.status, Status::kOk) << r.run.stop_reason;
+  EXPECT_LT(r.run.samples.back().q[2], 0.0) << "the arm ends elbow-up";
+  const RunMetrics& m = r.metrics;
   EXPECT_TRUE(m.collision_free) << m.first_collision;
   EXPECT_GE(m.fixed_position_error_max, 0.0) << "the run passes the grasp window";
-  EXPECT_LT(m.fixed_position_error_max, settings.position_tolerance);
+  EXPECT_LT(m.fixed_position_error_max, r.settings.position_tolerance);
   EXPECT_TRUE(m.success);
   for (const std::string& f : m.failures) ADD_FAILURE() << f;
 }
