@@ -5,6 +5,7 @@
 #include <fcl/geometry/octree/octree.h>
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace emma {
@@ -167,6 +168,17 @@ struct CollisionValidator::Impl {
     }
   }
 
+  // What the checks of one call reuse: link poses and the robot's FCL objects.
+  struct Scratch {
+    RobotData data;
+    std::vector<std::unique_ptr<Object>> objects;  // one per robot shape
+    std::vector<int> link_row;                     // per link, its row in CollisionReport::links
+  };
+  Scratch make_scratch() const;
+  // Into `report` (its links only if per_link).
+  void check(const Eigen::Isometry3d& world_T_chassis, const JointVector& q, const std::array<double, 3>& below,
+             bool per_link, Scratch& scratch, CollisionReport& report) const;
+
   void add_world_object(std::unique_ptr<Object> object) {
     object->setUserData(&obstacles.back());
     object->computeAABB();
@@ -187,28 +199,54 @@ BodyPart CollisionValidator::part_of(int link) const {
 
 CollisionReport CollisionValidator::check(const Eigen::Isometry3d& world_T_chassis,
                                           const JointVector& q) const {
-  const Impl& m = *impl_;
+  constexpr double kAll = std::numeric_limits<double>::infinity();
+  Impl::Scratch scratch = impl_->make_scratch();
   CollisionReport report;
+  impl_->check(world_T_chassis, q, {kAll, kAll, kAll}, true, scratch, report);
+  return report;
+}
+
+CollisionValidator::Impl::Scratch CollisionValidator::Impl::make_scratch() const {
+  Scratch s{model.make_data(), {}, {}};
+  for (const RobotShape& shape : robot_shapes) s.objects.push_back(std::make_unique<Object>(shape.geometry));
+  return s;
+}
+
+// Distances are exact below `below[part]`; a link with nothing nearer gets that bound (and no nearest
+// obstacle). The broadphase and the AABB test in the callback skip the narrowphase (GJK, nearly all of the
+// time) for every pair whose AABBs are at least that far apart: their exact distance is no smaller.
+void CollisionValidator::Impl::check(const Eigen::Isometry3d& world_T_chassis, const JointVector& q,
+                                     const std::array<double, 3>& below, bool per_link, Scratch& scratch,
+                                     CollisionReport& report) const {
+  const Impl& m = *this;
+  report.collision = false;
+  report.pairs.clear();
+  report.links.clear();
   report.part_clearance.fill(std::numeric_limits<double>::infinity());
-  RobotData data = m.model.make_data();
-  m.model.link_poses(world_T_chassis, q, data);
-  std::vector<int> link_row(m.model.link_count(), -1);
+  m.model.link_poses(world_T_chassis, q, scratch.data);
+  std::vector<int>& link_row = scratch.link_row;
+  link_row.assign(m.model.link_count(), -1);
 
   struct DistanceQuery {
-    double best = std::numeric_limits<double>::infinity();
+    double best;
     const Object* nearest = nullptr;
   };
   struct CollisionQuery {
     const Object* robot = nullptr;
     std::vector<std::pair<const Object*, double>> hits;
   };
-  for (const RobotShape& shape : m.robot_shapes) {
-    Object object(shape.geometry, to_fcl(data.link_poses[shape.link] * shape.link_T_shape));
+  for (std::size_t k = 0; k < m.robot_shapes.size(); ++k) {
+    const RobotShape& shape = m.robot_shapes[k];
+    Object& object = *scratch.objects[k];
+    object.setTransform(to_fcl(scratch.data.link_poses[shape.link] * shape.link_T_shape));
     object.computeAABB();
     DistanceQuery dq;
+    dq.best = below[static_cast<int>(m.parts[shape.link])];
     const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(m.manager).distance(
         &object, &dq, [](Object* a, Object* b, void* user, double& dist) {
           auto* query = static_cast<DistanceQuery*>(user);
+          dist = query->best;
+          if (a->getAABB().distance(b->getAABB()) >= query->best) return false;
           fcl::DistanceRequestd request;
           // FCL 0.7's libccd GJK returned 0.346 m for two boxes 0.2 m apart (a track and a wall, test
           // BoxLinkSeparatedTouchingPenetrating); its own GJK gets them right.
@@ -244,6 +282,9 @@ CollisionReport CollisionValidator::check(const Eigen::Isometry3d& world_T_chass
       }
       report.collision = report.collision || !cq.hits.empty();
     }
+    double& part = report.part_clearance[static_cast<int>(m.parts[shape.link])];
+    part = std::min(part, dq.best);
+    if (!per_link) continue;
     int& row = link_row[shape.link];
     if (row < 0) {
       row = static_cast<int>(report.links.size());
@@ -255,10 +296,7 @@ CollisionReport CollisionValidator::check(const Eigen::Isometry3d& world_T_chass
       lc.distance = dq.best;
       lc.nearest_obstacle = dq.nearest != nullptr ? obstacle_name(dq.nearest) : "";
     }
-    double& part = report.part_clearance[static_cast<int>(m.parts[shape.link])];
-    part = std::min(part, dq.best);
   }
-  return report;
 }
 
 PathValidation CollisionValidator::validate(const Path& path) const {
@@ -279,8 +317,15 @@ PathValidation CollisionValidator::validate_states(const std::vector<Eigen::Isom
   v.min_clearance.fill(std::numeric_limits<double>::infinity());
   v.min_clearance_at.fill(-1);
   const double required[3] = {impl_->clearances.base, impl_->clearances.arm, impl_->clearances.end_effector};
+  Impl::Scratch scratch = impl_->make_scratch();
+  CollisionReport r;
   for (std::size_t i = 0; i < chassis.size(); ++i) {
-    const CollisionReport r = check(chassis[i], q[i]);
+    // A part's distance matters only below its minimum so far and its clearance (it can lower the minimum
+    // or break the clearance); above both, "at least that" gives the same validation, with most of the
+    // narrowphase skipped. The floor keeps contact detectable once a minimum and a clearance are both 0.
+    std::array<double, 3> below;
+    for (int part = 0; part < 3; ++part) below[part] = std::max({v.min_clearance[part], required[part], 1e-9});
+    impl_->check(chassis[i], q[i], below, false, scratch, r);
     std::string reason;
     if (r.collision) {
       v.collision_free = false;

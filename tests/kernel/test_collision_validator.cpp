@@ -2,6 +2,8 @@
 // of link geometry (box, cylinder, sphere), against primitives and against terrain occupancy (octree).
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "emma/kernel/collision_validator.hpp"
 #include "emma/kernel/errors.hpp"
 
@@ -154,6 +156,69 @@ TEST(CollisionValidator, PathReportsTheFirstViolationAndClearancePerPart) {
   EXPECT_EQ(r.min_clearance_at[static_cast<int>(BodyPart::kBase)], 3);
   EXPECT_EQ(r.min_clearance[static_cast<int>(BodyPart::kBase)], 0.0);
   EXPECT_GT(r.min_clearance[static_cast<int>(BodyPart::kEndEffector)], 0.0);
+}
+
+// validate() reads only the distances that can lower a part's minimum or break its clearance (the rest are
+// skipped on their AABBs); the result must be what every sample's full check() gives: the minimum per part,
+// where it is, the first violation and the first collision. A random walk among boxes and spheres, with
+// contacts along it.
+TEST(CollisionValidator, PathValidationEqualsTheFullCheckAtEverySample) {
+  const RobotModel m = ur5e();
+  World w = empty_world();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> xy(-2.5, 2.5), z(0.2, 1.5), size(0.1, 0.6), angle(-M_PI, M_PI);
+  for (int k = 0; k < 12; ++k) {
+    WorldShape box;
+    box.type = WorldShape::Type::kBox;
+    box.name = "box " + std::to_string(k);
+    box.size = {size(rng), size(rng), size(rng)};
+    box.pose = make_pose({xy(rng), xy(rng), z(rng)}, {angle(rng), angle(rng), angle(rng)});
+    w.shapes.push_back(box);
+    w.shapes.push_back(sphere_at({xy(rng), xy(rng), z(rng)}, 0.5 * size(rng), "ball " + std::to_string(k)));
+  }
+  const Clearances clearances{0.2, 0.1, 0.05};
+  const CollisionValidator v(m, w, clearances);
+  Path path(120);
+  Pose2 base{-2.0, -2.0, 0.3};
+  JointVector q = kUp;
+  for (Waypoint& p : path) {
+    base.x += 0.04 * std::cos(base.yaw);
+    base.y += 0.04 * std::sin(base.yaw);
+    base.yaw += 0.05 * angle(rng) / M_PI;
+    for (int j = 0; j < 6; ++j) q[j] += 0.05 * angle(rng) / M_PI;
+    p.base = base;
+    p.q = q;
+  }
+  const PathValidation r = v.validate(path);
+
+  std::array<double, 3> min_clearance;
+  min_clearance.fill(HUGE_VAL);
+  std::array<int, 3> at{-1, -1, -1};
+  int first_violation = -1, first_collision = -1, violations = 0;
+  const double required[3] = {clearances.base, clearances.arm, clearances.end_effector};
+  for (int i = 0; i < static_cast<int>(path.size()); ++i) {
+    const CollisionReport c = v.check(to_isometry(path[i].base), path[i].q);
+    bool violated = c.collision;
+    if (c.collision && first_collision < 0) first_collision = i;
+    for (int part = 0; part < 3; ++part) {
+      if (c.part_clearance[part] < min_clearance[part] - 1e-12) {
+        min_clearance[part] = c.part_clearance[part];
+        at[part] = i;
+      }
+      violated = violated || c.part_clearance[part] < required[part];
+    }
+    if (violated && first_violation < 0) first_violation = i;
+    violations += violated;
+  }
+  ASSERT_GT(violations, 0);  // the walk must exercise the violation bookkeeping
+  ASSERT_GE(first_collision, 0);
+  EXPECT_EQ(r.first_violation, first_violation);
+  EXPECT_EQ(r.first_collision, first_collision);
+  EXPECT_FALSE(r.collision_free);
+  for (int part = 0; part < 3; ++part) {
+    EXPECT_NEAR(r.min_clearance[part], min_clearance[part], 1e-12) << body_part_name(BodyPart(part));
+    EXPECT_EQ(r.min_clearance_at[part], at[part]) << body_part_name(BodyPart(part));
+  }
 }
 
 TEST(CollisionValidator, PartsFollowTheChain) {
