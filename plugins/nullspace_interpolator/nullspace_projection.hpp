@@ -4,6 +4,7 @@
 // tests can check the derivation by finite differences; everything here is inline and allocation-free.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
@@ -68,15 +69,25 @@ inline ConstraintJacobian plane_rows(const Jacobian& base_jacobian) {
 // Minimum-norm solution x of A x = b for an r x k matrix A (r <= 4) via the r x r Gram matrix A A^T,
 // truncating directions whose singular value is below rank_tolerance (rank deficiency: those constraint
 // directions cannot be moved by the joints to first order, so they are dropped rather than amplified).
+//
+// Nearly always nothing is truncated, and a Cholesky solve gives the same x at a fifth of the eigen-solve's
+// cost (Algorithm 2 calls this a few times per inserted waypoint). It is taken when it proves every
+// eigenvalue above the floor: lambda_min = 1 / |G^-1|_2 >= 1 / |L^-1|_F^2 for G = L L^T. Otherwise (near a
+// rank loss) the eigen-decomposition decides what to drop.
 inline JointVector min_norm_solve(const ConstraintJacobian& a, const ConstraintVector& b,
                                   double rank_tolerance) {
   using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxConstraintRows,
                              kMaxConstraintRows>;
   const Gram gram = a * a.transpose();
+  const double floor = rank_tolerance * rank_tolerance;
+  const Eigen::LLT<Gram> llt(gram);
+  if (llt.info() == Eigen::Success) {
+    const Gram inverse_factor = llt.matrixL().solve(Gram::Identity(gram.rows(), gram.cols()));
+    if (inverse_factor.squaredNorm() * floor < 1.0) return a.transpose() * llt.solve(b);
+  }
   const Eigen::SelfAdjointEigenSolver<Gram> eig(gram);
   const ConstraintVector& mu = eig.eigenvalues();
   const Gram& v = eig.eigenvectors();
-  const double floor = rank_tolerance * rank_tolerance;
   ConstraintVector y = v.transpose() * b;
   for (int k = 0; k < y.size(); ++k) y[k] = mu[k] > floor ? y[k] / mu[k] : 0.0;
   return a.transpose() * (v * y);

@@ -146,6 +146,38 @@ TEST(NullspaceProjection, BaseJacobianMatchesFiniteDifferences) {
 }
 
 // Eq. (18)-(21): a step eps * P v moves the base's z, roll, pitch at O(eps^2) only, x, y, yaw at O(eps).
+// min_norm_solve's two ways (Cholesky where every direction is kept, the eigen-decomposition near a rank
+// loss) against the truncated SVD pseudo-inverse: full-rank rows, a repeated row, and a row 1e-8 of another.
+TEST(NullspaceProjection, MinimumNormSolveIsTheTruncatedPseudoInverse) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double tolerance = 1e-6;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int rows = 3 + trial % 2;
+    nullspace::ConstraintJacobian a(rows, 6);
+    nullspace::ConstraintVector b(rows);
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < 6; ++c) a(r, c) = n(rng);
+      b[r] = n(rng);
+    }
+    const int kind = trial % 3;  // 0 full rank, 1 a repeated row, 2 a row nearly parallel to another
+    if (kind == 1) a.row(rows - 1) = a.row(0);
+    if (kind == 2) a.row(rows - 1) = a.row(0) + 1e-8 * a.row(1);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(a), Eigen::ComputeThinU | Eigen::ComputeThinV);
+    Eigen::VectorXd y = svd.matrixU().transpose() * Eigen::VectorXd(b);
+    for (int k = 0; k < y.size(); ++k) {
+      const double sigma = svd.singularValues()[k];
+      y[k] = sigma > tolerance ? y[k] / sigma : 0.0;
+    }
+    const Eigen::VectorXd expected = svd.matrixV() * y;
+    const JointVector x = nullspace::min_norm_solve(a, b, tolerance);
+    ASSERT_LE((x - expected).norm(), 1e-8 * std::max(1.0, expected.norm())) << "trial " << trial;
+    if (kind == 0) {
+      EXPECT_LE((a * x - b).norm(), 1e-9) << "trial " << trial;
+    }
+  }
+}
+
 TEST(NullspaceProjection, ProjectedStepLeavesThePlaneOnlyAtSecondOrder) {
   const Loaded l = load();
   const RobotModel& m = l.robot->model();
