@@ -1,5 +1,5 @@
-// The planner end to end on the paper's four scenarios (plan from the task, FCL validation excluded: it is
-// reported apart), with the time of each stage as counters; and the warm start of a running robot (replan
+// The planner end to end on the paper's four scenarios, FCL validation of the planned path included, with
+// the time of each stage as counters: planned from the task, and the warm start of a running robot (replan
 // from the previous solution after a 5 cm drift).
 #include <benchmark/benchmark.h>
 
@@ -37,6 +37,7 @@ void report(benchmark::State& state, const emma::PlanResult& r) {
   state.counters["avoidance_ms"] = 1e3 * t.avoidance;
   state.counters["optimisation_ms"] = 1e3 * t.optimisation;
   state.counters["interpolation_ms"] = 1e3 * t.interpolation;
+  state.counters["validation_ms"] = 1e3 * t.validation;
   state.counters["feasible"] = r.feasible;
 }
 
@@ -44,19 +45,10 @@ void BM_Plan(benchmark::State& state, const std::string& name) {
   Loaded& l = loaded(name);
   emma::PlanResult r;
   for (auto _ : state) {
-    r = l.planner->plan(*l.scenario.task, false);
+    r = l.planner->plan(*l.scenario.task);
     benchmark::DoNotOptimize(r.path.data());
   }
   report(state, r);
-}
-
-void BM_Validate(benchmark::State& state, const std::string& name) {
-  Loaded& l = loaded(name);
-  const emma::PlanResult planned = l.planner->plan(*l.scenario.task, false);
-  const emma::CollisionValidator validator(l.robot->model(), *l.robot->world(),
-                                           l.robot->manifest().clearances);
-  for (auto _ : state) benchmark::DoNotOptimize(validator.validate(planned.path));
-  state.counters["waypoints"] = static_cast<double>(planned.path.size());
 }
 
 void BM_Replan(benchmark::State& state, const std::string& name) {
@@ -67,7 +59,7 @@ void BM_Replan(benchmark::State& state, const std::string& name) {
   drifted.y += 0.05;
   emma::PlanResult r;
   for (auto _ : state) {
-    r = l.planner->replan(*l.scenario.task, first.path, drifted, now.q, false);
+    r = l.planner->replan(*l.scenario.task, first.path, drifted, now.q);
     benchmark::DoNotOptimize(r.path.data());
   }
   report(state, r);
@@ -79,8 +71,6 @@ const char* const kScenarios[] = {"obstacle_aware_grasping", "grasping_during_lo
 const bool kRegistered = [] {
   for (const char* s : kScenarios) {
     benchmark::RegisterBenchmark((std::string("BM_Plan/") + s).c_str(), BM_Plan, std::string(s))
-        ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark((std::string("BM_Validate/") + s).c_str(), BM_Validate, std::string(s))
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark((std::string("BM_Replan/") + s).c_str(), BM_Replan, std::string(s))
         ->Unit(benchmark::kMillisecond);
