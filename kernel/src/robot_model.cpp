@@ -79,6 +79,39 @@ inline void rotate_columns(Eigen::Matrix3d& r, int a, int b, double c, double s)
   r.col(b) = c * cb - s * ca;
 }
 
+// r <- r * m, written out: Eigen's generic 3x3 product costs about twice the instructions here.
+inline void post_multiply(Eigen::Matrix3d& r, const Eigen::Matrix3d& m) {
+  const Eigen::Vector3d c0 = r.col(0), c1 = r.col(1), c2 = r.col(2);
+  r.col(0) = c0 * m(0, 0) + c1 * m(1, 0) + c2 * m(2, 0);
+  r.col(1) = c0 * m(0, 1) + c1 * m(1, 1) + c2 * m(2, 1);
+  r.col(2) = c0 * m(0, 2) + c1 * m(1, 2) + c2 * m(2, 2);
+}
+
+// The angle whose sine and cosine rotate_about takes: negated about a negative coordinate axis.
+inline double signed_angle(int axis_kind, double angle) {
+  return axis_kind >= 3 && axis_kind < 6 ? -angle : angle;
+}
+
+// r <- r * Rot(axis, angle), axis_kind from classify_axis; c and s are the cosine and sine of
+// signed_angle(axis_kind, angle).
+inline void rotate_about(Eigen::Matrix3d& r, int axis_kind, const Eigen::Vector3d& axis, double angle, double c,
+                         double s) {
+  switch (axis_kind % 3 + (axis_kind == 6 ? 3 : 0)) {
+    case 0:
+      rotate_columns(r, 1, 2, c, s);
+      break;  // about x
+    case 1:
+      rotate_columns(r, 2, 0, c, s);
+      break;  // about y
+    case 2:
+      rotate_columns(r, 0, 1, c, s);
+      break;  // about z
+    default:
+      r = r * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+      break;
+  }
+}
+
 }  // namespace
 
 RobotModel RobotModel::from_urdf_file(const std::string& path, const std::string& chassis_link,
@@ -320,20 +353,14 @@ void RobotModel::chain_fk(const JointVector& q, Eigen::Matrix3d& r_out, Eigen::V
   double sines[kMaxDof];
   double cosines[kMaxDof];
   for (int k = 0; k < n; ++k) {
-    const int kind = segments_[k].axis_kind;
-    sin_cos(kind >= 3 && kind < 6 ? -q[k] : q[k], sines[k], cosines[k]);
+    sin_cos(signed_angle(segments_[k].axis_kind, q[k]), sines[k], cosines[k]);
   }
   r.setIdentity();
   p.setZero();
   for (int k = 0; k < n; ++k) {
     const Segment& s = segments_[k];
     p += r * s.pre_translation;
-    // r = r * pre_rotation, written out: Eigen's generic 3x3 product costs about twice the instructions here.
-    const Eigen::Matrix3d& m = s.pre_rotation;
-    const Eigen::Vector3d c0 = r.col(0), c1 = r.col(1), c2 = r.col(2);
-    r.col(0) = c0 * m(0, 0) + c1 * m(1, 0) + c2 * m(2, 0);
-    r.col(1) = c0 * m(0, 1) + c1 * m(1, 1) + c2 * m(2, 1);
-    r.col(2) = c0 * m(0, 2) + c1 * m(1, 2) + c2 * m(2, 2);
+    post_multiply(r, s.pre_rotation);
     if constexpr (kWithJacobian) {
       axes.col(k).noalias() = r * s.axis;
       origins.col(k) = p;
@@ -342,22 +369,7 @@ void RobotModel::chain_fk(const JointVector& q, Eigen::Matrix3d& r_out, Eigen::V
       p.noalias() += r * (s.axis * q[k]);
       continue;
     }
-    const double c = cosines[k];
-    const double sn = sines[k];
-    switch (s.axis_kind % 3 + (s.axis_kind == 6 ? 3 : 0)) {
-      case 0:
-        rotate_columns(r, 1, 2, c, sn);
-        break;  // about x
-      case 1:
-        rotate_columns(r, 2, 0, c, sn);
-        break;  // about y
-      case 2:
-        rotate_columns(r, 0, 1, c, sn);
-        break;  // about z
-      default:
-        r = r * Eigen::AngleAxisd(q[k], s.axis).toRotationMatrix();
-        break;
-    }
+    rotate_about(r, s.axis_kind, s.axis, q[k], cosines[k], sines[k]);
   }
   p.noalias() += r * tip_translation_;
   r = r * tip_rotation_;
@@ -430,15 +442,34 @@ RobotData RobotModel::make_data() const {
 void RobotModel::link_poses(const Eigen::Isometry3d& world_T_chassis, const JointVector& q,
                             RobotData& data) const noexcept {
   const Eigen::Isometry3d world_T_root = world_T_chassis * root_T_chassis_.inverse();
+  // Rotation and translation apart, with the chain joints' axis kinds: the generic Isometry products (4 x 4
+  // affine) and angle-axis conversions cost twice as much, and every envelope sample and FCL check calls this.
   for (int l = 0; l < link_count(); ++l) {  // parents precede children
     const LinkInfo& link = links_[l];
+    Eigen::Isometry3d& out = data.link_poses[l];
     if (link.parent_link < 0) {
-      data.link_poses[l] = world_T_root;
+      out = world_T_root;
       continue;
     }
     const JointInfo& j = tree_joints_[link.parent_joint];
-    const double value = link.chain_joint >= 0 ? q[link.chain_joint] : 0.0;
-    data.link_poses[l] = data.link_poses[link.parent_link] * j.origin * joint_motion(j, value);
+    const Eigen::Isometry3d& parent = data.link_poses[link.parent_link];
+    Eigen::Matrix3d r = parent.linear();
+    Eigen::Vector3d p = parent.translation() + r * j.origin.translation();
+    post_multiply(r, j.origin.linear());
+    if (link.chain_joint >= 0) {  // joints off the chain are held at 0
+      const Segment& s = segments_[link.chain_joint];
+      const double value = q[link.chain_joint];
+      if (s.prismatic) {
+        p += r * (s.axis * value);
+      } else {
+        double sn = 0.0, c = 1.0;
+        sin_cos(signed_angle(s.axis_kind, value), sn, c);
+        rotate_about(r, s.axis_kind, s.axis, value, c, sn);
+      }
+    }
+    out.linear() = r;
+    out.translation() = p;
+    out.makeAffine();
   }
 }
 

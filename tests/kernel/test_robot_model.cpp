@@ -128,6 +128,14 @@ TEST_P(ArmModel, WorldAndChassisFramesComposeTheMount) {
     EXPECT_LE((data.link_poses[m.ee_link()].matrix() - expected.matrix()).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LE((data.link_poses[m.chassis_link()].matrix() - world_T_chassis.matrix()).cwiseAbs().maxCoeff(),
               1e-12);
+    // And every link with link_pose's plain walk (Isometry products, angle-axis joint motions).
+    for (int l = 0; l < m.link_count(); ++l) {
+      EXPECT_LE((data.link_poses[l].matrix() - (world_T_chassis * m.link_pose(l, q)).matrix())
+                    .cwiseAbs()
+                    .maxCoeff(),
+                1e-12)
+          << m.links()[l].name;
+    }
     EXPECT_LE(
         ((world_T_chassis * m.link_pose(m.ee_link(), q)).matrix() - expected.matrix()).cwiseAbs().maxCoeff(),
         1e-12);
@@ -199,6 +207,15 @@ TEST(RobotModel, GeneralAxesPrismaticAndFixedJointsMatchTreeWalkAndFiniteDiffere
   for (int k = 0; k < 200; ++k) {
     const JointVector q = random_q(rng, 3, 1.0);
     EXPECT_LE((m.fk(q).matrix() - m.link_pose(m.ee_link(), q).matrix()).cwiseAbs().maxCoeff(), 1e-12);
+    const Eigen::Isometry3d world_T_root = make_pose({0.4, -0.3, 0.2}, {0.1, 0.2, -0.7});
+    RobotData data = m.make_data();
+    m.link_poses(world_T_root, q, data);
+    for (int l = 0; l < m.link_count(); ++l) {
+      EXPECT_LE(
+          (data.link_poses[l].matrix() - (world_T_root * m.link_pose(l, q)).matrix()).cwiseAbs().maxCoeff(),
+          1e-12)
+          << m.links()[l].name;
+    }
     const Jacobian j = m.jacobian(q);
     for (int c = 0; c < 3; ++c) {
       JointVector plus = q, minus = q;
