@@ -1,3 +1,4 @@
+find_package(Threads REQUIRED)
 add_library(emma_kernel SHARED
   src/collision_validator.cpp
   src/errors.cpp
@@ -23,7 +24,7 @@ target_include_directories(emma_kernel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(emma_kernel
   PUBLIC emma_interfaces spdlog::spdlog
-  PRIVATE emma_warnings yaml-cpp urdfdom::urdfdom_model octomap fcl ${CMAKE_DL_LIBS})
+  PRIVATE emma_warnings yaml-cpp urdfdom::urdfdom_model octomap fcl Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(emma_kernel PROPERTIES OUTPUT_NAME emma_kernel EXPORT_NAME kernel
                                              VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 install(TARGETS emma_kernel EXPORT emmaTargets

@@ -34,9 +34,11 @@ void report(benchmark::State& state, const emma::PlanResult& r) {
   state.counters["waypoints"] = static_cast<double>(r.path.size());
   state.counters["iterations"] = r.solver_iterations;
   state.counters["rounds"] = r.optimisation_rounds;
+  state.counters["initial_ms"] = 1e3 * t.initial;
   state.counters["avoidance_ms"] = 1e3 * t.avoidance;
   state.counters["optimisation_ms"] = 1e3 * t.optimisation;
   state.counters["interpolation_ms"] = 1e3 * t.interpolation;
+  state.counters["timing_ms"] = 1e3 * t.timing;
   state.counters["validation_ms"] = 1e3 * t.validation;
   state.counters["feasible"] = r.feasible;
 }

@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <limits>
+#include <thread>
+
+#include "emma/kernel/two_threads.hpp"
 
 namespace emma {
 namespace {
@@ -175,6 +178,9 @@ struct CollisionValidator::Impl {
     std::vector<int> link_row;                     // per link, its row in CollisionReport::links
   };
   Scratch make_scratch() const;
+  // Waypoints [begin, end) of validate_states.
+  PathValidation validate_range(const std::vector<Eigen::Isometry3d>& chassis, const std::vector<JointVector>& q,
+                                int begin, int end) const;
   // Into `report` (its links only if per_link).
   void check(const Eigen::Isometry3d& world_T_chassis, const JointVector& q, const std::array<double, 3>& below,
              bool per_link, Scratch& scratch, CollisionReport& report) const;
@@ -313,32 +319,64 @@ PathValidation CollisionValidator::validate(const Path& path) const {
 
 PathValidation CollisionValidator::validate_states(const std::vector<Eigen::Isometry3d>& chassis,
                                                    const std::vector<JointVector>& q) const {
+  // The two halves of the path on the two cores, each validated exactly (below), then merged in path order:
+  // the same result as one pass. Short paths stay on this thread (a thread start costs ~50 us).
+  const int count = static_cast<int>(chassis.size());
+  if (count < 64 || std::thread::hardware_concurrency() < 2) return impl_->validate_range(chassis, q, 0, count);
+  PathValidation half[2];
+  for_two_halves(count, [&](int begin, int end) {
+    half[begin == 0 ? 0 : 1] = impl_->validate_range(chassis, q, begin, end);
+  });
+  PathValidation& v = half[0];
+  const PathValidation& later = half[1];
+  v.collision_free = v.collision_free && later.collision_free;
+  v.clearances_respected = v.clearances_respected && later.clearances_respected;
+  if (v.first_violation < 0) {
+    v.first_violation = later.first_violation;
+    v.first_violation_reason = later.first_violation_reason;
+  }
+  if (v.first_collision < 0) {
+    v.first_collision = later.first_collision;
+    v.first_collision_reason = later.first_collision_reason;
+  }
+  for (int part = 0; part < 3; ++part) {
+    if (later.min_clearance[part] < v.min_clearance[part]) {  // a tie keeps the earlier waypoint
+      v.min_clearance[part] = later.min_clearance[part];
+      v.min_clearance_at[part] = later.min_clearance_at[part];
+    }
+  }
+  return v;
+}
+
+PathValidation CollisionValidator::Impl::validate_range(const std::vector<Eigen::Isometry3d>& chassis,
+                                                        const std::vector<JointVector>& q, int begin,
+                                                        int end) const {
   PathValidation v;
   v.min_clearance.fill(std::numeric_limits<double>::infinity());
   v.min_clearance_at.fill(-1);
-  const double required[3] = {impl_->clearances.base, impl_->clearances.arm, impl_->clearances.end_effector};
-  Impl::Scratch scratch = impl_->make_scratch();
+  const double required[3] = {clearances.base, clearances.arm, clearances.end_effector};
+  Scratch scratch = make_scratch();
   CollisionReport r;
-  for (std::size_t i = 0; i < chassis.size(); ++i) {
+  for (int i = begin; i < end; ++i) {
     // A part's distance matters only below its minimum so far and its clearance (it can lower the minimum
     // or break the clearance); above both, "at least that" gives the same validation, with most of the
     // narrowphase skipped. The floor keeps contact detectable once a minimum and a clearance are both 0.
     std::array<double, 3> below;
     for (int part = 0; part < 3; ++part) below[part] = std::max({v.min_clearance[part], required[part], 1e-9});
-    impl_->check(chassis[i], q[i], below, false, scratch, r);
+    check(chassis[i], q[i], below, false, scratch, r);
     std::string reason;
     if (r.collision) {
       v.collision_free = false;
       reason = "collision: " + r.pairs.front().link + " with " + r.pairs.front().obstacle;
       if (v.first_collision < 0) {
-        v.first_collision = static_cast<int>(i);
+        v.first_collision = i;
         v.first_collision_reason = reason;
       }
     }
     for (int part = 0; part < 3; ++part) {
       if (r.part_clearance[part] < v.min_clearance[part]) {
         v.min_clearance[part] = r.part_clearance[part];
-        v.min_clearance_at[part] = static_cast<int>(i);
+        v.min_clearance_at[part] = i;
       }
       if (r.part_clearance[part] < required[part]) {
         v.clearances_respected = false;
@@ -350,7 +388,7 @@ PathValidation CollisionValidator::validate_states(const std::vector<Eigen::Isom
       }
     }
     if (!reason.empty() && v.first_violation < 0) {
-      v.first_violation = static_cast<int>(i);
+      v.first_violation = i;
       v.first_violation_reason = reason;
     }
   }

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "two_threads.hpp"
+#include "emma/kernel/two_threads.hpp"
 
 namespace emma::edt {
 namespace {

@@ -32,7 +32,7 @@
 #include "emma/kernel/log.hpp"
 #include "emma/kernel/world.hpp"
 #include "emma/plugin_export.hpp"
-#include "two_threads.hpp"
+#include "emma/kernel/two_threads.hpp"
 
 namespace emma {
 namespace {

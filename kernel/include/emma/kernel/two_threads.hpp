@@ -1,4 +1,5 @@
-// The field's grid passes split over the machine's two cores (the build-time target of issue 4 assumes both).
+// Work split over the machine's two cores: the field's grid passes (the build-time target of issue 4 assumes
+// both) and path validation.
 #pragma once
 
 #include <thread>
