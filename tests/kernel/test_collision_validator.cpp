@@ -159,9 +159,43 @@ TEST(CollisionValidator, PathReportsTheFirstViolationAndClearancePerPart) {
 }
 
 // validate() reads only the distances that can lower a part's minimum or break its clearance (the rest are
-// skipped on their AABBs); the result must be what every sample's full check() gives: the minimum per part,
-// where it is, the first violation and the first collision. A random walk among boxes and spheres, with
-// contacts along it.
+// skipped on their AABBs), and splits a long path over two threads; the result must be what every sample's
+// full check() gives: the minimum per part, where it is, the first violation and the first collision.
+void expect_same_as_full_checks(const CollisionValidator& v, const Path& path, const Clearances& clearances,
+                                int& first_violation, int& first_collision) {
+  const PathValidation r = v.validate(path);
+  std::array<double, 3> min_clearance;
+  min_clearance.fill(HUGE_VAL);
+  std::array<int, 3> at{-1, -1, -1};
+  first_violation = first_collision = -1;
+  const double required[3] = {clearances.base, clearances.arm, clearances.end_effector};
+  bool shortfall = false;  // some part below its clearance somewhere
+  for (int i = 0; i < static_cast<int>(path.size()); ++i) {
+    const CollisionReport c = v.check(to_isometry(path[i].base), path[i].q);
+    bool violated = c.collision;
+    if (c.collision && first_collision < 0) first_collision = i;
+    for (int part = 0; part < 3; ++part) {
+      if (c.part_clearance[part] < min_clearance[part] - 1e-12) {
+        min_clearance[part] = c.part_clearance[part];
+        at[part] = i;
+      }
+      shortfall = shortfall || c.part_clearance[part] < required[part];
+      violated = violated || c.part_clearance[part] < required[part];
+    }
+    if (violated && first_violation < 0) first_violation = i;
+  }
+  EXPECT_EQ(r.first_violation, first_violation);
+  EXPECT_EQ(r.first_collision, first_collision);
+  EXPECT_EQ(r.collision_free, first_collision < 0);
+  EXPECT_EQ(r.clearances_respected, !shortfall);
+  for (int part = 0; part < 3; ++part) {
+    EXPECT_NEAR(r.min_clearance[part], min_clearance[part], 1e-12) << body_part_name(BodyPart(part));
+    EXPECT_EQ(r.min_clearance_at[part], at[part]) << body_part_name(BodyPart(part));
+  }
+}
+
+// A random walk among boxes and spheres, in contact from its start; and a straight drive towards a wall
+// that breaks the clearances only in the second half of the path (the second thread's).
 TEST(CollisionValidator, PathValidationEqualsTheFullCheckAtEverySample) {
   const RobotModel m = ur5e();
   World w = empty_world();
@@ -178,10 +212,10 @@ TEST(CollisionValidator, PathValidationEqualsTheFullCheckAtEverySample) {
   }
   const Clearances clearances{0.2, 0.1, 0.05};
   const CollisionValidator v(m, w, clearances);
-  Path path(120);
+  Path walk(120);
   Pose2 base{-2.0, -2.0, 0.3};
   JointVector q = kUp;
-  for (Waypoint& p : path) {
+  for (Waypoint& p : walk) {
     base.x += 0.04 * std::cos(base.yaw);
     base.y += 0.04 * std::sin(base.yaw);
     base.yaw += 0.05 * angle(rng) / M_PI;
@@ -189,36 +223,26 @@ TEST(CollisionValidator, PathValidationEqualsTheFullCheckAtEverySample) {
     p.base = base;
     p.q = q;
   }
-  const PathValidation r = v.validate(path);
+  int first_violation = -1, first_collision = -1;
+  expect_same_as_full_checks(v, walk, clearances, first_violation, first_collision);
+  EXPECT_EQ(first_collision, 0);
 
-  std::array<double, 3> min_clearance;
-  min_clearance.fill(HUGE_VAL);
-  std::array<int, 3> at{-1, -1, -1};
-  int first_violation = -1, first_collision = -1, violations = 0;
-  const double required[3] = {clearances.base, clearances.arm, clearances.end_effector};
-  for (int i = 0; i < static_cast<int>(path.size()); ++i) {
-    const CollisionReport c = v.check(to_isometry(path[i].base), path[i].q);
-    bool violated = c.collision;
-    if (c.collision && first_collision < 0) first_collision = i;
-    for (int part = 0; part < 3; ++part) {
-      if (c.part_clearance[part] < min_clearance[part] - 1e-12) {
-        min_clearance[part] = c.part_clearance[part];
-        at[part] = i;
-      }
-      violated = violated || c.part_clearance[part] < required[part];
-    }
-    if (violated && first_violation < 0) first_violation = i;
-    violations += violated;
+  World walled = empty_world();
+  WorldShape wall;
+  wall.type = WorldShape::Type::kBox;
+  wall.name = "wall";
+  wall.size = {0.2, 4.0, 2.0};
+  wall.pose = make_pose({2.5, 0.0, 1.0}, {0.0, 0.0, 0.2});
+  walled.shapes.push_back(wall);
+  const CollisionValidator towards(m, walled, clearances);
+  Path drive(100);
+  for (int i = 0; i < 100; ++i) {
+    drive[i].base = Pose2{-2.0 + 0.04 * i, 0.1, 0.0};  // the track fronts reach the wall near the end
+    drive[i].q = kUp;
   }
-  ASSERT_GT(violations, 0);  // the walk must exercise the violation bookkeeping
-  ASSERT_GE(first_collision, 0);
-  EXPECT_EQ(r.first_violation, first_violation);
-  EXPECT_EQ(r.first_collision, first_collision);
-  EXPECT_FALSE(r.collision_free);
-  for (int part = 0; part < 3; ++part) {
-    EXPECT_NEAR(r.min_clearance[part], min_clearance[part], 1e-12) << body_part_name(BodyPart(part));
-    EXPECT_EQ(r.min_clearance_at[part], at[part]) << body_part_name(BodyPart(part));
-  }
+  expect_same_as_full_checks(towards, drive, clearances, first_violation, first_collision);
+  EXPECT_GE(first_violation, 50);
+  EXPECT_GE(first_collision, first_violation);
 }
 
 TEST(CollisionValidator, PartsFollowTheChain) {
