@@ -146,31 +146,43 @@ TEST(NullspaceProjection, BaseJacobianMatchesFiniteDifferences) {
 }
 
 // Eq. (18)-(21): a step eps * P v moves the base's z, roll, pitch at O(eps^2) only, x, y, yaw at O(eps).
+// `cols` orthonormal columns of length `rows` (Gram-Schmidt on normal samples).
+Eigen::MatrixXd orthonormal_columns(int rows, int cols, std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::MatrixXd q(rows, cols);
+  for (int c = 0; c < cols; ++c) {
+    Eigen::VectorXd v(rows);
+    for (int r = 0; r < rows; ++r) v[r] = n(rng);
+    for (int k = 0; k < c; ++k) v -= q.col(k).dot(v) * q.col(k);
+    q.col(c) = v.normalized();
+  }
+  return q;
+}
+
 // min_norm_solve's two ways (Cholesky where every direction is kept, the eigen-decomposition near a rank
-// loss) against the truncated SVD pseudo-inverse: full-rank rows, a repeated row, and a row 1e-8 of another.
+// loss) against the truncated pseudo-inverse of A = U diag(sigma) V^T built from known singular values: all
+// kept, one zero (a rank loss), one 1e-8 (below the tolerance: dropped).
 TEST(NullspaceProjection, MinimumNormSolveIsTheTruncatedPseudoInverse) {
   std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> sigma_of(0.1, 2.0);
   std::normal_distribution<double> n(0.0, 1.0);
   const double tolerance = 1e-6;
   for (int trial = 0; trial < 300; ++trial) {
     const int rows = 3 + trial % 2;
-    nullspace::ConstraintJacobian a(rows, 6);
-    nullspace::ConstraintVector b(rows);
-    for (int r = 0; r < rows; ++r) {
-      for (int c = 0; c < 6; ++c) a(r, c) = n(rng);
-      b[r] = n(rng);
+    const Eigen::MatrixXd u = orthonormal_columns(rows, rows, rng), v = orthonormal_columns(6, rows, rng);
+    Eigen::VectorXd sigma(rows), b(rows);
+    for (int k = 0; k < rows; ++k) {
+      sigma[k] = sigma_of(rng);
+      b[k] = n(rng);
     }
-    const int kind = trial % 3;  // 0 full rank, 1 a repeated row, 2 a row nearly parallel to another
-    if (kind == 1) a.row(rows - 1) = a.row(0);
-    if (kind == 2) a.row(rows - 1) = a.row(0) + 1e-8 * a.row(1);
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(a), Eigen::ComputeThinU | Eigen::ComputeThinV);
-    Eigen::VectorXd y = svd.matrixU().transpose() * Eigen::VectorXd(b);
-    for (int k = 0; k < y.size(); ++k) {
-      const double sigma = svd.singularValues()[k];
-      y[k] = sigma > tolerance ? y[k] / sigma : 0.0;
-    }
-    const Eigen::VectorXd expected = svd.matrixV() * y;
-    const JointVector x = nullspace::min_norm_solve(a, b, tolerance);
+    const int kind = trial % 3;  // 0 full rank, 1 a zero singular value, 2 one below the tolerance
+    if (kind == 1) sigma[rows - 1] = 0.0;
+    if (kind == 2) sigma[rows - 1] = 1e-8;
+    const nullspace::ConstraintJacobian a = u * sigma.asDiagonal() * v.transpose();
+    Eigen::VectorXd inverse(rows);
+    for (int k = 0; k < rows; ++k) inverse[k] = sigma[k] > tolerance ? 1.0 / sigma[k] : 0.0;
+    const Eigen::VectorXd expected = v * inverse.asDiagonal() * u.transpose() * b;
+    const JointVector x = nullspace::min_norm_solve(a, nullspace::ConstraintVector(b), tolerance);
     ASSERT_LE((x - expected).norm(), 1e-8 * std::max(1.0, expected.norm())) << "trial " << trial;
     if (kind == 0) {
       EXPECT_LE((a * x - b).norm(), 1e-9) << "trial " << trial;
