@@ -4,7 +4,6 @@
 // tests can check the derivation by finite differences; everything here is inline and allocation-free.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
@@ -74,17 +73,43 @@ inline ConstraintJacobian plane_rows(const Jacobian& base_jacobian) {
 // cost (Algorithm 2 calls this a few times per inserted waypoint). It is taken when it proves every
 // eigenvalue above the floor: lambda_min = 1 / |G^-1|_2 >= 1 / |L^-1|_F^2 for G = L L^T. Otherwise (near a
 // rank loss) the eigen-decomposition decides what to drop.
+using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxConstraintRows,
+                           kMaxConstraintRows>;
+
+// L^-1 for the Cholesky factor L of the r x r (r <= 4) symmetric matrix g, by hand (Eigen's dynamic-size LLT
+// costs more to run and to compile at this size); false when a pivot is not positive.
+inline bool inverse_cholesky_factor(const Gram& g, Gram& inverse) {
+  const int r = static_cast<int>(g.rows());
+  Gram l = Gram::Zero(r, r);
+  for (int j = 0; j < r; ++j) {
+    double d = g(j, j);
+    for (int k = 0; k < j; ++k) d -= l(j, k) * l(j, k);
+    if (!(d > 0.0)) return false;
+    l(j, j) = std::sqrt(d);
+    for (int i = j + 1; i < r; ++i) {
+      double s = g(i, j);
+      for (int k = 0; k < j; ++k) s -= l(i, k) * l(j, k);
+      l(i, j) = s / l(j, j);
+    }
+  }
+  inverse = Gram::Zero(r, r);
+  for (int c = 0; c < r; ++c) {  // forward substitution, column c of L^-1 (lower triangular)
+    for (int i = c; i < r; ++i) {
+      double s = i == c ? 1.0 : 0.0;
+      for (int k = c; k < i; ++k) s -= l(i, k) * inverse(k, c);
+      inverse(i, c) = s / l(i, i);
+    }
+  }
+  return true;
+}
+
 inline JointVector min_norm_solve(const ConstraintJacobian& a, const ConstraintVector& b,
                                   double rank_tolerance) {
-  using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxConstraintRows,
-                             kMaxConstraintRows>;
   const Gram gram = a * a.transpose();
   const double floor = rank_tolerance * rank_tolerance;
-  const Eigen::LLT<Gram> llt(gram);
-  if (llt.info() == Eigen::Success) {
-    const Gram inverse_factor = llt.matrixL().solve(Gram::Identity(gram.rows(), gram.cols()));
-    if (inverse_factor.squaredNorm() * floor < 1.0) return a.transpose() * llt.solve(b);
-  }
+  Gram inverse;  // L^-1: G^-1 = L^-T L^-1
+  if (inverse_cholesky_factor(gram, inverse) && inverse.squaredNorm() * floor < 1.0)
+    return a.transpose() * (inverse.transpose() * (inverse * b));
   const Eigen::SelfAdjointEigenSolver<Gram> eig(gram);
   const ConstraintVector& mu = eig.eigenvalues();
   const Gram& v = eig.eigenvectors();
