@@ -179,11 +179,12 @@ struct CollisionValidator::Impl {
   };
   Scratch make_scratch() const;
   // Waypoints [begin, end) of validate_states.
-  PathValidation validate_range(const std::vector<Eigen::Isometry3d>& chassis, const std::vector<JointVector>& q,
-                                int begin, int end) const;
+  PathValidation validate_range(const std::vector<Eigen::Isometry3d>& chassis,
+                                const std::vector<JointVector>& q, int begin, int end) const;
   // Into `report` (its links only if per_link).
-  void check(const Eigen::Isometry3d& world_T_chassis, const JointVector& q, const std::array<double, 3>& below,
-             bool per_link, Scratch& scratch, CollisionReport& report) const;
+  void check(const Eigen::Isometry3d& world_T_chassis, const JointVector& q,
+             const std::array<double, 3>& below, bool per_link, Scratch& scratch,
+             CollisionReport& report) const;
 
   void add_world_object(std::unique_ptr<Object> object) {
     object->setUserData(&obstacles.back());
@@ -224,14 +225,13 @@ CollisionValidator::Impl::Scratch CollisionValidator::Impl::make_scratch() const
 void CollisionValidator::Impl::check(const Eigen::Isometry3d& world_T_chassis, const JointVector& q,
                                      const std::array<double, 3>& below, bool per_link, Scratch& scratch,
                                      CollisionReport& report) const {
-  const Impl& m = *this;
   report.collision = false;
   report.pairs.clear();
   report.links.clear();
   report.part_clearance.fill(std::numeric_limits<double>::infinity());
-  m.model.link_poses(world_T_chassis, q, scratch.data);
+  model.link_poses(world_T_chassis, q, scratch.data);
   std::vector<int>& link_row = scratch.link_row;
-  link_row.assign(m.model.link_count(), -1);
+  link_row.assign(model.link_count(), -1);
 
   struct DistanceQuery {
     double best;
@@ -241,14 +241,13 @@ void CollisionValidator::Impl::check(const Eigen::Isometry3d& world_T_chassis, c
     const Object* robot = nullptr;
     std::vector<std::pair<const Object*, double>> hits;
   };
-  for (std::size_t k = 0; k < m.robot_shapes.size(); ++k) {
-    const RobotShape& shape = m.robot_shapes[k];
+  for (std::size_t k = 0; k < robot_shapes.size(); ++k) {
+    const RobotShape& shape = robot_shapes[k];
     Object& object = *scratch.objects[k];
     object.setTransform(to_fcl(scratch.data.link_poses[shape.link] * shape.link_T_shape));
     object.computeAABB();
-    DistanceQuery dq;
-    dq.best = below[static_cast<int>(m.parts[shape.link])];
-    const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(m.manager).distance(
+    DistanceQuery dq{below[static_cast<int>(parts[shape.link])]};
+    const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(manager).distance(
         &object, &dq, [](Object* a, Object* b, void* user, double& dist) {
           auto* query = static_cast<DistanceQuery*>(user);
           dist = query->best;
@@ -271,7 +270,7 @@ void CollisionValidator::Impl::check(const Eigen::Isometry3d& world_T_chassis, c
     if (dq.best <= 0.0) {
       CollisionQuery cq;
       cq.robot = &object;
-      const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(m.manager).collide(
+      const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(manager).collide(
           &object, &cq, [](Object* a, Object* b, void* user) {
             auto* query = static_cast<CollisionQuery*>(user);
             fcl::CollisionRequestd request(1, true);
@@ -284,18 +283,18 @@ void CollisionValidator::Impl::check(const Eigen::Isometry3d& world_T_chassis, c
             return false;  // keep going: report every obstacle in contact
           });
       for (const auto& [obstacle, depth] : cq.hits) {
-        report.pairs.push_back({m.model.links()[shape.link].name, obstacle_name(obstacle), depth});
+        report.pairs.push_back({model.links()[shape.link].name, obstacle_name(obstacle), depth});
       }
       report.collision = report.collision || !cq.hits.empty();
     }
-    double& part = report.part_clearance[static_cast<int>(m.parts[shape.link])];
+    double& part = report.part_clearance[static_cast<int>(parts[shape.link])];
     part = std::min(part, dq.best);
     if (!per_link) continue;
     int& row = link_row[shape.link];
     if (row < 0) {
       row = static_cast<int>(report.links.size());
-      report.links.push_back({m.model.links()[shape.link].name, m.parts[shape.link],
-                              std::numeric_limits<double>::infinity(), ""});
+      report.links.push_back(
+          {model.links()[shape.link].name, parts[shape.link], std::numeric_limits<double>::infinity(), ""});
     }
     LinkClearance& lc = report.links[row];
     if (dq.best < lc.distance) {
@@ -322,7 +321,8 @@ PathValidation CollisionValidator::validate_states(const std::vector<Eigen::Isom
   // The two halves of the path on the two cores, each validated exactly (below), then merged in path order:
   // the same result as one pass. Short paths stay on this thread (a thread start costs ~50 us).
   const int count = static_cast<int>(chassis.size());
-  if (count < 64 || std::thread::hardware_concurrency() < 2) return impl_->validate_range(chassis, q, 0, count);
+  if (count < 64 || std::thread::hardware_concurrency() < 2)
+    return impl_->validate_range(chassis, q, 0, count);
   PathValidation half[2];
   for_two_halves(count, [&](int begin, int end) {
     half[begin == 0 ? 0 : 1] = impl_->validate_range(chassis, q, begin, end);
@@ -362,7 +362,8 @@ PathValidation CollisionValidator::Impl::validate_range(const std::vector<Eigen:
     // or break the clearance); above both, "at least that" gives the same validation, with most of the
     // narrowphase skipped. The floor keeps contact detectable once a minimum and a clearance are both 0.
     std::array<double, 3> below;
-    for (int part = 0; part < 3; ++part) below[part] = std::max({v.min_clearance[part], required[part], 1e-9});
+    for (int part = 0; part < 3; ++part)
+      below[part] = std::max({v.min_clearance[part], required[part], 1e-9});
     check(chassis[i], q[i], below, false, scratch, r);
     std::string reason;
     if (r.collision) {

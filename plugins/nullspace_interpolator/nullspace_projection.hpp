@@ -65,14 +65,7 @@ inline ConstraintJacobian plane_rows(const Jacobian& base_jacobian) {
   return base_jacobian.middleRows<3>(2);
 }
 
-// Minimum-norm solution x of A x = b for an r x k matrix A (r <= 4) via the r x r Gram matrix A A^T,
-// truncating directions whose singular value is below rank_tolerance (rank deficiency: those constraint
-// directions cannot be moved by the joints to first order, so they are dropped rather than amplified).
-//
-// Nearly always nothing is truncated, and a Cholesky solve gives the same x at a fifth of the eigen-solve's
-// cost (Algorithm 2 calls this a few times per inserted waypoint). It is taken when it proves every
-// eigenvalue above the floor: lambda_min = 1 / |G^-1|_2 >= 1 / |L^-1|_F^2 for G = L L^T. Otherwise (near a
-// rank loss) the eigen-decomposition decides what to drop.
+// A A^T of at most four constraint rows, fixed capacity.
 using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxConstraintRows,
                            kMaxConstraintRows>;
 
@@ -103,6 +96,14 @@ inline bool inverse_cholesky_factor(const Gram& g, Gram& inverse) {
   return true;
 }
 
+// Minimum-norm solution x of A x = b for an r x k matrix A (r <= 4) via the r x r Gram matrix A A^T,
+// truncating directions whose singular value is below rank_tolerance (rank deficiency: those constraint
+// directions cannot be moved by the joints to first order, so they are dropped rather than amplified).
+//
+// Nearly always nothing is truncated, and a Cholesky solve gives the same x at a fifth of the eigen-solve's
+// cost (Algorithm 2 calls this a few times per inserted waypoint). It is taken when it proves every
+// eigenvalue above the floor: lambda_min = 1 / |G^-1|_2 >= 1 / |L^-1|_F^2 for G = L L^T. Otherwise (near a
+// rank loss) the eigen-decomposition decides what to drop.
 inline JointVector min_norm_solve(const ConstraintJacobian& a, const ConstraintVector& b,
                                   double rank_tolerance) {
   const Gram gram = a * a.transpose();
