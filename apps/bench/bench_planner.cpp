@@ -57,11 +57,11 @@ void BM_Replan(benchmark::State& state, const std::string& name) {
   Loaded& l = loaded(name);
   const emma::PlanResult first = l.planner->plan(*l.scenario.task, false);
   const emma::Waypoint& now = first.path[first.path.size() / 4];
-  emma::Pose2 drifted = now.base;
-  drifted.y += 0.05;
+  emma::RobotState drifted{now.base, now.q};
+  drifted.base.y += 0.05;
   emma::PlanResult r;
   for (auto _ : state) {
-    r = l.planner->replan(*l.scenario.task, first.path, drifted, now.q);
+    r = l.planner->replan(*l.scenario.task, first.path, drifted);
     benchmark::DoNotOptimize(r.path.data());
   }
   report(state, r);

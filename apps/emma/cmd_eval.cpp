@@ -155,7 +155,7 @@ Outcome run_one(const Prepared& p, const Robot& robot, const Path& reference,
                 const ExecutionSettings& settings, const std::string& arm, const std::string& variant,
                 double v_max, int trial, const CollisionValidator* validator,
                 const std::vector<std::string>& plan_problems, const std::string& dir, bool figures,
-                Progress& progress) {
+                Progress& progress, const Replanning* replanning) {
   Outcome o;
   o.entry = p.label;
   o.method = p.method->name;
@@ -165,8 +165,9 @@ Outcome run_one(const Prepared& p, const Robot& robot, const Path& reference,
   o.trial = trial;
   o.seed = p.scenario.seed + static_cast<std::uint64_t>(trial);
   o.plan_feasible = plan_problems.empty();
-  const RunResult run = run_closed_loop(robot, reference, settings, arm, o.seed,
-                                        [&progress](double t, double d) { progress.tick(t, d); });
+  const RunResult run = run_closed_loop(
+      robot, reference, settings, arm, o.seed, [&progress](double t, double d) { progress.tick(t, d); },
+      replanning);
   o.metrics = compute_metrics(run, settings, validator);
   for (const std::string& v : plan_problems) o.failures.push_back("plan infeasible: " + v);
   for (const std::string& f : o.metrics.failures) o.failures.push_back(f);
@@ -195,15 +196,18 @@ void run_prepared(const Prepared& p, const std::string& output, Progress& progre
   if (p.robot->world() != nullptr)
     validator = std::make_unique<CollisionValidator>(p.robot->model(), *p.robot->world(),
                                                      p.robot->manifest().clearances);
+  Planner planner(*p.robot);
   const auto plan = [&](const PlanTask& task, std::vector<std::string>& problems) {
     if (p.settings.swing) return swing_reference_path(*p.robot, p.settings.swing_reference);
-    PlanResult r = Planner(*p.robot).plan(task);
+    PlanResult r = planner.plan(task);
     problems = r.violations;  // infeasible plans still run: the table says so
     return std::move(r.path);
   };
   if (p.entry->table == SuiteTable::kAblation) {
     std::vector<std::string> problems;
-    const Path reference = plan(p.scenario.task ? *p.scenario.task : PlanTask{}, problems);
+    const PlanTask task = p.scenario.task ? *p.scenario.task : PlanTask{};
+    const Path reference = plan(task, problems);
+    const Replanning replanning{planner, task};
     for (const ExecutionVariant& variant : p.settings.variants) {
       progress.start(fmt::format("{} / {}", p.label, variant.name));
       Scenario s = p.scenario;
@@ -214,7 +218,8 @@ void run_prepared(const Prepared& p, const std::string& output, Progress& progre
       settings.base_controller = variant.base_controller;
       out.push_back(run_one(p, *robot, reference, settings, variant.arm_controller, variant.name,
                             p.scenario.task ? p.scenario.task->v_max : 0.0, 0, validator.get(), problems,
-                            base_dir + "/" + slug(variant.name), true, progress));
+                            base_dir + "/" + slug(variant.name), true, progress,
+                            p.settings.swing ? nullptr : &replanning));
     }
     return;
   }
@@ -228,13 +233,15 @@ void run_prepared(const Prepared& p, const std::string& output, Progress& progre
     const std::string at = p.entry->v_max.empty() ? "" : fmt::format(" at {} m/s", v);
     progress.start(fmt::format("{} / {}{}: plan and trial 0", p.label, p.method->name, at));
     const Path reference = plan(task, problems);
+    const Replanning replanning{planner, task};
     for (int trial = 0; trial < p.entry->trials; ++trial) {
       std::string dir = base_dir;
       if (!p.entry->v_max.empty()) dir += fmt::format("/v_{}", v);
       if (p.entry->trials > 1) dir += fmt::format("/trial_{}", trial);
       if (trial > 0) progress.start(fmt::format("{} / {}{}: trial {}", p.label, p.method->name, at, trial));
       out.push_back(run_one(p, *p.robot, reference, p.settings, p.settings.arm_controller, "", v, trial,
-                            validator.get(), problems, dir, trial == 0, progress));
+                            validator.get(), problems, dir, trial == 0, progress,
+                            p.settings.swing ? nullptr : &replanning));
     }
   }
 }

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -57,10 +58,10 @@ void run_run(const RunOptions& o) {
   std::filesystem::create_directories(o.output);
 
   Path reference;
+  Planner planner(*robot);
   if (settings.swing) {
     reference = swing_reference_path(*robot, settings.swing_reference);
   } else {
-    Planner planner(*robot);
     std::cerr << fmt::format("emma run: planning {} ({} waypoints)...\n", scenario.name,
                              scenario.task->base_path.size());
     const PlanResult plan = planner.plan(*scenario.task);
@@ -79,6 +80,9 @@ void run_run(const RunOptions& o) {
   if (robot->world() != nullptr)
     validator =
         std::make_unique<CollisionValidator>(robot->model(), *robot->world(), robot->manifest().clearances);
+
+  std::optional<Replanning> replanning;  // the swing has no task to replan
+  if (!settings.swing) replanning.emplace(Replanning{planner, *scenario.task});
 
   std::vector<VariantRow> rows;
   bool all_succeeded = true;
@@ -101,7 +105,8 @@ void run_run(const RunOptions& o) {
         *runner, reference, run_settings, variant.arm_controller, scenario.seed,
         [&label, tty](double t, double duration) {
           if (tty) std::cerr << fmt::format("\r{}: {:5.1f} / {:.1f} s", label, t, duration) << std::flush;
-        });
+        },
+        replanning ? &*replanning : nullptr);
     if (tty) std::cerr << '\n';
     const RunMetrics m = compute_metrics(run, run_settings, validator.get());
     const std::string dir = variant.name.empty() ? o.output : o.output + "/" + variant.name;

@@ -52,7 +52,9 @@ Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionS
                    {"collision_check_rate_hz", e.collision_check_rate},
                    {"position_tolerance_m", e.position_tolerance},
                    {"orientation_tolerance_rad", e.orientation_tolerance},
-                   {"reference", e.swing ? "swing" : "plan"}};
+                   {"reference", e.swing ? "swing" : "plan"},
+                   {"replan_drift_m", e.replan_drift},
+                   {"replan_interval_s", e.replan_interval}};
   j["success"] = m.success;
   j["failures"] = m.failures;
   j["run"] = {
@@ -60,6 +62,15 @@ Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionS
       {"stop_time_s", run.stop_time},        {"duration_s", run.samples.empty() ? 0.0 : run.samples.back().t},
       {"control_ticks", run.samples.size()}, {"ik_warnings", run.ik_warnings},
       {"wall_seconds", run.wall_seconds}};
+  Json replans = Json::array();
+  for (const ReplanEvent& r : run.replans)
+    replans.push_back({{"t_s", r.t},
+                       {"drift_m", r.drift},
+                       {"wall_seconds", r.seconds},
+                       {"waypoints", r.waypoints},
+                       {"accepted", r.accepted},
+                       {"reason", r.reason}});
+  j["replans"] = replans;
   j["timing_s"] = {{"base_solve_mean", run.base_timing.mean},
                    {"base_solve_max", run.base_timing.max},
                    {"base_solves", run.base_timing.ticks},
@@ -130,6 +141,17 @@ void print_run_summary(const std::string& label, const RunResult& run, const Run
   fmt::print(
       "  control      base MPC {:.3f} ms mean / {:.3f} ms max per solve; arm {:.2f} us mean per tick\n",
       1e3 * run.base_timing.mean, 1e3 * run.base_timing.max, 1e6 * run.arm_timing.mean);
+  if (!run.replans.empty()) {
+    int accepted = 0;
+    double mean = 0.0, max = 0.0;
+    for (const ReplanEvent& r : run.replans) {
+      accepted += r.accepted ? 1 : 0;
+      mean += r.seconds / static_cast<double>(run.replans.size());
+      max = std::max(max, r.seconds);
+    }
+    fmt::print("  replans      {} on drift, {} accepted; {:.2f} ms mean / {:.2f} ms max each\n",
+               run.replans.size(), accepted, 1e3 * mean, 1e3 * max);
+  }
   for (const std::string& f : m.failures) fmt::print("  failure      {}\n", f);
 }
 

@@ -45,6 +45,12 @@ class EMMA_INTERFACE Controller : public Plugin {
   virtual std::unique_ptr<Workspace> make_workspace() const = 0;
   // Takes the timed reference path; the path must outlive the run. May size buffers (not real-time).
   virtual Status reset(const PathView& reference, Workspace& workspace) const = 0;
+  // Switches a running controller to a new timed reference (a replan mid-run; the same lifetime rule),
+  // keeping what it has learnt and its feedback state (integrators, filters, estimated slip) so that the
+  // command stays continuous. Not real-time. The default restarts the controller as reset() does.
+  virtual Status switch_reference(const PathView& reference, Workspace& workspace) const {
+    return reset(reference, workspace);
+  }
   virtual Status tick(const ControllerInput& input, ControllerOutput& output,
                       Workspace& workspace) const noexcept = 0;
 };

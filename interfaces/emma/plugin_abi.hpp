@@ -32,7 +32,8 @@ class PluginContext;
 // Bumped whenever LibraryDescriptor, PluginDescriptor, ParamSpec, PluginContext or any interface class
 // changes layout or meaning.
 // 2: PlantMeasurement carries a twist. 3: InterpolationReport counts segments_sliding.
-inline constexpr std::uint32_t kPluginAbiVersion = 3;
+// 4: Controller::switch_reference.
+inline constexpr std::uint32_t kPluginAbiVersion = 4;
 
 // Encodes the C++ standard library ABI the library was built against (libstdc++ dual ABI switch).
 #if defined(_GLIBCXX_USE_CXX11_ABI)

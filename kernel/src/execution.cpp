@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "emma/ik_solver.hpp"
+#include "emma/kernel/planner.hpp"
 #include "emma/kernel/reference.hpp"
 
 namespace emma {
@@ -99,6 +100,38 @@ bool is_fatal(Status s) {
   return s != Status::kOk && s != Status::kNotConverged;
 }
 
+// The robot's measured state as a replan starts from it: planar chassis pose, joints, and the world-frame
+// velocities of the chassis and of the EE (the chassis twist carried to the EE plus the arm's own motion).
+RobotState measured_state(const RobotModel& model, const ControllerInput& in) {
+  const Eigen::Isometry3d& chassis = in.world_T_chassis;
+  RobotState state;
+  state.base = Pose2{chassis.translation().x(), chassis.translation().y(),
+                     std::atan2(chassis.linear()(1, 0), chassis.linear()(0, 0))};
+  state.q = in.q;
+  state.base_velocity = in.chassis_twist.head<2>();
+  const Eigen::Vector3d lever = model.ee_pose_world(chassis, in.q).translation() - chassis.translation();
+  state.ee_velocity = in.chassis_twist.head<3>() + in.chassis_twist.tail<3>().cross(lever) +
+                      model.jacobian_world(chassis, in.q).topRows<3>() * in.qdot;
+  return state;
+}
+
+// The part of `path` a replan continues: from the waypoint nearest the measured chassis among those up to
+// the reference's segment end (not ahead of the reference, so a path that comes back near itself does not
+// jump ahead) to the end.
+Path remaining_path(const Path& path, int segment, const Pose2& base) {
+  const std::size_t last = std::min(path.size() - 1, static_cast<std::size_t>(segment) + 1);
+  std::size_t first = 0;
+  double best = HUGE_VAL;
+  for (std::size_t i = 0; i <= last; ++i) {
+    const double d = std::hypot(path[i].base.x - base.x, path[i].base.y - base.y);
+    if (d < best) {
+      best = d;
+      first = i;
+    }
+  }
+  return Path(path.begin() + static_cast<std::ptrdiff_t>(first), path.end());
+}
+
 }  // namespace
 
 void check_execution(const ExecutionSettings& settings, const Robot& robot) {
@@ -184,7 +217,7 @@ Path swing_reference_path(const Robot& robot, const SwingReference& swing) {
 
 RunResult run_closed_loop(const Robot& robot, const Path& reference, const ExecutionSettings& settings,
                           const std::string& arm_controller, std::uint64_t seed,
-                          const std::function<void(double, double)>& progress) {
+                          const std::function<void(double, double)>& progress, const Replanning* replanning) {
   if (reference.empty()) throw Error("run: the reference path is empty");
   const RobotModel& model = robot.model();
   const int dof = model.dof();
@@ -204,13 +237,16 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
     throw Error(fmt::format("execution.control_rate_hz: {} Hz does not divide the plant's rate of {} Hz",
                             settings.control_rate, 1.0 / plant_dt));
   const double dt = substeps * plant_dt;
-  const double duration = reference.back().t + settings.settle;
-  const long ticks = static_cast<long>(std::floor(duration / dt + 1e-9)) + 1;
+  // The reference the controllers track: the given one, then each accepted replan (kept alive here, as
+  // reset() and switch_reference() require). The run lasts until it ends, plus the settle time.
+  Path active = reference;
+  double duration = active.back().t + settings.settle;
+  const bool replans = replanning != nullptr && settings.replan_drift > 0.0;
 
   const std::unique_ptr<Workspace> plant_ws = plant.make_workspace(seed);
   const std::unique_ptr<Workspace> base_ws = base ? base->make_workspace() : nullptr;
   const std::unique_ptr<Workspace> arm_ws = arm.make_workspace();
-  const PathView path = view(reference);
+  PathView path = view(active);
   PlantState state;
   state.world_T_chassis = to_isometry(reference.front().base);
   state.q = reference.front().q;
@@ -222,7 +258,7 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
     throw Error("run: controller '" + arm_controller + "' rejected the reference path");
 
   RunResult result;
-  result.samples.reserve(static_cast<std::size_t>(ticks));
+  result.samples.reserve(static_cast<std::size_t>(std::floor(duration / dt + 1e-9)) + 1);
   ReferenceCursor cursor;
   ReferenceSample ref;
   PlantMeasurement measured;
@@ -232,9 +268,11 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
   TwistEstimator estimator(static_cast<int>(std::lround(settings.twist_window / dt)), dt);
   const auto wall_start = std::chrono::steady_clock::now();
   double next_progress = 1.0;
+  double last_replan = -HUGE_VAL;
 
-  for (long k = 0; k < ticks; ++k) {
+  for (long k = 0;; ++k) {
     const double t = k * dt;
+    if (t > duration + 1e-9) break;
     plant.measure(*plant_ws, measured);
     if (settings.fault.signal != SensorFault::Signal::kNone && t >= settings.fault.at) {
       const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -253,12 +291,56 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
     input.q = measured.q;
     input.qdot = measured.qdot;
 
+    cursor.sample(path, t, ref);
+    const double drift = std::hypot(measured.world_T_chassis.translation().x() - ref.base.x,
+                                    measured.world_T_chassis.translation().y() - ref.base.y);
+    if (replans && pose_ok && joints_ok && drift > settings.replan_drift &&
+        t - last_replan >= settings.replan_interval - 1e-9 && t < active.back().t) {
+      last_replan = t;
+      ReplanEvent& event = result.replans.emplace_back();
+      event.t = t;
+      event.drift = drift;
+      const auto replan_start = std::chrono::steady_clock::now();
+      try {
+        const RobotState now = measured_state(model, input);
+        PlanResult plan =
+            replanning->planner.replan(replanning->task, remaining_path(active, ref.segment, now.base), now);
+        event.waypoints = static_cast<int>(plan.path.size());
+        event.accepted = plan.feasible;
+        for (const std::string& v : plan.violations) event.reason += (event.reason.empty() ? "" : "; ") + v;
+        if (plan.feasible) {
+          for (Waypoint& w : plan.path) w.t += t;  // the new path starts now
+          active = std::move(plan.path);
+          path = view(active);
+          cursor.reset();
+          cursor.sample(path, t, ref);
+          duration = active.back().t + settings.settle;
+          const bool switched = (base == nullptr || base->switch_reference(path, *base_ws) == Status::kOk) &&
+                                arm.switch_reference(path, *arm_ws) == Status::kOk;
+          if (!switched) {  // the controllers hold no usable reference any more: stop here
+            result.status = Status::kInvalidInput;
+            result.stop_time = t;
+            result.stop_reason =
+                fmt::format("a controller rejected the replanned reference at t = {:.3f} s", t);
+            event.accepted = false;
+            event.reason = result.stop_reason;
+          }
+        }
+      } catch (const std::exception& e) {  // the run keeps its reference
+        event.reason = e.what();
+      }
+      event.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - replan_start).count();
+      if (result.stop_time >= 0.0) break;
+    }
+
     Status base_status = Status::kOk;
     command.v = command.omega = 0.0;
+    const bool stalled =
+        settings.stall.at >= 0.0 && t >= settings.stall.at && t < settings.stall.at + settings.stall.duration;
     if (base) {
       base_status = base->tick(input, base_out, *base_ws);
       accumulate(result.base_timing, base_out.solve_seconds);
-      if (!is_fatal(base_status)) {
+      if (!is_fatal(base_status) && !stalled) {
         command.v = base_out.v;
         command.omega = base_out.omega;
       }
@@ -267,7 +349,7 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
     accumulate(result.arm_timing, arm_out.solve_seconds);
     if (arm_status == Status::kNotConverged) ++result.ik_warnings;
     command.qdot = arm_out.qdot_command;
-    if (whole_body && !is_fatal(arm_status) && (arm_out.channels & kChannelBase) != 0) {
+    if (whole_body && !is_fatal(arm_status) && (arm_out.channels & kChannelBase) != 0 && !stalled) {
       command.v = arm_out.v;
       command.omega = arm_out.omega;
     }
@@ -289,7 +371,6 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
     }
 
     plant.state(*plant_ws, state);
-    cursor.sample(path, t, ref);
     RunSample& s = result.samples.emplace_back();
     s.t = t;
     s.ee = model.ee_pose_world(state.world_T_chassis, state.q);

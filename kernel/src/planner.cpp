@@ -272,13 +272,15 @@ struct Planner::Impl {
   // waypoints closer (the base slows while the EE is held, Eq. 13), the window keeps its duration instead
   // of shrinking with the base's steps. Waypoints Algorithm 2 inserted take only the speed limits: they
   // subdivide one nominal step. Then limit_accelerations.
-  void time_path(Path& path, const PlanTask& task, double dt_nominal) const {
+  void time_path(Path& path, const PlanTask& task, double dt_nominal, const RobotState& entry,
+                 bool first_nominal) const {
     const JointVector& limits = model.velocity_limits();
     std::vector<double> dt(path.size() - 1);
     for (std::size_t i = 1; i < path.size(); ++i) {
       const Waypoint& a = path[i - 1];
       const Waypoint& b = path[i];
-      const bool nominal = !(a.flags & kWaypointInserted) && !(b.flags & kWaypointInserted);
+      const bool nominal =
+          !(a.flags & kWaypointInserted) && !(b.flags & kWaypointInserted) && (i > 1 || first_nominal);
       double d = nominal ? dt_nominal : 1e-6;
       d = std::max(d, std::hypot(b.base.x - a.base.x, b.base.y - a.base.y) / task.v_max);
       d = std::max(d, std::abs(wrap_angle(b.base.yaw - a.base.yaw)) / task.omega_max);
@@ -288,7 +290,7 @@ struct Planner::Impl {
         if (limits[j] > 0.0) d = std::max(d, std::abs(b.q[j] - a.q[j]) / limits[j]);
       dt[i - 1] = d;
     }
-    limit_accelerations(path, task, dt);
+    limit_accelerations(path, task, entry, dt);
     path.front().t = 0.0;
     for (std::size_t i = 1; i < path.size(); ++i) path[i].t = path[i - 1].t + dt[i - 1];
   }
@@ -300,31 +302,42 @@ struct Planner::Impl {
   // between the segments' midpoints. A pair that asks for more has both its durations stretched by
   // sqrt(excess), which brings that pair exactly to its limit (the change shrinks and its allowance grows
   // by the same factor); sweeps repeat until no pair exceeds. Only ever slowing down, it keeps every speed
-  // limit and every window's duration.
-  static void limit_accelerations(const Path& path, const PlanTask& task, std::vector<double>& dt) {
+  // limit and every window's duration. Before the path the robot moves at `entry`'s velocities (a replan
+  // of a running robot; zero for a plan), after it it rests. For the entry pair only the first segment
+  // stretches, and only where that brings the pair nearer its limit.
+  static void limit_accelerations(const Path& path, const PlanTask& task, const RobotState& entry,
+                                  std::vector<double>& dt) {
     const int segments = static_cast<int>(dt.size());
-    const auto ee_step = [&](int k) -> Eigen::Vector3d {
-      if (k < 0 || k >= segments) return Eigen::Vector3d::Zero();  // at rest before and after the path
-      return path[k + 1].ee.translation() - path[k].ee.translation();
+    // Velocities of segment k at duration d; k = -1 is the entry, k = segments the rest after the path.
+    const auto ee_velocity = [&](int k, double d) -> Eigen::Vector3d {
+      if (k < 0) return entry.ee_velocity;
+      if (k >= segments) return Eigen::Vector3d::Zero();
+      return (path[k + 1].ee.translation() - path[k].ee.translation()) / d;
     };
-    const auto base_step = [&](int k) -> Eigen::Vector2d {
-      if (k < 0 || k >= segments) return Eigen::Vector2d::Zero();
-      return {path[k + 1].base.x - path[k].base.x, path[k + 1].base.y - path[k].base.y};
+    const auto base_velocity = [&](int k, double d) -> Eigen::Vector2d {
+      if (k < 0) return entry.base_velocity;
+      if (k >= segments) return Eigen::Vector2d::Zero();
+      return Eigen::Vector2d(path[k + 1].base.x - path[k].base.x, path[k + 1].base.y - path[k].base.y) / d;
     };
     const auto duration = [&](int k) { return k < 0 || k >= segments ? 0.0 : dt[k]; };
+    // The pair's velocity change relative to the limits (s), and that over its allowance: > 1 when the
+    // pair asks for more than the limits.
+    const auto change = [&](int k, double d0, double d1) {
+      return std::max((ee_velocity(k + 1, d1) - ee_velocity(k, d0)).norm() / task.ee_a_max,
+                      (base_velocity(k + 1, d1) - base_velocity(k, d0)).norm() / task.base_a_max);
+    };
+    const auto excess = [&](int k, double d0, double d1) { return change(k, d0, d1) / (0.5 * (d0 + d1)); };
     constexpr int kMaxSweeps = 1000;
     for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
       bool stretched = false;
       for (int k = -1; k < segments; ++k) {  // the pair of segments k, k + 1
         const double d0 = duration(k), d1 = duration(k + 1);
-        const auto rate = [&](double d) { return d > 0.0 ? 1.0 / d : 0.0; };
-        const double between = 0.5 * (d0 + d1);
-        const double ee_change = (ee_step(k + 1) * rate(d1) - ee_step(k) * rate(d0)).norm();
-        const double base_change = (base_step(k + 1) * rate(d1) - base_step(k) * rate(d0)).norm();
-        const double excess =
-            std::max(ee_change / (task.ee_a_max * between), base_change / (task.base_a_max * between));
-        if (!(excess > 1.0 + 1e-9)) continue;
-        const double stretch = std::sqrt(excess);
+        const double e = excess(k, d0, d1);
+        if (!(e > 1.0 + 1e-9)) continue;
+        const double stretch = std::sqrt(e);
+        // Entering faster than the first segment goes, slowing it would only widen the gap: the path then
+        // starts at the segment's speed and the controllers brake within the robot's own limits.
+        if (k < 0 && !(change(k, d0, d1 * stretch) < change(k, d0, d1))) continue;
         if (k >= 0) dt[k] *= stretch;
         if (k + 1 < segments) dt[k + 1] *= stretch;
         stretched = true;
@@ -411,8 +424,9 @@ struct Planner::Impl {
     r.feasible = v.empty();
   }
 
-  // Stages 2-5 on a prepared path.
-  void run(PlanResult& r, const PlanTask& task, bool validate, Clock::time_point start) {
+  // Stages 2-5 on a prepared path; `entry` and `first_nominal` as time_path takes them.
+  void run(PlanResult& r, const PlanTask& task, bool validate, Clock::time_point start,
+           const RobotState& entry, bool first_nominal) {
     r.solver_name = task.solver;
     r.dt_nominal = task.step / task.v_max;
     Path& path = r.path;
@@ -434,7 +448,7 @@ struct Planner::Impl {
     if (interpolator != nullptr) r.interpolation = interpolator->interpolate(path);
     r.times.interpolation = seconds_since(t0);
     t0 = Clock::now();
-    time_path(path, task, r.dt_nominal);
+    time_path(path, task, r.dt_nominal, entry, first_nominal);
     r.times.timing = seconds_since(t0);
     t0 = Clock::now();
     if (validate && validator != nullptr) {
@@ -540,12 +554,13 @@ PlanResult Planner::plan(const PlanTask& task, bool validate) {
   if (validate && impl_->validator != nullptr)
     r.initial_validation = impl_->validator->validate(r.initial_path);
   r.times.initial = seconds_since(start);
-  impl_->run(r, task, validate, start);
+  impl_->run(r, task, validate, start, RobotState{}, true);
   return r;
 }
 
-PlanResult Planner::replan(const PlanTask& task, const Path& previous, const Pose2& base,
-                           const JointVector& q, bool validate) {
+PlanResult Planner::replan(const PlanTask& task, const Path& previous, const RobotState& state,
+                           bool validate) {
+  const Pose2& base = state.base;
   const auto start = Clock::now();
   impl_->check_task(task);
   if (previous.empty()) throw Error("replan: the previous path is empty");
@@ -566,12 +581,12 @@ PlanResult Planner::replan(const PlanTask& task, const Path& previous, const Pos
   r.path.front().flags &= static_cast<std::uint8_t>(~kWaypointInserted);
   Waypoint& now = r.path.front();
   now.base = base;
-  now.q = q;
-  now.ee = impl_->model.ee_pose_world(to_isometry(base), q);
+  now.q = state.q;
+  now.ee = impl_->model.ee_pose_world(to_isometry(base), state.q);
   now.flags &= static_cast<std::uint8_t>(~kWaypointFixed);
   r.initial_path = r.path;
   r.times.initial = seconds_since(start);
-  impl_->run(r, task, validate, start);
+  impl_->run(r, task, validate, start, state, false);
   return r;
 }
 

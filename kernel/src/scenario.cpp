@@ -100,7 +100,7 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
   f.check_keys({"plant", "base_controller", "arm_controller", "control_rate_hz", "settle_s", "twist_window_s",
                 "twist_from", "metrics_rate_hz", "speed_floor", "collision_check_rate_hz",
                 "position_tolerance", "orientation_tolerance", "reference", "swing", "variants",
-                "sensor_fault"});
+                "sensor_fault", "chassis_stall", "replan_drift_m", "replan_interval_s"});
   auto e = std::make_shared<ExecutionSettings>();
   e->where = f.where();
   if (f.has("plant")) {
@@ -198,6 +198,19 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
       s.child("signal").fail("signal must be base_pose or joints");
     e->fault.at = s.child("at_s").as_double();
   }
+  if (f.has("chassis_stall")) {
+    const yaml::Field s = f.child("chassis_stall");
+    s.expect_map();
+    s.check_keys({"at_s", "duration_s"});
+    e->stall.at = s.child("at_s").as_double();
+    if (!(e->stall.at >= 0.0)) s.child("at_s").fail("at_s must be >= 0");
+    e->stall.duration = yaml::read_positive(s.child("duration_s"), "duration_s");
+  }
+  if (f.has("replan_drift_m")) {
+    e->replan_drift = f.child("replan_drift_m").as_double();
+    if (!(e->replan_drift >= 0.0)) f.child("replan_drift_m").fail("replan_drift_m must be >= 0 (0: never)");
+  }
+  positive("replan_interval_s", e->replan_interval);
   return e;
 }
 

@@ -177,9 +177,20 @@ class BaseMpc final : public Controller {
 
   Status reset(const PathView& reference, Workspace& workspace) const override {
     auto& ws = static_cast<MpcWorkspace&>(workspace);
+    ws.has_command = false;
+    ws.adapt_valid = false;
+    for (int c = 0; c < 2; ++c) {
+      ws.gain[c] = 1.0;
+      ws.gain_num[c] = ws.gain_den[c] = 0.0;
+    }
+    return switch_reference(reference, workspace);
+  }
+
+  // Keeps the lag states, the last command and the slip estimate; the next tick solves on the new path.
+  Status switch_reference(const PathView& reference, Workspace& workspace) const override {
+    auto& ws = static_cast<MpcWorkspace&>(workspace);
     ws.has_reference = false;
     ws.has_solution = false;
-    ws.has_command = false;
     if (reference.data == nullptr || reference.size < 1) return Status::kInvalidInput;
     for (int i = 0; i < reference.size; ++i) {
       const Waypoint& w = reference[i];
@@ -191,11 +202,6 @@ class BaseMpc final : public Controller {
     ws.has_reference = true;
     ws.cursor_now.reset();
     ws.cursor.reset();
-    ws.adapt_valid = false;
-    for (int c = 0; c < 2; ++c) {
-      ws.gain[c] = 1.0;
-      ws.gain_num[c] = ws.gain_den[c] = 0.0;
-    }
     return Status::kOk;
   }
 

@@ -138,6 +138,15 @@ class F3b final : public Controller {
     return Status::kOk;
   }
 
+  // Keeps q_des, the PID state and the twist filter: the new path starts at the measured state.
+  Status switch_reference(const PathView& reference, Workspace& workspace) const override {
+    auto& w = static_cast<F3bWorkspace&>(workspace);
+    if (reference.size < 1) return Status::kInvalidInput;
+    w.path = reference;
+    w.cursor.reset();
+    return Status::kOk;
+  }
+
   Status tick(const ControllerInput& in, ControllerOutput& out,
               Workspace& workspace) const noexcept override {
     const auto start = std::chrono::steady_clock::now();

@@ -134,14 +134,17 @@ struct PlannedRun {
   RunMetrics metrics;
 };
 
-PlannedRun plan_and_run(const std::string& file) {
+// Plans and runs a scenario; with `replan`, the run replans as its execution section says.
+PlannedRun plan_and_run(const std::string& file, bool replan = false) {
   PlannedRun r;
   r.scenario = load_scenario(kScenarios + file);
   r.robot = load_robot(r.scenario);
   Planner planner(*r.robot);
   r.plan = planner.plan(*r.scenario.task);
   r.settings = r.scenario.execution ? *r.scenario.execution : ExecutionSettings{};
-  r.run = run_closed_loop(*r.robot, r.plan.path, r.settings, r.settings.arm_controller, r.scenario.seed);
+  const Replanning replanning{planner, *r.scenario.task};
+  r.run = run_closed_loop(*r.robot, r.plan.path, r.settings, r.settings.arm_controller, r.scenario.seed, {},
+                          replan ? &replanning : nullptr);
   const CollisionValidator validator(r.robot->model(), *r.robot->world(), r.robot->manifest().clearances);
   r.metrics = compute_metrics(r.run, r.settings, &validator);
   return r;
@@ -181,6 +184,44 @@ TEST(Execution, ObstacleAwareGraspingFlipsTheElbowAndHoldsTheGrasp) {
   EXPECT_LT(m.fixed_position_error_max, r.settings.position_tolerance);
   EXPECT_TRUE(m.success);
   for (const std::string& f : m.failures) ADD_FAILURE() << f;
+}
+
+// The warm start in the loop (issue 5): Sec. IV-C with the chassis drive held for 3 s shortly before the
+// second viewpoint. Replanning from the measured state whenever the chassis is 5 cm off its reference holds
+// every viewpoint within the 2 cm tolerance; tracking the old reference, the chassis sprints after it and
+// the run fails at the viewpoint.
+TEST(Execution, ReplanningOnDriftRecoversFromAChassisStall) {
+  const PlannedRun r = plan_and_run("experiments/inspection_stall.yaml", true);
+  ASSERT_TRUE(r.plan.feasible);
+  ASSERT_EQ(r.run.status, Status::kOk) << r.run.stop_reason;
+  ASSERT_FALSE(r.run.replans.empty());
+  std::size_t k = 0;
+  for (const ReplanEvent& e : r.run.replans) {
+    EXPECT_TRUE(e.accepted) << "t = " << e.t << ": " << e.reason;
+    EXPECT_GT(e.drift, r.settings.replan_drift);
+    EXPECT_GE(e.t, r.settings.stall.at) << "no drift before the stall";
+    // The controllers track the new reference from the replan's tick on, and it starts at the robot.
+    while (k < r.run.samples.size() && r.run.samples[k].t < e.t - 1e-9) ++k;
+    ASSERT_LT(k, r.run.samples.size());
+    const RunSample& s = r.run.samples[k];
+    EXPECT_LT((s.ee_reference.translation() - s.ee.translation()).norm(), 0.005) << "t = " << e.t;
+  }
+  const RunMetrics& m = r.metrics;
+  EXPECT_TRUE(m.collision_free) << m.first_collision;
+  EXPECT_GE(m.fixed_position_error_max, 0.0);
+  EXPECT_LT(m.fixed_position_error_max, r.settings.position_tolerance);
+  EXPECT_TRUE(m.success);
+  for (const std::string& f : m.failures) ADD_FAILURE() << f;
+
+  ExecutionSettings no_replans = r.settings;
+  no_replans.replan_drift = 0.0;
+  const RunResult old =
+      run_closed_loop(*r.robot, r.plan.path, no_replans, r.settings.arm_controller, r.scenario.seed);
+  EXPECT_TRUE(old.replans.empty());
+  const CollisionValidator validator(r.robot->model(), *r.robot->world(), r.robot->manifest().clearances);
+  EXPECT_FALSE(compute_metrics(old, no_replans, &validator).success)
+      << "the stall no longer defeats the old reference: lengthen it, so that this test still shows what "
+         "replanning is for";
 }
 
 }  // namespace

@@ -184,9 +184,9 @@ TEST(Planner, ObstacleAwareGraspingReportsTheInitialPathsCollision) {
 }
 
 // Must-show 2, the rest: the arm starts elbow-down and grasps elbow-up, and it changes branch only between
-// waypoints Algorithm 2 inserted (an interpolated flip within the 0.2 rad steps, not a jump), with D <= eps_ew
-// there too (FeasibleScenario checks Eq. 12, the clearances and the speeds on every waypoint); the grasp pose
-// is reached.
+// waypoints Algorithm 2 inserted (an interpolated flip within the 0.2 rad steps, not a jump), with D <=
+// eps_ew there too (FeasibleScenario checks Eq. 12, the clearances and the speeds on every waypoint); the
+// grasp pose is reached.
 TEST(Planner, ObstacleAwareGraspingFlipsTheElbowThroughAlgorithm2) {
   const Scenario scenario = load_scenario(kSource + "/scenarios/obstacle_aware_grasping.yaml");
   const std::unique_ptr<Robot> robot = load_robot(scenario);
@@ -226,14 +226,48 @@ TEST(Planner, WarmStartContinuesFromTheRobotsStateAndHoldsIt) {
   Planner planner(*robot);
   const PlanResult first = planner.plan(*scenario.task, false);
   const Waypoint& now = first.path[20];
-  Pose2 drifted = now.base;
-  drifted.y += 0.05;  // the robot drifted 5 cm off the path
-  const PlanResult again = planner.replan(*scenario.task, first.path, drifted, now.q, false);
+  RobotState drifted{now.base, now.q};
+  drifted.base.y += 0.05;  // the robot drifted 5 cm off the path
+  const PlanResult again = planner.replan(*scenario.task, first.path, drifted, false);
   ASSERT_FALSE(again.path.empty());
-  EXPECT_DOUBLE_EQ(again.path.front().base.y, drifted.y);
+  EXPECT_DOUBLE_EQ(again.path.front().base.y, drifted.base.y);
   EXPECT_NEAR(again.path.back().base.x, first.path.back().base.x, 1e-9) << "same goal";
   EXPECT_LT(again.solver_iterations, first.solver_iterations) << "warm: starts near the optimum";
   EXPECT_LT(again.constraints.max_ee_consistency_error, 1e-6);
+}
+
+// A replan of a moving robot is timed from its velocity (limit_accelerations' entry): entering at the
+// previous path's own velocity, the first segment takes as long as the previous path's did, with no speeding
+// up from rest. From rest and on the move, the first segment stays within the acceleration limits from the
+// entry.
+TEST(Planner, ReplanTimingStartsAtTheRobotsVelocity) {
+  const Scenario scenario = load_scenario(kSource + "/scenarios/grasping_during_locomotion.yaml");
+  const std::unique_ptr<Robot> robot = load_robot(scenario);
+  Planner planner(*robot);
+  const PlanTask& task = *scenario.task;
+  const PlanResult first = planner.plan(task, false);
+  const Waypoint& a = first.path[20];
+  const Waypoint& b = first.path[21];
+  RobotState resting{a.base, a.q};
+  RobotState moving = resting;
+  moving.base_velocity = Eigen::Vector2d(b.base.x - a.base.x, b.base.y - a.base.y) / (b.t - a.t);
+  moving.ee_velocity = (b.ee.translation() - a.ee.translation()) / (b.t - a.t);
+  ASSERT_GT(moving.base_velocity.norm(), 0.5 * task.v_max) << "the robot is under way at waypoint 20";
+  for (const RobotState* entry : {&resting, &moving}) {
+    const PlanResult r = planner.replan(task, first.path, *entry, false);
+    ASSERT_GE(r.path.size(), 2u);
+    const Waypoint &p0 = r.path[0], &p1 = r.path[1];
+    const double d = p1.t - p0.t;
+    const Eigen::Vector2d base = Eigen::Vector2d(p1.base.x - p0.base.x, p1.base.y - p0.base.y) / d;
+    const Eigen::Vector3d ee = (p1.ee.translation() - p0.ee.translation()) / d;
+    EXPECT_LE((base - entry->base_velocity).norm(), task.base_a_max * 0.5 * d * (1 + 1e-6));
+    EXPECT_LE((ee - entry->ee_velocity).norm(), task.ee_a_max * 0.5 * d * (1 + 1e-6));
+    if (entry == &moving) {  // as long as the previous path's segment, and quicker than from rest
+      EXPECT_NEAR(d, b.t - a.t, 0.1 * (b.t - a.t));
+      const PlanResult rest = planner.replan(task, first.path, resting, false);
+      EXPECT_LT(d, 0.75 * (rest.path[1].t - rest.path[0].t));
+    }
+  }
 }
 
 TEST(Planner, ATaskThatDoesNotFitTheRobotIsAConfigError) {

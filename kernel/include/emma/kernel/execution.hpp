@@ -20,6 +20,9 @@
 
 namespace emma {
 
+class Planner;
+struct PlanTask;
+
 // The ablation's reference (Sec. V-C): the chassis swings its yaw in place, yaw(t) = yaw0 + A sin(2 pi t / T)
 // with A = omega_max T / (2 pi), while the EE holds the pose of the arm posture at t = 0.
 struct SwingReference {
@@ -49,6 +52,13 @@ struct SensorFault {
   double at = 0.0;  // s
 };
 
+// A disturbance injected on purpose, to make the chassis drift from its reference: its drive is held at
+// rest (tracks blocked, an operator's pause) over [at, at + duration) while the arm controller runs on.
+struct ChassisStall {
+  double at = -1.0;       // s; < 0: none
+  double duration = 0.0;  // s
+};
+
 struct ExecutionSettings {
   std::string plant = "plant";  // Plant instance of the manifest
   std::string base_controller =
@@ -68,6 +78,12 @@ struct ExecutionSettings {
   SwingReference swing_reference;
   std::vector<ExecutionVariant> variants;  // empty: one run with arm_controller
   SensorFault fault;
+  ChassisStall stall;
+  // Replanning mid-run (Planner::replan, the warm start): when the measured chassis is farther than
+  // replan_drift from the reference's base position, at most once per replan_interval, while the reference
+  // has not ended. 0: never. Runs without a task (the swing) never replan.
+  double replan_drift = 0.0;                                 // m
+  double replan_interval = 1.0;                              // s
   SourceLocation where, plant_where, base_where, arm_where;  // of the section and of the instance names
 };
 
@@ -88,6 +104,17 @@ struct ControllerTiming {
   long ticks = 0;
 };
 
+// One replan of a run: the new reference, when feasible, replaced the old one at t; otherwise the run kept
+// the old one.
+struct ReplanEvent {
+  double t = 0.0;        // s
+  double drift = 0.0;    // m, the measured chassis's distance from the reference's base position
+  double seconds = 0.0;  // wall time of Planner::replan (simulated time stands still meanwhile)
+  int waypoints = 0;     // of the new path
+  bool accepted = false;
+  std::string reason;  // why it was not accepted: the plan's violations or the planner's error
+};
+
 struct RunResult {
   std::vector<RunSample> samples;
   Status status = Status::kOk;  // kOk: ran to the end; otherwise why it stopped
@@ -95,7 +122,15 @@ struct RunResult {
   double stop_time = -1.0;      // s, -1 when it did not stop early
   long ik_warnings = 0;         // arm ticks that kept the last q_des (kNotConverged)
   ControllerTiming base_timing, arm_timing;
+  std::vector<ReplanEvent> replans;
   double wall_seconds = 0.0;
+};
+
+// What a run replans with (ExecutionSettings::replan_drift): the planner and the task the reference was
+// planned from.
+struct Replanning {
+  Planner& planner;
+  const PlanTask& task;
 };
 
 // Checks, before any long work, that the section's instances exist in the robot with the right kind and
@@ -116,10 +151,13 @@ EMMA_API Path swing_reference_path(const Robot& robot, const SwingReference& swi
 
 // Runs plant and controllers closed loop on `reference` (timed, t from 0) with the arm controller
 // `arm_controller`. `progress`, when given, is called about once per simulated second with (t, duration).
+// With `replanning` and settings.replan_drift > 0 the run replans when the chassis drifts (ReplanEvent);
+// the run then lasts until the last reference ends, plus the settle time.
 // Throws Error for missing or wrong-kind instances (naming them and the manifest); never throws mid-run.
 EMMA_API RunResult run_closed_loop(const Robot& robot, const Path& reference,
                                    const ExecutionSettings& settings, const std::string& arm_controller,
                                    std::uint64_t seed,
-                                   const std::function<void(double, double)>& progress = {});
+                                   const std::function<void(double, double)>& progress = {},
+                                   const Replanning* replanning = nullptr);
 
 }  // namespace emma

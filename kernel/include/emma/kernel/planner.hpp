@@ -94,6 +94,16 @@ struct PlanResult {
   double dt_nominal = 0.0;  // s, step / v_max, the t of Eq. (9)
 };
 
+// The state of a running robot a replan starts from.
+struct RobotState {
+  Pose2 base;
+  JointVector q;  // rad
+  // World-frame velocities (m/s) the new path's timing starts from: its first segments change them within
+  // the task's acceleration limits, as between any two segments. Zero: the path starts at rest.
+  Eigen::Vector2d base_velocity = Eigen::Vector2d::Zero();
+  Eigen::Vector3d ee_velocity = Eigen::Vector3d::Zero();
+};
+
 // One planner per thread: it owns the IK and envelope scratch it plans with.
 class EMMA_API Planner {
  public:
@@ -115,9 +125,10 @@ class EMMA_API Planner {
   // Warm start (the execution loop, when the robot drifts from the path or the world changes): continues
   // from the waypoint of `previous` nearest the robot, with waypoint 0 replaced by the robot's current base
   // pose and joints (EE by FK, held), and optimises from the previous solution (its Algorithm 2 insertions
-  // dropped and re-derived).
-  PlanResult replan(const PlanTask& task, const Path& previous, const Pose2& base, const JointVector& q,
-                    bool validate = true);
+  // dropped and re-derived). The new path is timed from t = 0 at the robot's state, starting at its
+  // velocities; its first segment (from wherever the robot is to the next waypoint) is not a nominal step
+  // and takes the speed limits only.
+  PlanResult replan(const PlanTask& task, const Path& previous, const RobotState& now, bool validate = true);
 
  private:
   struct Impl;
