@@ -346,6 +346,37 @@ TEST(BaseMpc, AdaptsToTrackSlip) {
   EXPECT_LT(swing_heading[1], 0.5 * swing_heading[0]);
 }
 
+// A replan mid-run hands the MPC a new reference (switch_reference): it keeps its slip estimate, lag states
+// and last command, so the command goes on where it was. reset() starts over from the nominal ground gain.
+TEST(BaseMpc, SwitchingTheReferenceKeepsTheCommandContinuous) {
+  const Path line = straight_line(30.0);
+  double jump[2] = {};  // largest |v - v before| over the 200 ms after: 0 switch_reference, 1 reset
+  for (int restart = 0; restart < 2; ++restart) {
+    Loaded mpc;
+    ASSERT_EQ(mpc.controller().reset(view(line), *mpc.workspace), Status::kOk);
+    Chassis chassis;
+    chassis.gain_v = 0.8;  // the hull makes 80 % of its drive speed: the MPC learns to ask for 0.375 m/s
+    run(mpc, chassis, 10.0, [](double, const Chassis&) {});
+    ControllerOutput out;
+    ASSERT_EQ(mpc.controller().tick(chassis.measure(10.0), out, *mpc.workspace), Status::kOk);
+    const double before = out.v;
+    EXPECT_NEAR(before, 0.3 / 0.8, 0.02);
+    chassis.step(out.v, out.omega, kTick);
+    const Path replanned = line;  // the same reference in a new buffer, as a replan hands it over
+    const Controller& c = mpc.controller();
+    ASSERT_EQ(restart ? c.reset(view(replanned), *mpc.workspace)
+                      : c.switch_reference(view(replanned), *mpc.workspace),
+              Status::kOk);
+    for (int k = 1; k <= 200; ++k) {
+      ASSERT_EQ(c.tick(chassis.measure(10.0 + k * kTick), out, *mpc.workspace), Status::kOk);
+      jump[restart] = std::max(jump[restart], std::abs(out.v - before));
+      chassis.step(out.v, out.omega, kTick);
+    }
+  }
+  EXPECT_LT(jump[0], 0.01) << "m/s";
+  EXPECT_GT(jump[1], 0.03) << "m/s";
+}
+
 TEST(BaseMpc, CommandsStayWithinTheVelocityAndAccelerationLimits) {
   // A reference the chassis cannot follow: 1 m/s along a zig-zag that turns by 1.5 rad every 2 s, started
   // 1 m off and backwards. The commands must saturate, never exceed.

@@ -135,6 +135,40 @@ TEST(F3b, MovingReferenceIsFollowedNotCancelled) {
   EXPECT_LT(run_ideal(f, *f3b, p, 0.3, 0.0, 4.0), 1e-3);
 }
 
+// A replan mid-run hands F3B a new reference (switch_reference): it keeps q_des, its PID state and its
+// twist filter, so on the same reference the command is the one it would have given. reset() loses them.
+TEST(F3b, SwitchingTheReferenceKeepsItsFeedbackState) {
+  Fixture f;
+  const auto* f3b = f.robot->find<Controller>("f3b");
+  const Path path = hold_path(f, 4.0);
+  JointVector next[3];  // the command after 1 s: 0 carrying on, 1 after switch_reference, 2 after reset
+  for (int how = 0; how < 3; ++how) {
+    std::unique_ptr<Workspace> ws = f3b->make_workspace();
+    ASSERT_EQ(f3b->reset(view(path), *ws), Status::kOk);
+    JointVector q = f.q0;
+    q[1] += 0.02;  // an initial error, so the integral and the error rate are not zero
+    ControllerInput in;
+    ControllerOutput out;
+    const Path replanned = path;  // the same reference in a new buffer, as a replan hands it over
+    for (int k = 0; k <= 1000; ++k) {
+      in.t = k * kDt;
+      in.world_T_chassis = chassis_at(in.t, 0.0, 0.2);
+      in.chassis_twist = chassis_twist(in.t, 0.0, 0.2);
+      in.q = q;
+      in.qdot = JointVector::Zero(6);
+      if (k == 1000 && how > 0) {
+        ASSERT_EQ(how == 1 ? f3b->switch_reference(view(replanned), *ws) : f3b->reset(view(replanned), *ws),
+                  Status::kOk);
+      }
+      ASSERT_EQ(f3b->tick(in, out, *ws), Status::kOk);
+      q += kDt * out.qdot_command;
+    }
+    next[how] = out.qdot_command;
+  }
+  EXPECT_LT((next[1] - next[0]).norm(), 1e-12);
+  EXPECT_GT((next[2] - next[0]).norm(), 1e-3) << "reset starts over: the test would not see a lost state";
+}
+
 TEST(F3b, NanInAnySensorStopsTheArmThisTick) {
   Fixture f;
   const auto* f3b = f.robot->find<Controller>("f3b");
