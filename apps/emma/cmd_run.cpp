@@ -31,12 +31,14 @@ struct RunOptions {
   std::string output;
   std::string variant;
   bool run_infeasible = false;
+  std::optional<double> replan_drift;  // m, in place of the scenario's execution.replan_drift_m
 };
 
 void run_run(const RunOptions& o) {
   Scenario scenario = load_scenario(o.scenario);
   scenario.robot_manifest = o.manifest;  // the command line's manifest runs the scenario
-  const ExecutionSettings settings = scenario.execution ? *scenario.execution : ExecutionSettings{};
+  ExecutionSettings settings = scenario.execution ? *scenario.execution : ExecutionSettings{};
+  if (o.replan_drift) settings.replan_drift = *o.replan_drift;
   if (!settings.swing && !scenario.task)
     throw Error(o.scenario + " has neither a task to plan nor a swing reference: nothing to run");
   std::vector<ExecutionVariant> variants = settings.variants;
@@ -156,6 +158,10 @@ void add_run_command(CLI::App& app) {
       ->required();
   cmd->add_option("--variant", o->variant, "run only this variant of the scenario's execution.variants");
   cmd->add_flag("--run-infeasible", o->run_infeasible, "run the best path even when the plan is infeasible");
+  cmd->add_option("--replan-drift", o->replan_drift,
+                  "m: replan when the chassis is this far from its reference (0: never); in place of the "
+                  "scenario's execution.replan_drift_m")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([o] { run_run(*o); });
 }
 
