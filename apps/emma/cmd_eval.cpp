@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -196,10 +197,10 @@ void run_prepared(const Prepared& p, const std::string& output, Progress& progre
   if (p.robot->world() != nullptr)
     validator = std::make_unique<CollisionValidator>(p.robot->model(), *p.robot->world(),
                                                      p.robot->manifest().clearances);
-  Planner planner(*p.robot);
+  std::optional<Planner> planner;  // a fresh one per plan; the run replans with it
   const auto plan = [&](const PlanTask& task, std::vector<std::string>& problems) {
     if (p.settings.swing) return swing_reference_path(*p.robot, p.settings.swing_reference);
-    PlanResult r = planner.plan(task);
+    PlanResult r = planner.emplace(*p.robot).plan(task);
     problems = r.violations;  // infeasible plans still run: the table says so
     return std::move(r.path);
   };
@@ -207,7 +208,8 @@ void run_prepared(const Prepared& p, const std::string& output, Progress& progre
     std::vector<std::string> problems;
     const PlanTask task = p.scenario.task ? *p.scenario.task : PlanTask{};
     const Path reference = plan(task, problems);
-    const Replanning replanning{planner, task};
+    std::optional<Replanning> replanning;  // the swing has no task to replan
+    if (planner) replanning.emplace(Replanning{*planner, task});
     for (const ExecutionVariant& variant : p.settings.variants) {
       progress.start(fmt::format("{} / {}", p.label, variant.name));
       Scenario s = p.scenario;
@@ -219,7 +221,7 @@ void run_prepared(const Prepared& p, const std::string& output, Progress& progre
       out.push_back(run_one(p, *robot, reference, settings, variant.arm_controller, variant.name,
                             p.scenario.task ? p.scenario.task->v_max : 0.0, 0, validator.get(), problems,
                             base_dir + "/" + slug(variant.name), true, progress,
-                            p.settings.swing ? nullptr : &replanning));
+                            replanning ? &*replanning : nullptr));
     }
     return;
   }
@@ -233,7 +235,8 @@ void run_prepared(const Prepared& p, const std::string& output, Progress& progre
     const std::string at = p.entry->v_max.empty() ? "" : fmt::format(" at {} m/s", v);
     progress.start(fmt::format("{} / {}{}: plan and trial 0", p.label, p.method->name, at));
     const Path reference = plan(task, problems);
-    const Replanning replanning{planner, task};
+    std::optional<Replanning> replanning;
+    if (planner) replanning.emplace(Replanning{*planner, task});
     for (int trial = 0; trial < p.entry->trials; ++trial) {
       std::string dir = base_dir;
       if (!p.entry->v_max.empty()) dir += fmt::format("/v_{}", v);
@@ -241,7 +244,7 @@ void run_prepared(const Prepared& p, const std::string& output, Progress& progre
       if (trial > 0) progress.start(fmt::format("{} / {}{}: trial {}", p.label, p.method->name, at, trial));
       out.push_back(run_one(p, *p.robot, reference, p.settings, p.settings.arm_controller, "", v, trial,
                             validator.get(), problems, dir, trial == 0, progress,
-                            p.settings.swing ? nullptr : &replanning));
+                            replanning ? &*replanning : nullptr));
     }
   }
 }

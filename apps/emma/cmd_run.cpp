@@ -60,13 +60,13 @@ void run_run(const RunOptions& o) {
   std::filesystem::create_directories(o.output);
 
   Path reference;
-  Planner planner(*robot);
+  std::optional<Planner> planner;  // plans the task, and replans during the runs
   if (settings.swing) {
     reference = swing_reference_path(*robot, settings.swing_reference);
   } else {
     std::cerr << fmt::format("emma run: planning {} ({} waypoints)...\n", scenario.name,
                              scenario.task->base_path.size());
-    const PlanResult plan = planner.plan(*scenario.task);
+    const PlanResult plan = planner.emplace(*robot).plan(*scenario.task);
     if (!plan.feasible) {
       std::cerr << "emma run: the plan is infeasible:";
       for (const std::string& v : plan.violations) std::cerr << "\n  - " << v;
@@ -84,7 +84,7 @@ void run_run(const RunOptions& o) {
         std::make_unique<CollisionValidator>(robot->model(), *robot->world(), robot->manifest().clearances);
 
   std::optional<Replanning> replanning;  // the swing has no task to replan
-  if (!settings.swing) replanning.emplace(Replanning{planner, *scenario.task});
+  if (planner) replanning.emplace(Replanning{*planner, *scenario.task});
 
   std::vector<VariantRow> rows;
   bool all_succeeded = true;

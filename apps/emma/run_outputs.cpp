@@ -66,7 +66,7 @@ Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionS
   for (const ReplanEvent& r : run.replans)
     replans.push_back({{"t_s", r.t},
                        {"drift_m", r.drift},
-                       {"wall_seconds", r.seconds},
+                       {"wall_seconds", r.wall_seconds},
                        {"waypoints", r.waypoints},
                        {"accepted", r.accepted},
                        {"reason", r.reason}});
@@ -146,8 +146,8 @@ void print_run_summary(const std::string& label, const RunResult& run, const Run
     double mean = 0.0, max = 0.0;
     for (const ReplanEvent& r : run.replans) {
       accepted += r.accepted ? 1 : 0;
-      mean += r.seconds / static_cast<double>(run.replans.size());
-      max = std::max(max, r.seconds);
+      mean += r.wall_seconds / static_cast<double>(run.replans.size());
+      max = std::max(max, r.wall_seconds);
     }
     fmt::print("  replans      {} on drift, {} accepted; {:.2f} ms mean / {:.2f} ms max each\n",
                run.replans.size(), accepted, 1e3 * mean, 1e3 * max);

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -115,20 +116,15 @@ RobotState measured_state(const RobotModel& model, const ControllerInput& in) {
   return state;
 }
 
-// The part of `path` a replan continues: from the waypoint nearest the measured chassis among those up to
-// the reference's segment end (not ahead of the reference, so a path that comes back near itself does not
-// jump ahead) to the end.
+// The part of `path` a replan continues: from the waypoint nearest the measured chassis, walking back from
+// the reference's segment end (the chassis lags its reference, or leads it a little), to the end.
+// Planner::replan then finds along it the first waypoint the chassis has not passed.
 Path remaining_path(const Path& path, int segment, const Pose2& base) {
-  const std::size_t last = std::min(path.size() - 1, static_cast<std::size_t>(segment) + 1);
-  std::size_t first = 0;
-  double best = HUGE_VAL;
-  for (std::size_t i = 0; i <= last; ++i) {
-    const double d = std::hypot(path[i].base.x - base.x, path[i].base.y - base.y);
-    if (d < best) {
-      best = d;
-      first = i;
-    }
-  }
+  const auto distance = [&](std::size_t i) {
+    return std::hypot(path[i].base.x - base.x, path[i].base.y - base.y);
+  };
+  std::size_t first = std::min(path.size() - 1, static_cast<std::size_t>(segment) + 1);
+  while (first > 0 && distance(first - 1) <= distance(first)) --first;
   return Path(path.begin() + static_cast<std::ptrdiff_t>(first), path.end());
 }
 
@@ -241,7 +237,8 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
   // reset() and switch_reference() require). The run lasts until it ends, plus the settle time.
   Path active = reference;
   double duration = active.back().t + settings.settle;
-  const bool replans = replanning != nullptr && settings.replan_drift > 0.0;
+  const bool may_replan = replanning != nullptr && settings.replan_drift > 0.0;
+  Path retired;  // the reference before the last replan (see there)
 
   const std::unique_ptr<Workspace> plant_ws = plant.make_workspace(seed);
   const std::unique_ptr<Workspace> base_ws = base ? base->make_workspace() : nullptr;
@@ -294,42 +291,51 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
     cursor.sample(path, t, ref);
     const double drift = std::hypot(measured.world_T_chassis.translation().x() - ref.base.x,
                                     measured.world_T_chassis.translation().y() - ref.base.y);
-    if (replans && pose_ok && joints_ok && drift > settings.replan_drift &&
-        t - last_replan >= settings.replan_interval - 1e-9 && t < active.back().t) {
+    if (may_replan && pose_ok && joints_ok && input.chassis_twist.allFinite() &&
+        drift > settings.replan_drift && t - last_replan >= settings.replan_interval - 1e-9 &&
+        t < active.back().t) {
       last_replan = t;
       ReplanEvent& event = result.replans.emplace_back();
       event.t = t;
       event.drift = drift;
       const auto replan_start = std::chrono::steady_clock::now();
+      PlanResult plan;
       try {
         const RobotState now = measured_state(model, input);
-        PlanResult plan =
+        plan =
             replanning->planner.replan(replanning->task, remaining_path(active, ref.segment, now.base), now);
-        event.waypoints = static_cast<int>(plan.path.size());
-        event.accepted = plan.feasible;
-        for (const std::string& v : plan.violations) event.reason += (event.reason.empty() ? "" : "; ") + v;
-        if (plan.feasible) {
-          for (Waypoint& w : plan.path) w.t += t;  // the new path starts now
-          active = std::move(plan.path);
-          path = view(active);
-          cursor.reset();
-          cursor.sample(path, t, ref);
-          duration = active.back().t + settings.settle;
-          const bool switched = (base == nullptr || base->switch_reference(path, *base_ws) == Status::kOk) &&
-                                arm.switch_reference(path, *arm_ws) == Status::kOk;
-          if (!switched) {  // the controllers hold no usable reference any more: stop here
-            result.status = Status::kInvalidInput;
-            result.stop_time = t;
-            result.stop_reason =
-                fmt::format("a controller rejected the replanned reference at t = {:.3f} s", t);
-            event.accepted = false;
-            event.reason = result.stop_reason;
-          }
-        }
       } catch (const std::exception& e) {  // the run keeps its reference
         event.reason = e.what();
       }
-      event.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - replan_start).count();
+      event.wall_seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - replan_start).count();
+      event.waypoints = static_cast<int>(plan.path.size());
+      for (const std::string& v : plan.violations) event.reason += (event.reason.empty() ? "" : "; ") + v;
+      event.accepted = plan.feasible && !plan.path.empty() && std::isfinite(plan.path.back().t);
+      if (event.accepted) {
+        for (Waypoint& w : plan.path) w.t += t;  // the new path starts now
+        // The controllers still view the old path until they have switched: it stays alive in `retired`.
+        retired = std::exchange(active, std::move(plan.path));
+        path = view(active);
+        cursor.reset();
+        cursor.sample(path, t, ref);
+        duration = active.back().t + settings.settle;
+        result.samples.reserve(static_cast<std::size_t>(std::floor(duration / dt + 1e-9)) + 1);
+        bool switched = false;
+        try {
+          switched = (base == nullptr || base->switch_reference(path, *base_ws) == Status::kOk) &&
+                     arm.switch_reference(path, *arm_ws) == Status::kOk;
+        } catch (const std::exception&) {
+        }
+        if (!switched) {  // the controllers may hold no usable reference any more: stop here
+          result.status = Status::kInvalidInput;
+          result.stop_time = t;
+          result.stop_reason =
+              fmt::format("a controller rejected the replanned reference at t = {:.3f} s", t);
+          event.accepted = false;
+          event.reason = result.stop_reason;
+        }
+      }
       if (result.stop_time >= 0.0) break;
     }
 

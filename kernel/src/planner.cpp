@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -304,7 +305,8 @@ struct Planner::Impl {
   // by the same factor); sweeps repeat until no pair exceeds. Only ever slowing down, it keeps every speed
   // limit and every window's duration. Before the path the robot moves at `entry`'s velocities (a replan
   // of a running robot; zero for a plan), after it it rests. For the entry pair only the first segment
-  // stretches, and only where that brings the pair nearer its limit.
+  // stretches, and only where that shrinks the change (with a moving entry the stretch is no longer exact,
+  // and the pair takes a few sweeps).
   static void limit_accelerations(const Path& path, const PlanTask& task, const RobotState& entry,
                                   std::vector<double>& dt) {
     const int segments = static_cast<int>(dt.size());
@@ -312,32 +314,40 @@ struct Planner::Impl {
     const auto ee_velocity = [&](int k, double d) -> Eigen::Vector3d {
       if (k < 0) return entry.ee_velocity;
       if (k >= segments) return Eigen::Vector3d::Zero();
-      return (path[k + 1].ee.translation() - path[k].ee.translation()) / d;
+      return (path[k + 1].ee.translation() - path[k].ee.translation()) * (1.0 / d);
     };
     const auto base_velocity = [&](int k, double d) -> Eigen::Vector2d {
       if (k < 0) return entry.base_velocity;
       if (k >= segments) return Eigen::Vector2d::Zero();
-      return Eigen::Vector2d(path[k + 1].base.x - path[k].base.x, path[k + 1].base.y - path[k].base.y) / d;
+      return Eigen::Vector2d(path[k + 1].base.x - path[k].base.x, path[k + 1].base.y - path[k].base.y) *
+             (1.0 / d);
     };
     const auto duration = [&](int k) { return k < 0 || k >= segments ? 0.0 : dt[k]; };
-    // The pair's velocity change relative to the limits (s), and that over its allowance: > 1 when the
-    // pair asks for more than the limits.
-    const auto change = [&](int k, double d0, double d1) {
-      return std::max((ee_velocity(k + 1, d1) - ee_velocity(k, d0)).norm() / task.ee_a_max,
-                      (base_velocity(k + 1, d1) - base_velocity(k, d0)).norm() / task.base_a_max);
+    // The pair's velocity changes, EE and base (m/s).
+    const auto changes = [&](int k, double d0, double d1) {
+      return std::pair((ee_velocity(k + 1, d1) - ee_velocity(k, d0)).norm(),
+                       (base_velocity(k + 1, d1) - base_velocity(k, d0)).norm());
     };
-    const auto excess = [&](int k, double d0, double d1) { return change(k, d0, d1) / (0.5 * (d0 + d1)); };
     constexpr int kMaxSweeps = 1000;
     for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
       bool stretched = false;
       for (int k = -1; k < segments; ++k) {  // the pair of segments k, k + 1
         const double d0 = duration(k), d1 = duration(k + 1);
-        const double e = excess(k, d0, d1);
-        if (!(e > 1.0 + 1e-9)) continue;
-        const double stretch = std::sqrt(e);
-        // Entering faster than the first segment goes, slowing it would only widen the gap: the path then
-        // starts at the segment's speed and the controllers brake within the robot's own limits.
-        if (k < 0 && !(change(k, d0, d1 * stretch) < change(k, d0, d1))) continue;
+        const double between = 0.5 * (d0 + d1);
+        const auto [ee_change, base_change] = changes(k, d0, d1);
+        const double excess =
+            std::max(ee_change / (task.ee_a_max * between), base_change / (task.base_a_max * between));
+        if (!(excess > 1.0 + 1e-9)) continue;
+        const double stretch = std::sqrt(excess);
+        // Entering faster than the first segment goes, slowing it would only widen the gap: the pair is
+        // left over its limit, the path starts at the segment's speed and the controllers brake within the
+        // robot's own limits.
+        if (k < 0) {
+          const auto [ee_after, base_after] = changes(k, d0, d1 * stretch);
+          if (!(std::max(ee_after / task.ee_a_max, base_after / task.base_a_max) <
+                std::max(ee_change / task.ee_a_max, base_change / task.base_a_max)))
+            continue;
+        }
         if (k >= 0) dt[k] *= stretch;
         if (k + 1 < segments) dt[k + 1] *= stretch;
         stretched = true;
@@ -560,30 +570,44 @@ PlanResult Planner::plan(const PlanTask& task, bool validate) {
 
 PlanResult Planner::replan(const PlanTask& task, const Path& previous, const RobotState& state,
                            bool validate) {
-  const Pose2& base = state.base;
   const auto start = Clock::now();
   impl_->check_task(task);
   if (previous.empty()) throw Error("replan: the previous path is empty");
+  // The previous solution's optimised waypoints; those Algorithm 2 inserted are dropped (derived from their
+  // neighbours, they are re-derived below), so the problem keeps the task's waypoint spacing.
+  std::vector<const Waypoint*> kept;
+  for (const Waypoint& w : previous)
+    if (!(w.flags & kWaypointInserted)) kept.push_back(&w);
+  if (kept.empty()) kept.push_back(&previous.back());
+  const auto distance = [&](std::size_t k) {
+    return std::hypot(kept[k]->base.x - state.base.x, kept[k]->base.y - state.base.y);
+  };
+  // The nearest waypoint along the path: the first at which the distance to the robot stops falling (a
+  // path that comes back near itself is not searched beyond the robot's part of it).
   std::size_t nearest = 0;
-  double best = HUGE_VAL;
-  for (std::size_t i = 0; i < previous.size(); ++i) {
-    const double d = std::hypot(previous[i].base.x - base.x, previous[i].base.y - base.y);
-    if (d < best) {
-      best = d;
-      nearest = i;
-    }
+  while (nearest + 1 < kept.size() && distance(nearest + 1) <= distance(nearest)) ++nearest;
+  // The path continues from the first waypoint the robot has not passed: `nearest`, or the next one when the
+  // robot is beyond it along the segment that follows.
+  std::size_t next = nearest;
+  if (nearest + 1 < kept.size()) {
+    const Pose2 &a = kept[nearest]->base, &b = kept[nearest + 1]->base;
+    if ((b.x - a.x) * (state.base.x - a.x) + (b.y - a.y) * (state.base.y - a.y) > 0.0) ++next;
   }
+  // The robot stands in for a waypoint less than half a step ahead of it, unless that one is held (a fixed
+  // pose, or the goal): the first segment then spans half a step to one and a half, not a sliver.
+  if (next + 1 < kept.size() && !(kept[next]->flags & kWaypointFixed) && distance(next) < 0.5 * task.step)
+    ++next;
+  if (next + 1 == kept.size() && distance(next) < 1e-6)
+    throw Error("replan: the robot is at the previous path's end; there is nothing left to replan");
+  // Waypoint 0 is the robot now (EE by FK; held as the first waypoint), then the rest from `next` on: every
+  // fixed-pose waypoint ahead and the goal stay.
   PlanResult r;
-  // The previous solution's optimised waypoints: those Algorithm 2 inserted are dropped (they are derived
-  // from their neighbours and re-derived below), so the problem keeps the task's waypoint spacing.
-  for (std::size_t i = nearest; i < previous.size(); ++i)
-    if (i == nearest || !(previous[i].flags & kWaypointInserted)) r.path.push_back(previous[i]);
-  r.path.front().flags &= static_cast<std::uint8_t>(~kWaypointInserted);
-  Waypoint& now = r.path.front();
-  now.base = base;
+  Waypoint& now = r.path.emplace_back();
+  now.base = state.base;
   now.q = state.q;
-  now.ee = impl_->model.ee_pose_world(to_isometry(base), state.q);
-  now.flags &= static_cast<std::uint8_t>(~kWaypointFixed);
+  now.ee = impl_->model.ee_pose_world(to_isometry(state.base), state.q);
+  for (std::size_t k = next; k < kept.size(); ++k) r.path.push_back(*kept[k]);
+  r.path.back().flags &= static_cast<std::uint8_t>(~kWaypointInserted);
   r.initial_path = r.path;
   r.times.initial = seconds_since(start);
   impl_->run(r, task, validate, start, state, false);

@@ -236,6 +236,36 @@ TEST(Planner, WarmStartContinuesFromTheRobotsStateAndHoldsIt) {
   EXPECT_LT(again.constraints.max_ee_consistency_error, 1e-6);
 }
 
+// A replan from inside a fixed-pose window keeps every fixed waypoint ahead of the robot (the robot's own
+// state comes first, it does not take the place of one), so the window is still held, and checked, in full.
+// (Inspection: its chassis drives on through the windows. Where the optimum parks the chassis over a window,
+// as on the grasping circle, which waypoints it has passed is ambiguous by position.)
+TEST(Planner, ReplanInsideAWindowKeepsItsFixedWaypoints) {
+  const Scenario scenario = load_scenario(kSource + "/scenarios/inspection_during_locomotion.yaml");
+  const std::unique_ptr<Robot> robot = load_robot(scenario);
+  Planner planner(*robot);
+  const PlanResult first = planner.plan(*scenario.task, false);
+  std::size_t window = 0;
+  while (window < first.path.size() && !(first.path[window].flags & kWaypointFixed)) ++window;
+  ASSERT_LT(window + 2, first.path.size());
+  const auto fixed_from = [](const Path& path, std::size_t from) {  // the task's, not Algorithm 2's
+    int n = 0;
+    for (std::size_t i = from; i < path.size(); ++i)
+      n += (path[i].flags & kWaypointFixed) && !(path[i].flags & kWaypointInserted) ? 1 : 0;
+    return n;
+  };
+  std::size_t second = window + 1;
+  while (second < first.path.size() && (first.path[second].flags & kWaypointInserted)) ++second;
+  ASSERT_TRUE(second < first.path.size() && (first.path[second].flags & kWaypointFixed));
+  for (const std::size_t at : {window, second}) {  // the robot 1 cm off the window's first or second waypoint
+    RobotState state{first.path[at].base, first.path[at].q};
+    state.base.y += 0.01;
+    const PlanResult r = planner.replan(*scenario.task, first.path, state, false);
+    EXPECT_EQ(fixed_from(r.path, 0), fixed_from(first.path, at)) << "from waypoint " << at;
+    EXPECT_LT(r.constraints.max_fixed_position_error, 1e-9);
+  }
+}
+
 // A replan of a moving robot is timed from its velocity (limit_accelerations' entry): entering at the
 // previous path's own velocity, the first segment takes as long as the previous path's did, with no speeding
 // up from rest. From rest and on the move, the first segment stays within the acceleration limits from the

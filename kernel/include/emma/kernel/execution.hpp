@@ -109,7 +109,7 @@ struct ControllerTiming {
 struct ReplanEvent {
   double t = 0.0;        // s
   double drift = 0.0;    // m, the measured chassis's distance from the reference's base position
-  double seconds = 0.0;  // wall time of Planner::replan (simulated time stands still meanwhile)
+  double wall_seconds = 0.0;  // of Planner::replan (simulated time stands still meanwhile)
   int waypoints = 0;     // of the new path
   bool accepted = false;
   std::string reason;  // why it was not accepted: the plan's violations or the planner's error

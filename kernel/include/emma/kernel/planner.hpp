@@ -98,8 +98,9 @@ struct PlanResult {
 struct RobotState {
   Pose2 base;
   JointVector q;  // rad
-  // World-frame velocities (m/s) the new path's timing starts from: its first segments change them within
-  // the task's acceleration limits, as between any two segments. Zero: the path starts at rest.
+  // World-frame velocities (m/s) the new path's timing starts from: its first segment changes them within
+  // the task's acceleration limits when it is faster (otherwise it starts at its own speed and the
+  // controllers brake). Zero: the path starts at rest.
   Eigen::Vector2d base_velocity = Eigen::Vector2d::Zero();
   Eigen::Vector3d ee_velocity = Eigen::Vector3d::Zero();
 };
@@ -122,12 +123,14 @@ class EMMA_API Planner {
   // Checks the task as check() does, then plans it.
   PlanResult plan(const PlanTask& task, bool validate = true);
 
-  // Warm start (the execution loop, when the robot drifts from the path or the world changes): continues
-  // from the waypoint of `previous` nearest the robot, with waypoint 0 replaced by the robot's current base
-  // pose and joints (EE by FK, held), and optimises from the previous solution (its Algorithm 2 insertions
-  // dropped and re-derived). The new path is timed from t = 0 at the robot's state, starting at its
-  // velocities; its first segment (from wherever the robot is to the next waypoint) is not a nominal step
-  // and takes the speed limits only.
+  // Warm start (the execution loop, when the robot drifts from the path or the world changes): waypoint 0
+  // is the robot's current base pose and joints (EE by FK, held), followed by the waypoints of `previous`
+  // from the first the robot has not passed (found along the path from its start: pass the part not yet
+  // travelled, or all of it); it optimises from the previous solution (its Algorithm 2 insertions dropped
+  // and re-derived). Every fixed-pose waypoint ahead and the goal stay. The new path is timed from t = 0
+  // at the robot's state, starting at its velocities; its first segment (from wherever the robot is to the
+  // next waypoint) is not a nominal step and takes the speed limits only. Throws Error when the robot is
+  // at the path's end.
   PlanResult replan(const PlanTask& task, const Path& previous, const RobotState& now, bool validate = true);
 
  private:
