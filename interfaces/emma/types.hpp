@@ -81,6 +81,13 @@ inline Eigen::Isometry3d to_isometry(const Pose2& p) {
   return t;
 }
 
+// The planar part of an SE(3) base pose: x, y and the yaw of its x axis (the inverse of to_isometry on the
+// plane).
+inline Pose2 planar_pose(const Eigen::Isometry3d& world_T_chassis) {
+  const Eigen::Matrix3d& r = world_T_chassis.linear();
+  return {world_T_chassis.translation().x(), world_T_chassis.translation().y(), std::atan2(r(1, 0), r(0, 0))};
+}
+
 // Status of a hot-path call (IK, cost evaluation, control tick). Hot paths never throw.
 enum class Status : int {
   kOk = 0,

@@ -106,8 +106,7 @@ bool is_fatal(Status s) {
 RobotState measured_state(const RobotModel& model, const ControllerInput& in) {
   const Eigen::Isometry3d& chassis = in.world_T_chassis;
   RobotState state;
-  state.base = Pose2{chassis.translation().x(), chassis.translation().y(),
-                     std::atan2(chassis.linear()(1, 0), chassis.linear()(0, 0))};
+  state.base = planar_pose(chassis);
   state.q = in.q;
   state.base_velocity = in.chassis_twist.head<2>();
   const Eigen::Vector3d lever = model.ee_pose_world(chassis, in.q).translation() - chassis.translation();

@@ -219,9 +219,7 @@ class BaseMpc final : public Controller {
     }
     // The lag states (in command units, before the ground gains): the commands sent so far through the lag,
     // from the measured twist on the first tick. Their travel feeds the slip adaptation.
-    const Eigen::Matrix3d& r = input.world_T_chassis.linear();
-    const Pose2 pose{input.world_T_chassis.translation().x(), input.world_T_chassis.translation().y(),
-                     std::atan2(r(1, 0), r(0, 0))};
+    const Pose2 pose = planar_pose(input.world_T_chassis);
     const double measured[2] = {
         (input.chassis_twist[0] * std::cos(pose.yaw) + input.chassis_twist[1] * std::sin(pose.yaw)) /
             ws.gain[0],

@@ -306,9 +306,7 @@ class Gp final : public Controller {
 
   Status solve(const ControllerInput& in, GpWorkspace& w) const {
     const int n = model_->dof(), m = n + 2, size = m * horizon_;
-    const Eigen::Matrix3d& rc = in.world_T_chassis.linear();
-    const Pose2 start{in.world_T_chassis.translation().x(), in.world_T_chassis.translation().y(),
-                      std::atan2(rc(1, 0), rc(0, 0))};
+    const Pose2 start = planar_pose(in.world_T_chassis);
 
     // The reference's inputs over the horizon (v along the reference's heading) and the warm start.
     for (int k = 0; k < horizon_; ++k) {

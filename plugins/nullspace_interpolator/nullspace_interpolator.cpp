@@ -241,11 +241,8 @@ class NullspaceInterpolator final : public Interpolator {
 
       // Lines 10-13: base pose from FK, the planar part of world_T_chassis (the paper plans the base in
       // SE(2)); yaw unwrapped against the previous waypoint so the path's yaw stays continuous.
-      const Eigen::Matrix3d& r = world_T_chassis.linear();
-      const double yaw = std::atan2(r(1, 0), r(0, 0));
-      w.base.x = world_T_chassis.translation().x();
-      w.base.y = world_T_chassis.translation().y();
-      w.base.yaw = previous.yaw + wrap_angle(yaw - previous.yaw);
+      const Pose2 planar = planar_pose(world_T_chassis);
+      w.base = Pose2{planar.x, planar.y, previous.yaw + wrap_angle(planar.yaw - previous.yaw)};
       w.q = q_new;
       if (!finite(w) || !std::isfinite(norm)) return fail(report, Status::kDiverged);
       if (model_->first_limit_violation(q_new) >= 0) return fail(report, Status::kJointLimits);

@@ -149,11 +149,6 @@ inline ConstraintJacobian plane_residual_jacobian(const Jacobian& base_jacobian,
 // on every step a skid-steer chassis drives without sliding (the chord of an arc points along its mean
 // heading; the cost base_nonholonomic uses the same residual). Eq. (18) keeps the base on the plane but lets
 // it slide sideways, which a tracked chassis cannot do.
-inline Pose2 planar_pose(const Eigen::Isometry3d& world_T_chassis) {
-  const Eigen::Matrix3d& r = world_T_chassis.linear();
-  return {world_T_chassis.translation().x(), world_T_chassis.translation().y(), std::atan2(r(1, 0), r(0, 0))};
-}
-
 inline double lateral_residual(const Eigen::Isometry3d& world_T_chassis, const Pose2& previous) {
   return sideways_offset(previous, planar_pose(world_T_chassis));
 }
