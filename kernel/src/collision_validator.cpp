@@ -12,9 +12,9 @@
 #include "emma/kernel/two_threads.hpp"
 
 namespace emma {
-namespace {
-
-using Object = fcl::CollisionObjectd;
+// Members of CollisionValidator::Impl, in a named namespace: a field of a type from an anonymous namespace
+// is an error (-Wsubobject-linkage) where this file is compiled inside a unity batch.
+namespace collision_detail {
 
 // What a world object is, reachable from FCL callbacks through the object's user data.
 struct Obstacle {
@@ -26,6 +26,13 @@ struct RobotShape {
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
   Eigen::Isometry3d link_T_shape;
 };
+
+}  // namespace collision_detail
+namespace {
+
+using Object = fcl::CollisionObjectd;
+using collision_detail::Obstacle;
+using collision_detail::RobotShape;
 
 fcl::Transform3d to_fcl(const Eigen::Isometry3d& t) {
   fcl::Transform3d out = fcl::Transform3d::Identity();
