@@ -50,6 +50,11 @@ const char* const kLagStateChoices[] = {"command", "twist", nullptr};
 // motion (m/s for the speed, rad/s for the yaw rate).
 constexpr double kMinGain = 0.5, kMaxGain = 1.5;
 constexpr double kMinAdaptationRate = 0.02;
+// Stall guard: the windows are also checked in blocks of at least this much commanded travel (m, rad: well
+// above the pose noise), and a block over which the hull made less than kMinGain / 2 of it is a stall
+// (blocked tracks, a drive held at rest), not slip. Its windows are taken back out of the estimate, which
+// would otherwise learn a near-zero ground gain and have the MPC sprint once the hull moves again.
+constexpr double kStallBlockTravel[2] = {0.02, 0.05};
 
 const ParamSpec kParams[] = {
     {"horizon", ParamType::kInt, "20", 1, kMaxHorizon, 0, nullptr, "steps", "prediction horizon N"},
@@ -131,7 +136,10 @@ struct MpcWorkspace final : Workspace {
   double gain[2] = {1.0, 1.0};
   double gain_num[2] = {}, gain_den[2] = {};
   double model_travel[2] = {};  // m, rad travelled by the lag states since adapt_time
-  Pose2 adapt_pose;             // measured at adapt_time
+  // The current stall-guard block: sums over its windows, and the estimate as it was at its start.
+  double block_travel[2] = {}, block_num[2] = {}, block_den[2] = {};
+  double block_start_num[2] = {}, block_start_den[2] = {}, block_start_gain[2] = {1.0, 1.0};
+  Pose2 adapt_pose;  // measured at adapt_time
   double adapt_time = 0.0;
   bool adapt_valid = false;
 
@@ -180,8 +188,10 @@ class BaseMpc final : public Controller {
     ws.has_command = false;
     ws.adapt_valid = false;
     for (int c = 0; c < 2; ++c) {
-      ws.gain[c] = 1.0;
+      ws.gain[c] = ws.block_start_gain[c] = 1.0;
       ws.gain_num[c] = ws.gain_den[c] = 0.0;
+      ws.block_travel[c] = ws.block_num[c] = ws.block_den[c] = 0.0;
+      ws.block_start_num[c] = ws.block_start_den[c] = 0.0;
     }
     return switch_reference(reference, workspace);
   }
@@ -320,6 +330,14 @@ class BaseMpc final : public Controller {
           (pose.x - ws.adapt_pose.x) * std::cos(mid) + (pose.y - ws.adapt_pose.y) * std::sin(mid), dyaw};
       const double forget = std::exp(-(t - ws.adapt_time) / adaptation_time_);
       for (int c = 0; c < 2; ++c) {
+        if (ws.block_travel[c] == 0.0) {  // a new stall-guard block starts: remember the estimate
+          ws.block_start_num[c] = ws.gain_num[c];
+          ws.block_start_den[c] = ws.gain_den[c];
+          ws.block_start_gain[c] = ws.gain[c];
+        }
+        ws.block_travel[c] += std::abs(ws.model_travel[c]);
+        ws.block_num[c] += travel[c] * ws.model_travel[c];
+        ws.block_den[c] += ws.model_travel[c] * ws.model_travel[c];
         ws.gain_num[c] = forget * ws.gain_num[c] + travel[c] * ws.model_travel[c];
         ws.gain_den[c] = forget * ws.gain_den[c] + ws.model_travel[c] * ws.model_travel[c];
         // Enough motion: as much as kMinAdaptationRate (m/s, rad/s) held over the forgetting window gives
@@ -327,6 +345,13 @@ class BaseMpc final : public Controller {
         const double window = t - ws.adapt_time;
         if (ws.gain_den[c] > kMinAdaptationRate * kMinAdaptationRate * window * adaptation_time_)
           ws.gain[c] = std::clamp(ws.gain_num[c] / ws.gain_den[c], kMinGain, kMaxGain);
+        if (ws.block_travel[c] < kStallBlockTravel[c]) continue;
+        if (ws.block_num[c] < 0.5 * kMinGain * ws.block_den[c]) {  // a stall: back to the block's start
+          ws.gain_num[c] = ws.block_start_num[c];
+          ws.gain_den[c] = ws.block_start_den[c];
+          ws.gain[c] = ws.block_start_gain[c];
+        }
+        ws.block_travel[c] = ws.block_num[c] = ws.block_den[c] = 0.0;
       }
     }
     ws.adapt_pose = pose;

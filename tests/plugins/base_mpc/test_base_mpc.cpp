@@ -377,6 +377,48 @@ TEST(BaseMpc, SwitchingTheReferenceKeepsTheCommandContinuous) {
   EXPECT_GT(jump[1], 0.03) << "m/s";
 }
 
+// A stall (the drive held at rest for 3 s while the MPC commands motion, as the execution loop's
+// chassis_stall does) is not slip: once the hull moves again on a reference re-timed from where it stopped,
+// the MPC asks for the speed its slip estimate from before the stall says (0.3 / 0.8 m/s), not the sprint a
+// near-zero ground gain learnt during the stall would give (without the stall guard: the hull overshoots to
+// 0.39 m/s, and the command is still 0.03 m/s off 2 s later).
+TEST(BaseMpc, AStallDoesNotTeachTheSlipEstimateANearZeroGain) {
+  const Path line = straight_line(30.0);
+  Loaded mpc;
+  ASSERT_EQ(mpc.controller().reset(view(line), *mpc.workspace), Status::kOk);
+  Chassis chassis;
+  chassis.gain_v = 0.8;
+  run(mpc, chassis, 10.0, [](double, const Chassis&) {});
+  ControllerOutput out;
+  double stalled_command = 0.0;
+  for (int k = 0; k < 3000; ++k) {  // t = 10 .. 13 s: commands are issued, the hull is held
+    ASSERT_EQ(mpc.controller().tick(chassis.measure(10.0 + k * kTick), out, *mpc.workspace), Status::kOk);
+    stalled_command = std::max(stalled_command, out.v);
+    chassis.step(0.0, 0.0, kTick);
+  }
+  EXPECT_GT(stalled_command, 0.5) << "the MPC pushes against the stall";
+  const Pose2 stopped = chassis.pose;
+  Path replanned;  // from where the hull stopped, timed from now: up to the line's speed at 0.5 m/s^2
+  for (int i = 0; i <= 100; ++i) {
+    Waypoint w;
+    w.t = 13.0 + 0.1 * i;
+    const double s = w.t - 13.0;
+    w.base = Pose2{stopped.x + (s < 0.6 ? 0.25 * s * s : 0.09 + 0.3 * (s - 0.6)), stopped.y, 0.0};
+    replanned.push_back(w);
+  }
+  ASSERT_EQ(mpc.controller().switch_reference(view(replanned), *mpc.workspace), Status::kOk);
+  double max_hull_speed = 0.0, max_late_error = 0.0;
+  for (int k = 0; k < 4000; ++k) {
+    const double t = 13.0 + k * kTick;
+    ASSERT_EQ(mpc.controller().tick(chassis.measure(t), out, *mpc.workspace), Status::kOk);
+    chassis.step(out.v, out.omega, kTick);
+    max_hull_speed = std::max(max_hull_speed, chassis.v);
+    if (t > 15.0) max_late_error = std::max(max_late_error, std::abs(out.v - 0.3 / 0.8));
+  }
+  EXPECT_LT(max_hull_speed, 0.33) << "m/s";
+  EXPECT_LT(max_late_error, 0.02) << "m/s";
+}
+
 TEST(BaseMpc, CommandsStayWithinTheVelocityAndAccelerationLimits) {
   // A reference the chassis cannot follow: 1 m/s along a zig-zag that turns by 1.5 rad every 2 s, started
   // 1 m off and backwards. The commands must saturate, never exceed.
