@@ -13,6 +13,7 @@
 #include "emma/kernel/planner.hpp"
 #include "emma/kernel/scenario.hpp"
 #include "json_output.hpp"
+#include "run_outputs.hpp"
 
 namespace emma::cli {
 namespace {
@@ -23,23 +24,6 @@ struct PlanOptions {
   std::string output;
   std::string solver;
 };
-
-void write_path_csv(const std::string& file, const Path& path) {
-  write_file_atomically(file, [&](std::ostream& out) {
-    out << "i,t,ee_x,ee_y,ee_z,ee_roll,ee_pitch,ee_yaw,base_x,base_y,base_yaw,q1,q2,q3,q4,q5,q6,fixed,marked,"
-           "inserted\n";
-    for (std::size_t i = 0; i < path.size(); ++i) {
-      const Waypoint& x = path[i];
-      const Eigen::Vector3d p = x.ee.translation();
-      const Eigen::Vector3d rpy = rotation_to_rpy(x.ee.linear());  // R = Rz(yaw) Ry(pitch) Rx(roll)
-      out << fmt::format("{},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}", i, x.t,
-                         p.x(), p.y(), p.z(), rpy.x(), rpy.y(), rpy.z(), x.base.x, x.base.y, x.base.yaw);
-      for (int j = 0; j < 6; ++j) out << fmt::format(",{:.9f}", j < x.q.size() ? x.q[j] : 0.0);
-      out << ',' << ((x.flags & kWaypointFixed) ? 1 : 0) << ',' << ((x.flags & kWaypointMarked) ? 1 : 0)
-          << ',' << ((x.flags & kWaypointInserted) ? 1 : 0) << '\n';
-    }
-  });
-}
 
 Json parameter_json(const ParamValue& v) {
   return std::visit([](const auto& value) { return Json(value); }, v);

@@ -11,6 +11,7 @@ namespace {
 constexpr int kMaxPoints = 4000;  // per drawn series: a 1 kHz log has ~10^5 ticks, a figure ~10^3 pixels
 constexpr Rgb kPlannedEe = {31, 119, 180}, kExecutedEe = {214, 39, 40};
 constexpr Rgb kPlannedBase = {44, 160, 44}, kExecutedBase = {148, 103, 189};
+constexpr Rgb kReplannedEe = {255, 127, 14}, kReplannedBase = {140, 86, 75};
 constexpr Rgb kObstacle = {170, 170, 170};
 
 // Every k-th element so that at most kMaxPoints remain (the last one always kept).
@@ -103,6 +104,18 @@ std::vector<Marker> window_markers(const Path& reference) {
   return out;
 }
 
+// Every accepted replan's path, waypoint by waypoint, with null between two paths (a break in the line).
+template <class F>
+void for_each_replanned(const RunResult& run, F&& add) {
+  bool first = true;
+  for (const ReplanEvent& r : run.replans) {
+    if (r.path.empty()) continue;
+    if (!first) add(nullptr);
+    first = false;
+    for (const Waypoint& w : r.path) add(&w);
+  }
+}
+
 void top_view(const std::string& file, const std::string& title, const World* world, const Path& reference,
               const RunResult& run) {
   PlotSpec spec;
@@ -125,7 +138,19 @@ void top_view(const std::string& file, const std::string& title, const World* wo
     base.x.push_back(s.chassis.translation().x());
     base.y.push_back(s.chassis.translation().y());
   });
-  spec.series = {planned_base, base, planned_ee, ee};
+  Series replanned_ee = series("EE replanned", kReplannedEe, 4),
+         replanned_base = series("base replanned", kReplannedBase, 4);
+  for_each_replanned(run, [&](const Waypoint* w) {
+    replanned_ee.x.push_back(w != nullptr ? w->ee.translation().x() : NAN);
+    replanned_ee.y.push_back(w != nullptr ? w->ee.translation().y() : NAN);
+    replanned_base.x.push_back(w != nullptr ? w->base.x : NAN);
+    replanned_base.y.push_back(w != nullptr ? w->base.y : NAN);
+  });
+  // Under the executed paths, which they would hide where the run follows them.
+  if (replanned_ee.x.empty())
+    spec.series = {planned_base, base, planned_ee, ee};
+  else
+    spec.series = {planned_base, replanned_base, base, planned_ee, replanned_ee, ee};
   if (world != nullptr) {
     for (const WorldShape& shape : world->shapes) {
       const std::vector<Eigen::Vector2d> outline = footprint(shape);
@@ -162,7 +187,18 @@ void view_3d(const std::string& file, const std::string& title, const World* wor
       out->z.push_back(p.z());
     }
   });
-  spec.series = {base, planned_ee, ee};
+  Series replanned_ee = series("EE replanned", kReplannedEe, 0);
+  for_each_replanned(run, [&](const Waypoint* w) {
+    const Eigen::Vector3d p =
+        w != nullptr ? Eigen::Vector3d(w->ee.translation()) : Eigen::Vector3d::Constant(NAN);
+    replanned_ee.x.push_back(p.x());
+    replanned_ee.y.push_back(p.y());
+    replanned_ee.z.push_back(p.z());
+  });
+  if (replanned_ee.x.empty())
+    spec.series = {base, planned_ee, ee};
+  else
+    spec.series = {base, planned_ee, replanned_ee, ee};
   if (world != nullptr) {
     for (const WorldShape& shape : world->shapes) {
       const Eigen::Vector3d c = shape.pose.translation();

@@ -334,6 +334,7 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
           event.accepted = false;
           event.reason = result.stop_reason;
         }
+        if (event.accepted) event.path = active;
       }
       if (result.stop_time >= 0.0) break;
     }

@@ -205,7 +205,13 @@ TEST(Execution, ReplanningOnDriftRecoversFromAChassisStall) {
     ASSERT_LT(k, r.run.samples.size());
     const RunSample& s = r.run.samples[k];
     EXPECT_LT((s.ee_reference.translation() - s.ee.translation()).norm(), 0.005) << "t = " << e.t;
+    // The replan's path, as the figures and replans.csv show it, is that reference on the run's clock.
+    ASSERT_FALSE(e.path.empty());
+    EXPECT_NEAR(e.path.front().t, e.t, 1e-9);
+    EXPECT_LT((e.path.front().ee.translation() - s.ee.translation()).norm(), 0.005) << "t = " << e.t;
   }
+  EXPECT_NEAR(r.run.samples.back().t, r.run.replans.back().path.back().t + r.settings.settle, 2e-3)
+      << "the run lasts until the last reference ends, plus settle_s";
   const RunMetrics& m = r.metrics;
   EXPECT_TRUE(m.collision_free) << m.first_collision;
   EXPECT_GE(m.fixed_position_error_max, 0.0);

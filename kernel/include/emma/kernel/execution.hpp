@@ -107,12 +107,13 @@ struct ControllerTiming {
 // One replan of a run: the new reference, when feasible, replaced the old one at t; otherwise the run kept
 // the old one.
 struct ReplanEvent {
-  double t = 0.0;        // s
-  double drift = 0.0;    // m, the measured chassis's distance from the reference's base position
+  double t = 0.0;             // s
+  double drift = 0.0;         // m, the measured chassis's distance from the reference's base position
   double wall_seconds = 0.0;  // of Planner::replan (simulated time stands still meanwhile)
-  int waypoints = 0;     // of the new path
+  int waypoints = 0;          // of the new path
   bool accepted = false;
   std::string reason;  // why it was not accepted: the plan's violations or the planner's error
+  Path path;           // the reference from then on, timed on the run's clock, if accepted; else empty
 };
 
 struct RunResult {
