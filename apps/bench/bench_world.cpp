@@ -5,6 +5,7 @@
 #include <octomap/OcTree.h>
 
 #include <random>
+#include <type_traits>
 
 #include "emma/distance_field.hpp"
 #include "emma/kernel/collision_validator.hpp"
@@ -106,16 +107,24 @@ std::vector<Eigen::Vector3d> path_points() {
 
 // The reference the query targets were set against: the plainest dense lookup, a float per cell
 // (38 MB here), trilinear distance and the trilinear derivative as gradient, normalised, inline (no virtual
-// call). Random-point queries are DRAM-bound, so this says what this machine's memory allows today.
-class DenseFloatGrid {
+// call). Random-point queries are DRAM-bound, so this says what this machine's memory allows today. The same
+// with an int16 per cell (mm steps, 19 MB: the least a dense grid of this map can hold) says whether any
+// dense layout could do better.
+template <class Value>
+class DenseGrid {
  public:
-  DenseFloatGrid() : n_{400, 400, 60}, d_(static_cast<std::size_t>(400) * 400 * 60) {
+  static constexpr double kStep = std::is_integral_v<Value> ? 1e-3 : 1.0;  // m per stored unit
+  DenseGrid() : n_{400, 400, 60}, d_(static_cast<std::size_t>(400) * 400 * 60) {
     const auto& f = field();
     for (int iz = 0; iz < n_[2]; ++iz)
       for (int iy = 0; iy < n_[1]; ++iy)
         for (int ix = 0; ix < n_[0]; ++ix)
-          d_[index(ix, iy, iz)] = static_cast<float>(f.distance(
+          d_[index(ix, iy, iz)] = stored(f.distance(
               Eigen::Vector3d(-10 + 0.05 * (ix + 0.5), -10 + 0.05 * (iy + 0.5), 0.05 * (iz + 0.5))));
+  }
+  static Value stored(double metres) {
+    if constexpr (std::is_integral_v<Value>) return static_cast<Value>(std::lround(metres / kStep));
+    return static_cast<Value>(metres);
   }
   double query(const Eigen::Vector3d& p, Eigen::Vector3d& g) const {
     const double u[3] = {(p.x() + 10) / 0.05 - 0.5, (p.y() + 10) / 0.05 - 0.5, p.z() / 0.05 - 0.5};
@@ -126,7 +135,7 @@ class DenseFloatGrid {
       i[k] = std::min(static_cast<int>(c), n_[k] - 2);
       t[k] = c - i[k];
     }
-    const float* c = &d_[index(i[0], i[1], i[2])];
+    const Value* c = &d_[index(i[0], i[1], i[2])];
     const std::size_t sy = n_[0], sz = static_cast<std::size_t>(n_[0]) * n_[1];
     const double c000 = c[0], c100 = c[1], c010 = c[sy], c110 = c[sy + 1], c001 = c[sz], c101 = c[sz + 1],
                  c011 = c[sy + sz], c111 = c[sy + sz + 1];
@@ -137,7 +146,7 @@ class DenseFloatGrid {
                  dx1 = (c101 - c001) + t[1] * ((c111 - c011) - (c101 - c001));
     g = Eigen::Vector3d(dx0 + t[2] * (dx1 - dx0), (x10 - x00) + t[2] * ((x11 - x01) - (x10 - x00)), y1 - y0);
     g.normalize();
-    return y0 + t[2] * (y1 - y0);
+    return (y0 + t[2] * (y1 - y0)) * kStep;
   }
 
  private:
@@ -145,11 +154,12 @@ class DenseFloatGrid {
     return ix + static_cast<std::size_t>(n_[0]) * (iy + static_cast<std::size_t>(n_[1]) * iz);
   }
   int n_[3];
-  std::vector<float> d_;
+  std::vector<Value> d_;
 };
 
+template <class Value>
 double dense_query(const Eigen::Vector3d& p, Eigen::Vector3d& g) {
-  static const DenseFloatGrid grid;
+  static const DenseGrid<Value> grid;
   return grid.query(p, g);
 }
 
@@ -168,8 +178,9 @@ void BM_QueryGradient(benchmark::State& state, Query query, std::vector<Eigen::V
 }
 BENCHMARK_CAPTURE(BM_QueryGradient, esdf_random, field_query, random_points);
 BENCHMARK_CAPTURE(BM_QueryGradient, esdf_along_path, field_query, path_points);
-BENCHMARK_CAPTURE(BM_QueryGradient, dense_float_reference_random, dense_query, random_points);
-BENCHMARK_CAPTURE(BM_QueryGradient, dense_float_reference_along_path, dense_query, path_points);
+BENCHMARK_CAPTURE(BM_QueryGradient, dense_float_reference_random, dense_query<float>, random_points);
+BENCHMARK_CAPTURE(BM_QueryGradient, dense_float_reference_along_path, dense_query<float>, path_points);
+BENCHMARK_CAPTURE(BM_QueryGradient, dense_int16_reference_random, dense_query<std::int16_t>, random_points);
 
 void BM_FclWholeBodyCheck(benchmark::State& state) {
   const emma::RobotModel model = emma::RobotModel::from_urdf_file(
