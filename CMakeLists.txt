@@ -21,11 +21,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Unity builds: each target's sources compile together, up to 12 to a batch, so the heavy headers (Eigen, FCL,
 # CLI11, nlohmann/json, GoogleTest) are parsed and their inline code generated once per batch instead of once
 # per file: a clean build takes about 30 % less CPU (the emma CLI alone: 126 s -> 25 s). -DCMAKE_UNITY_BUILD=OFF
-# builds file by file (quicker after a one-file edit).
-if(NOT DEFINED CMAKE_UNITY_BUILD)
-  set(CMAKE_UNITY_BUILD ON)
-endif()
-set(CMAKE_UNITY_BUILD_BATCH_SIZE 12)
+# builds file by file (quicker after a one-file edit, and what clangd and clang-tidy want in
+# compile_commands.json). CI builds the default only.
+set(CMAKE_UNITY_BUILD ON CACHE BOOL "Compile each target's sources in batches (CMake unity builds)")
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 12 CACHE STRING "Sources per unity batch")
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

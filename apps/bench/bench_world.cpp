@@ -123,8 +123,10 @@ class DenseGrid {
               Eigen::Vector3d(-10 + 0.05 * (ix + 0.5), -10 + 0.05 * (iy + 0.5), 0.05 * (iz + 0.5))));
   }
   static Value stored(double metres) {
-    if constexpr (std::is_integral_v<Value>) return static_cast<Value>(std::lround(metres / kStep));
-    return static_cast<Value>(metres);
+    if constexpr (std::is_integral_v<Value>)
+      return static_cast<Value>(std::lround(metres / kStep));
+    else
+      return static_cast<Value>(metres);
   }
   double query(const Eigen::Vector3d& p, Eigen::Vector3d& g) const {
     const double u[3] = {(p.x() + 10) / 0.05 - 0.5, (p.y() + 10) / 0.05 - 0.5, p.z() / 0.05 - 0.5};

@@ -184,7 +184,7 @@ Outcome run_one(const Prepared& p, const Robot& robot, const Path& reference,
     write_trajectory_csv(
         dir + "/trajectory.csv", run,
         std::max(1, static_cast<int>(std::lround(settings.control_rate / settings.metrics_rate))));
-    if (replanning != nullptr && settings.replan_drift > 0.0) write_replans_csv(dir + "/replans.csv", run);
+    write_replans_csv(dir, run);
     write_run_figures(dir, p.label + " (" + p.method->name + (variant.empty() ? "" : ", " + variant) + ")",
                       robot.world(), reference, run, o.metrics);
   }

@@ -119,13 +119,12 @@ void run_run(const RunOptions& o) {
                  .dump(2)
           << '\n';
     });
-    const bool replanning_on = replanning && run_settings.replan_drift > 0.0;
-    if (replanning_on) write_replans_csv(dir + "/replans.csv", run);
+    const bool replanned = write_replans_csv(dir, run);
     write_run_figures(dir, label, runner->world(), reference, run, m);
     print_run_summary(label, run, m);
     fmt::print(
         "  written      {0}/trajectory.csv, {0}/metrics.json, {1}{0}/top.png, {0}/3d.png, {0}/motion.png\n",
-        dir, replanning_on ? dir + "/replans.csv, " : "");
+        dir, replanned ? dir + "/replans.csv, " : "");
     all_succeeded = all_succeeded && m.success;
     rows.push_back({label, m});
   }

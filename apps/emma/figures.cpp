@@ -146,7 +146,7 @@ void top_view(const std::string& file, const std::string& title, const World* wo
     replanned_base.x.push_back(w != nullptr ? w->base.x : NAN);
     replanned_base.y.push_back(w != nullptr ? w->base.y : NAN);
   });
-  // Under the executed paths, which they would hide where the run follows them.
+  // Drawn before the executed paths, which they would hide where the run follows them.
   if (replanned_ee.x.empty())
     spec.series = {planned_base, base, planned_ee, ee};
   else

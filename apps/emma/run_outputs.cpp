@@ -1,6 +1,7 @@
 #include "run_outputs.hpp"
 
 #include <algorithm>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -37,12 +38,18 @@ void write_path_csv(const std::string& file, const Path& path) {
   });
 }
 
-void write_replans_csv(const std::string& file, const RunResult& run) {
+bool write_replans_csv(const std::string& dir, const RunResult& run) {
+  const std::string file = dir + "/replans.csv";
+  if (run.replans.empty()) {
+    std::filesystem::remove(file);  // not this run's
+    return false;
+  }
   write_file_atomically(file, [&](std::ostream& out) {
     out << "replan," << kPathColumns << '\n';
     for (std::size_t k = 0; k < run.replans.size(); ++k)
       write_path_rows(out, std::to_string(k + 1) + ",", run.replans[k].path);
   });
+  return true;
 }
 
 void write_trajectory_csv(const std::string& file, const RunResult& run, int stride) {

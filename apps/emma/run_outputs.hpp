@@ -17,10 +17,10 @@ namespace emma::cli {
 // A timed path as `emma plan` writes it (README, "emma plan"), complete or not at all.
 void write_path_csv(const std::string& file, const Path& path);
 
-// Every accepted replan's path (ReplanEvent::path, t on the run's clock) in the columns of path.csv after a
-// first column `replan`: the replan's place in metrics.json's "replans" (1 = the first). Only the header
-// when the run did not replan.
-void write_replans_csv(const std::string& file, const RunResult& run);
+// DIR/replans.csv if the run replanned: every accepted replan's path (ReplanEvent::path, t on the run's
+// clock) in the columns of path.csv after a first column `replan`, the replan's place in metrics.json's
+// "replans" (1 = the first). Otherwise removes a replans.csv an earlier run left in DIR. True if written.
+bool write_replans_csv(const std::string& dir, const RunResult& run);
 
 // Every `stride`-th control tick (1: all), written complete or not at all.
 void write_trajectory_csv(const std::string& file, const RunResult& run, int stride = 1);

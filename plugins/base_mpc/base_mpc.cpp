@@ -53,8 +53,11 @@ constexpr double kMinAdaptationRate = 0.02;
 // Stall guard: the windows are also checked in blocks of at least this much commanded travel (m, rad: well
 // above the pose noise), and a block over which the hull made less than kMinGain / 2 of it is a stall
 // (blocked tracks, a drive held at rest), not slip. Its windows are taken back out of the estimate, which
-// would otherwise learn a near-zero ground gain and have the MPC sprint once the hull moves again.
+// would otherwise fall to kMinGain and have the MPC sprint once the hull moves again. A hull that stays that
+// slow over more than kStallLimitTravel of commanded travel in a row (3 m: 5 s at the default v_max) is taken
+// at its word (mud, a failing drive): its blocks count again, and the estimate goes to kMinGain.
 constexpr double kStallBlockTravel[2] = {0.02, 0.05};
+constexpr double kStallLimitTravel[2] = {3.0, 5.0};
 
 const ParamSpec kParams[] = {
     {"horizon", ParamType::kInt, "20", 1, kMaxHorizon, 0, nullptr, "steps", "prediction horizon N"},
@@ -139,7 +142,8 @@ struct MpcWorkspace final : Workspace {
   // The current stall-guard block: sums over its windows, and the estimate as it was at its start.
   double block_travel[2] = {}, block_num[2] = {}, block_den[2] = {};
   double block_start_num[2] = {}, block_start_den[2] = {}, block_start_gain[2] = {1.0, 1.0};
-  Pose2 adapt_pose;  // measured at adapt_time
+  double stalled_travel[2] = {};  // commanded travel of the blocks taken back in a row
+  Pose2 adapt_pose;               // measured at adapt_time
   double adapt_time = 0.0;
   bool adapt_valid = false;
 
@@ -192,6 +196,7 @@ class BaseMpc final : public Controller {
       ws.gain_num[c] = ws.gain_den[c] = 0.0;
       ws.block_travel[c] = ws.block_num[c] = ws.block_den[c] = 0.0;
       ws.block_start_num[c] = ws.block_start_den[c] = 0.0;
+      ws.stalled_travel[c] = 0.0;
     }
     return switch_reference(reference, workspace);
   }
@@ -346,8 +351,10 @@ class BaseMpc final : public Controller {
         if (ws.gain_den[c] > kMinAdaptationRate * kMinAdaptationRate * window * adaptation_time_)
           ws.gain[c] = std::clamp(ws.gain_num[c] / ws.gain_den[c], kMinGain, kMaxGain);
         if (ws.block_travel[c] < kStallBlockTravel[c]) continue;
-        if (ws.block_num[c] < 0.5 * kMinGain * ws.block_den[c]) {  // a stall: back to the block's start
-          ws.gain_num[c] = ws.block_start_num[c];
+        if (ws.block_num[c] >= 0.5 * kMinGain * ws.block_den[c]) {
+          ws.stalled_travel[c] = 0.0;
+        } else if ((ws.stalled_travel[c] += ws.block_travel[c]) <= kStallLimitTravel[c]) {
+          ws.gain_num[c] = ws.block_start_num[c];  // a stall: back to the block's start
           ws.gain_den[c] = ws.block_start_den[c];
           ws.gain[c] = ws.block_start_gain[c];
         }

@@ -419,6 +419,32 @@ TEST(BaseMpc, AStallDoesNotTeachTheSlipEstimateANearZeroGain) {
   EXPECT_LT(max_late_error, 0.02) << "m/s";
 }
 
+// A hull that makes less than a quarter of its command for good (mud, a failing drive) looks like a stall to
+// the guard above, but only for 3 m of commanded travel: then the estimate learns it (down to its floor,
+// half the command), and the MPC lags the line less than with the gains fixed at 1. Without that limit the
+// estimate from before (here 10 s at 80 % of the command) would stay for good.
+TEST(BaseMpc, AHullSlowerThanAQuarterOfItsCommandIsLearntAfterTheStallLimit) {
+  const Path line = make_path(60.0, [](double t) { return Pose2{0.05 * t, 0.0, 0.0}; });
+  double lag[2] = {};  // behind the line at the end: adaptation off, on
+  for (int adapting = 0; adapting < 2; ++adapting) {
+    Loaded mpc({param("slip_adaptation_time", adapting ? "3.0" : "0")});
+    ASSERT_EQ(mpc.controller().reset(view(line), *mpc.workspace), Status::kOk);
+    Chassis chassis;
+    chassis.gain_v = 0.8;
+    run(mpc, chassis, 10.0, [](double, const Chassis&) {});
+    chassis.gain_v = 0.2;
+    ControllerOutput out;
+    for (int k = 0; k < 40000; ++k) {
+      ASSERT_EQ(mpc.controller().tick(chassis.measure(10.0 + k * kTick), out, *mpc.workspace), Status::kOk);
+      chassis.step(out.v, out.omega, kTick);
+    }
+    lag[adapting] = 0.05 * 50.0 - chassis.pose.x;
+  }
+  EXPECT_GT(lag[0], 0.0);
+  // 0.56 of it with the limit; 0.68 without, where the estimate from before the mud holds.
+  EXPECT_LT(lag[1], 0.62 * lag[0]) << "m: the estimate did not learn the slow hull";
+}
+
 TEST(BaseMpc, CommandsStayWithinTheVelocityAndAccelerationLimits) {
   // A reference the chassis cannot follow: 1 m/s along a zig-zag that turns by 1.5 rad every 2 s, started
   // 1 m off and backwards. The commands must saturate, never exceed.
