@@ -316,6 +316,45 @@ TEST(Cli, RunStopsTheArmOnASensorFaultAndLeavesCompleteFiles) {
   EXPECT_TRUE(m["collisions"]["collision_free"].get<bool>());
 }
 
+// A run that replans writes each accepted replan's path, on the run's clock, in path.csv's columns; a run
+// into the same folder that does not replan leaves no replans.csv behind from the earlier one.
+TEST(Cli, RunWritesTheReplannedPathsAndNoStaleOnes) {
+  const std::string dir = ::testing::TempDir() + "emma_cli_replans_" + std::to_string(getpid());
+  const std::string scenario = kSource + "/tests/data/good/run_stall_replan.yaml";
+  const Result r = run("run " + kUr5e + " " + scenario + " -o " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find(dir + "/replans.csv"), std::string::npos) << r.out;
+  const nlohmann::json m = nlohmann::json::parse(std::ifstream(dir + "/metrics.json"));
+  const nlohmann::json& replans = m["replans"];
+  ASSERT_FALSE(replans.empty());
+  const std::vector<std::string> lines = read_lines(dir + "/replans.csv");
+  ASSERT_GT(lines.size(), 1u);
+  EXPECT_EQ(
+      lines[0],
+      "replan,i,t,ee_x,ee_y,ee_z,ee_roll,ee_pitch,ee_yaw,base_x,base_y,base_yaw,q1,q2,q3,q4,q5,q6,fixed,"
+      "marked,inserted");
+  std::map<int, double> first_t;  // replan -> t of its waypoint 0
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    int replan = 0, index = 0;
+    double t = 0.0;
+    ASSERT_EQ(std::sscanf(lines[i].c_str(), "%d,%d,%lf", &replan, &index, &t), 3) << lines[i];
+    if (index == 0) first_t[replan] = t;
+  }
+  for (std::size_t k = 0; k < replans.size(); ++k) {
+    const int id = static_cast<int>(k) + 1;
+    if (!replans[k]["accepted"].get<bool>()) {
+      EXPECT_EQ(first_t.count(id), 0u) << "replan " << id << " was not accepted";
+      continue;
+    }
+    ASSERT_EQ(first_t.count(id), 1u) << "replan " << id;
+    EXPECT_NEAR(first_t[id], replans[k]["t_s"].get<double>(), 1e-6) << "replan " << id;
+  }
+  const Result again = run("run " + kUr5e + " " + scenario + " --replan-drift 0 -o " + dir);
+  ASSERT_TRUE(again.exit_code == 0 || again.exit_code == 6) << again.out << again.err;
+  EXPECT_TRUE(nlohmann::json::parse(std::ifstream(dir + "/metrics.json"))["replans"].empty());
+  EXPECT_FALSE(std::ifstream(dir + "/replans.csv").good()) << "a stale replans.csv is left";
+}
+
 TEST(Cli, RunWritesTheAblationTableWithEveryVariant) {
   const std::string dir = ::testing::TempDir() + "emma_cli_ablation_" + std::to_string(getpid());
   const Result r = run("run " + kUr5e + " " + kSource + "/scenarios/ablation_glass_holding.yaml -o " + dir);
