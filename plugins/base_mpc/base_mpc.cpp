@@ -52,10 +52,11 @@ constexpr double kMinGain = 0.5, kMaxGain = 1.5;
 constexpr double kMinAdaptationRate = 0.02;
 // Stall guard: the windows are also checked in blocks of at least this much commanded travel (m, rad: well
 // above the pose noise), and a block over which the hull made less than kMinGain / 2 of it is a stall
-// (blocked tracks, a drive held at rest), not slip. Its windows are taken back out of the estimate, which
-// would otherwise fall to kMinGain and have the MPC sprint once the hull moves again. A hull that stays that
-// slow over more than kStallLimitTravel of commanded travel in a row (3 m: 5 s at the default v_max) is taken
-// at its word (mud, a failing drive): its blocks count again, and the estimate goes to kMinGain.
+// (blocked tracks, a drive held at rest), not slip: the gain holds while a block looks like one, and its
+// windows are taken back out of the estimate, which would otherwise fall to kMinGain and have the MPC sprint
+// once the hull moves again. A hull that stays that slow over more than kStallLimitTravel of commanded travel
+// in a row (3 m: 5 s at the default v_max) is taken at its word (mud, a failing drive): its blocks count
+// again, and the estimate goes to kMinGain.
 constexpr double kStallBlockTravel[2] = {0.02, 0.05};
 constexpr double kStallLimitTravel[2] = {3.0, 5.0};
 
@@ -345,10 +346,15 @@ class BaseMpc final : public Controller {
         ws.block_den[c] += ws.model_travel[c] * ws.model_travel[c];
         ws.gain_num[c] = forget * ws.gain_num[c] + travel[c] * ws.model_travel[c];
         ws.gain_den[c] = forget * ws.gain_den[c] + ws.model_travel[c] * ws.model_travel[c];
-        // Enough motion: as much as kMinAdaptationRate (m/s, rad/s) held over the forgetting window gives
-        // (rate window)^2 * (time / window) in the denominator.
+        // A block that looks like a stall after half its travel (before, the pose noise can make any block
+        // look like one) holds the gain where it was until it is judged. Enough motion: as much as
+        // kMinAdaptationRate (m/s, rad/s) held over the forgetting window gives (rate window)^2 *
+        // (time / window) in the denominator.
+        const bool stalling = ws.block_travel[c] >= 0.5 * kStallBlockTravel[c] &&
+                              ws.block_num[c] < 0.5 * kMinGain * ws.block_den[c] &&
+                              ws.stalled_travel[c] + ws.block_travel[c] <= kStallLimitTravel[c];
         const double window = t - ws.adapt_time;
-        if (ws.gain_den[c] > kMinAdaptationRate * kMinAdaptationRate * window * adaptation_time_)
+        if (!stalling && ws.gain_den[c] > kMinAdaptationRate * kMinAdaptationRate * window * adaptation_time_)
           ws.gain[c] = std::clamp(ws.gain_num[c] / ws.gain_den[c], kMinGain, kMaxGain);
         if (ws.block_travel[c] < kStallBlockTravel[c]) continue;
         if (ws.block_num[c] >= 0.5 * kMinGain * ws.block_den[c]) {

@@ -441,7 +441,7 @@ TEST(BaseMpc, AHullSlowerThanAQuarterOfItsCommandIsLearntAfterTheStallLimit) {
     lag[adapting] = 0.05 * 50.0 - chassis.pose.x;
   }
   EXPECT_GT(lag[0], 0.0);
-  // 0.56 of it with the limit; 0.68 without, where the estimate from before the mud holds.
+  // 0.56 of it with the limit; 0.72 without, where the estimate from before the mud holds.
   EXPECT_LT(lag[1], 0.62 * lag[0]) << "m: the estimate did not learn the slow hull";
 }
 
