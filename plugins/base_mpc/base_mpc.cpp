@@ -60,6 +60,14 @@ constexpr double kMinAdaptationRate = 0.02;
 constexpr double kStallBlockTravel[2] = {0.02, 0.05};
 constexpr double kStallLimitTravel[2] = {3.0, 5.0};
 
+// One channel's stall-guard block: sums over its windows, and the estimate as it was at its start.
+struct StallBlock {
+  double travel = 0.0, num = 0.0, den = 0.0;  // commanded travel, sum(measured model), sum(model^2)
+  double start_num = 0.0, start_den = 0.0, start_gain = 1.0;
+  double stalled_travel = 0.0;  // commanded travel of the blocks taken back in a row
+  bool below_a_quarter() const { return num < 0.5 * kMinGain * den; }
+};
+
 const ParamSpec kParams[] = {
     {"horizon", ParamType::kInt, "20", 1, kMaxHorizon, 0, nullptr, "steps", "prediction horizon N"},
     {"dt", ParamType::kDouble, "0.1", 1e-3, 1.0, 0, nullptr, "s", "prediction step; the horizon spans N dt"},
@@ -140,11 +148,8 @@ struct MpcWorkspace final : Workspace {
   double gain[2] = {1.0, 1.0};
   double gain_num[2] = {}, gain_den[2] = {};
   double model_travel[2] = {};  // m, rad travelled by the lag states since adapt_time
-  // The current stall-guard block: sums over its windows, and the estimate as it was at its start.
-  double block_travel[2] = {}, block_num[2] = {}, block_den[2] = {};
-  double block_start_num[2] = {}, block_start_den[2] = {}, block_start_gain[2] = {1.0, 1.0};
-  double stalled_travel[2] = {};  // commanded travel of the blocks taken back in a row
-  Pose2 adapt_pose;               // measured at adapt_time
+  StallBlock block[2];
+  Pose2 adapt_pose;  // measured at adapt_time
   double adapt_time = 0.0;
   bool adapt_valid = false;
 
@@ -193,11 +198,9 @@ class BaseMpc final : public Controller {
     ws.has_command = false;
     ws.adapt_valid = false;
     for (int c = 0; c < 2; ++c) {
-      ws.gain[c] = ws.block_start_gain[c] = 1.0;
+      ws.gain[c] = 1.0;
       ws.gain_num[c] = ws.gain_den[c] = 0.0;
-      ws.block_travel[c] = ws.block_num[c] = ws.block_den[c] = 0.0;
-      ws.block_start_num[c] = ws.block_start_den[c] = 0.0;
-      ws.stalled_travel[c] = 0.0;
+      ws.block[c] = StallBlock{};
     }
     return switch_reference(reference, workspace);
   }
@@ -336,35 +339,35 @@ class BaseMpc final : public Controller {
           (pose.x - ws.adapt_pose.x) * std::cos(mid) + (pose.y - ws.adapt_pose.y) * std::sin(mid), dyaw};
       const double forget = std::exp(-(t - ws.adapt_time) / adaptation_time_);
       for (int c = 0; c < 2; ++c) {
-        if (ws.block_travel[c] == 0.0) {  // a new stall-guard block starts: remember the estimate
-          ws.block_start_num[c] = ws.gain_num[c];
-          ws.block_start_den[c] = ws.gain_den[c];
-          ws.block_start_gain[c] = ws.gain[c];
+        StallBlock& b = ws.block[c];
+        if (b.travel == 0.0) {  // a new stall-guard block starts: remember the estimate
+          b.start_num = ws.gain_num[c];
+          b.start_den = ws.gain_den[c];
+          b.start_gain = ws.gain[c];
         }
-        ws.block_travel[c] += std::abs(ws.model_travel[c]);
-        ws.block_num[c] += travel[c] * ws.model_travel[c];
-        ws.block_den[c] += ws.model_travel[c] * ws.model_travel[c];
+        b.travel += std::abs(ws.model_travel[c]);
+        b.num += travel[c] * ws.model_travel[c];
+        b.den += ws.model_travel[c] * ws.model_travel[c];
         ws.gain_num[c] = forget * ws.gain_num[c] + travel[c] * ws.model_travel[c];
         ws.gain_den[c] = forget * ws.gain_den[c] + ws.model_travel[c] * ws.model_travel[c];
         // A block that looks like a stall after half its travel (before, the pose noise can make any block
         // look like one) holds the gain where it was until it is judged. Enough motion: as much as
         // kMinAdaptationRate (m/s, rad/s) held over the forgetting window gives (rate window)^2 *
         // (time / window) in the denominator.
-        const bool stalling = ws.block_travel[c] >= 0.5 * kStallBlockTravel[c] &&
-                              ws.block_num[c] < 0.5 * kMinGain * ws.block_den[c] &&
-                              ws.stalled_travel[c] + ws.block_travel[c] <= kStallLimitTravel[c];
+        const bool stalling = b.travel >= 0.5 * kStallBlockTravel[c] && b.below_a_quarter() &&
+                              b.stalled_travel + b.travel <= kStallLimitTravel[c];
         const double window = t - ws.adapt_time;
         if (!stalling && ws.gain_den[c] > kMinAdaptationRate * kMinAdaptationRate * window * adaptation_time_)
           ws.gain[c] = std::clamp(ws.gain_num[c] / ws.gain_den[c], kMinGain, kMaxGain);
-        if (ws.block_travel[c] < kStallBlockTravel[c]) continue;
-        if (ws.block_num[c] >= 0.5 * kMinGain * ws.block_den[c]) {
-          ws.stalled_travel[c] = 0.0;
-        } else if ((ws.stalled_travel[c] += ws.block_travel[c]) <= kStallLimitTravel[c]) {
-          ws.gain_num[c] = ws.block_start_num[c];  // a stall: back to the block's start
-          ws.gain_den[c] = ws.block_start_den[c];
-          ws.gain[c] = ws.block_start_gain[c];
+        if (b.travel < kStallBlockTravel[c]) continue;
+        if (!b.below_a_quarter()) {
+          b.stalled_travel = 0.0;
+        } else if ((b.stalled_travel += b.travel) <= kStallLimitTravel[c]) {
+          ws.gain_num[c] = b.start_num;  // a stall: back to the block's start
+          ws.gain_den[c] = b.start_den;
+          ws.gain[c] = b.start_gain;
         }
-        ws.block_travel[c] = ws.block_num[c] = ws.block_den[c] = 0.0;
+        b.travel = b.num = b.den = 0.0;
       }
     }
     ws.adapt_pose = pose;

@@ -250,6 +250,11 @@ TEST(Cli, WorldWritesAnOctomapAndSlicesThatMatchTheField) {
 
 namespace {
 
+// path.csv's header, as the issue states it (replans.csv puts "replan," before it).
+const std::string kPathCsvHeader =
+    "i,t,ee_x,ee_y,ee_z,ee_roll,ee_pitch,ee_yaw,base_x,base_y,base_yaw,q1,q2,q3,q4,q5,q6,fixed,marked,"
+    "inserted";
+
 std::vector<std::string> read_lines(const std::string& file) {
   std::ifstream in(file);
   std::vector<std::string> lines;
@@ -267,10 +272,7 @@ TEST(Cli, PlanWritesThePathTheJsonAndSaysFeasibleOrNot) {
   EXPECT_EQ(r.exit_code == 0, r.out.find("result      feasible") != std::string::npos) << r.out;
   const std::vector<std::string> lines = read_lines(dir + "/path.csv");
   ASSERT_GT(lines.size(), 100u);
-  EXPECT_EQ(
-      lines[0],
-      "i,t,ee_x,ee_y,ee_z,ee_roll,ee_pitch,ee_yaw,base_x,base_y,base_yaw,q1,q2,q3,q4,q5,q6,fixed,marked,"
-      "inserted");
+  EXPECT_EQ(lines[0], kPathCsvHeader);
   std::ifstream json(dir + "/plan.json");
   const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
   for (const char* key : {"\"timings_s\"", "\"solver\"", "\"terms\"", "\"validation\"", "\"constraints\"",
@@ -329,10 +331,7 @@ TEST(Cli, RunWritesTheReplannedPathsAndNoStaleOnes) {
   ASSERT_FALSE(replans.empty());
   const std::vector<std::string> lines = read_lines(dir + "/replans.csv");
   ASSERT_GT(lines.size(), 1u);
-  EXPECT_EQ(
-      lines[0],
-      "replan,i,t,ee_x,ee_y,ee_z,ee_roll,ee_pitch,ee_yaw,base_x,base_y,base_yaw,q1,q2,q3,q4,q5,q6,fixed,"
-      "marked,inserted");
+  EXPECT_EQ(lines[0], "replan," + kPathCsvHeader);
   std::map<int, double> first_t;  // replan -> t of its waypoint 0
   for (std::size_t i = 1; i < lines.size(); ++i) {
     int replan = 0, index = 0;
