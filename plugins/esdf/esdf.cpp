@@ -30,9 +30,9 @@
 #include "emma/distance_field.hpp"
 #include "emma/kernel/huge_pages.hpp"
 #include "emma/kernel/log.hpp"
+#include "emma/kernel/two_threads.hpp"
 #include "emma/kernel/world.hpp"
 #include "emma/plugin_export.hpp"
-#include "emma/kernel/two_threads.hpp"
 
 namespace emma {
 namespace {
@@ -93,6 +93,89 @@ inline float inverse_sqrt(float x) noexcept {
 inline std::int16_t quantise(double steps) {
   return static_cast<std::int16_t>(static_cast<int>(steps + std::copysign(0.5, steps)));  // no branch
 }
+
+// Two doubles in one SSE register, and a 64-bit integer mask or value per lane.
+using Double2 = double __attribute__((vector_size(16)));
+using Long2 = std::int64_t __attribute__((vector_size(16)));
+
+inline Double2 sqrt2(Double2 x) noexcept {
+#if defined(__SSE2__)
+  return _mm_sqrt_pd(x);
+#else
+  return Double2{std::sqrt(x[0]), std::sqrt(x[1])};
+#endif
+}
+inline Double2 bits_or(Double2 a, Long2 b) noexcept {
+  return reinterpret_cast<Double2>(reinterpret_cast<Long2>(a) | b);
+}
+inline Long2 sign_of(Double2 x) noexcept {
+  return reinterpret_cast<Long2>(x) & (Long2{} + std::numeric_limits<std::int64_t>::min());
+}
+// quantise(), two lanes at once.
+inline Long2 quantise2(Double2 steps) noexcept {
+  return __builtin_convertvector(steps + bits_or(Double2{} + 0.5, sign_of(steps)), Long2);  // truncates
+}
+
+// A box-like shape (a box, or a plane with an extent: a slab) for two cells of a row at once: the per-cell
+// exact evaluation was the build's largest stage. Every operation is the one-cell path's
+// (signed_distance_local with detail::box_distance, Eigen's products), in the same order, so the field is the
+// same bit for bit (checked cell by cell on the test worlds and the benchmark's map; a build that contracts
+// products into FMAs may round the two paths differently in the last bit).
+struct BoxLanes {
+  bool valid = false;  // whether the shape is box-like
+  bool slab = false;
+  double local_R_world[3][3] = {}, local_t_world[3] = {}, half[3] = {}, world_R_local[3][3] = {};
+  double slab_shift = 0.0;
+  explicit BoxLanes(const WorldShape& s)
+      : valid(s.type == WorldShape::Type::kBox || (s.type == WorldShape::Type::kPlane && s.size[0] != 0.0)),
+        slab(s.type == WorldShape::Type::kPlane),
+        slab_shift(s.size[2] / 2) {
+    const Eigen::Isometry3d local_T_world = s.pose.inverse();
+    const Eigen::Vector3d h = s.size / 2;
+    for (int r = 0; r < 3; ++r) {
+      local_t_world[r] = local_T_world.translation()[r];
+      half[r] = h[r];
+      for (int c = 0; c < 3; ++c) {
+        local_R_world[r][c] = local_T_world.linear()(r, c);
+        world_R_local[r][c] = s.pose.linear()(r, c);
+      }
+    }
+  }
+  // Row r of a 3 x 3 matrix times (a, b, c), summed as Eigen sums a 3-vector product.
+  static Double2 row_times(const double (&m)[3], Double2 a, Double2 b, Double2 c) noexcept {
+    return m[0] * a + m[1] * b + m[2] * c;
+  }
+  // detail::box_distance at the world points (x[j], y, z), its gradient turned into the world frame.
+  void distance(Double2 x, double y, double z, Double2& d, Double2 (&gradient)[3]) const noexcept {
+    const Double2 py = Double2{} + y, pz = Double2{} + z;
+    Double2 local[3], q[3], outside[3];
+    Long2 any_outside = Long2{};
+    for (int r = 0; r < 3; ++r) {
+      local[r] = row_times(local_R_world[r], x, py, pz) + local_t_world[r];
+      if (r == 2 && slab) local[r] = local[r] + slab_shift;
+      q[r] = reinterpret_cast<Double2>(reinterpret_cast<Long2>(local[r]) &
+                                       std::numeric_limits<std::int64_t>::max()) -
+             half[r];  // |local| - half
+      const Long2 positive = q[r] > 0.0;
+      outside[r] = positive ? q[r] : Double2{};
+      any_outside |= positive;
+    }
+    const Double2 norm = sqrt2(outside[0] * outside[0] + outside[1] * outside[1] + outside[2] * outside[2]);
+    const Double2 inverse = 1.0 / norm;  // used where some q > 0, so norm > 0
+    // Inside: along the axis of the largest q (the first of equals, as Eigen's maxCoeff).
+    const Long2 along_x = (q[0] >= q[1]) & (q[0] >= q[2]), along_y = ~along_x & (q[1] >= q[2]);
+    const Long2 along[3] = {along_x, along_y, ~along_x & ~along_y};
+    d = any_outside ? norm : (along_x ? q[0] : (along_y ? q[1] : q[2]));
+    Double2 local_gradient[3];
+    for (int r = 0; r < 3; ++r) {
+      const Double2 inward = local[r] < 0.0 ? Double2{} - 1.0 : Double2{} + 1.0;
+      local_gradient[r] =
+          any_outside ? bits_or(outside[r] * inverse, sign_of(local[r])) : (along[r] ? inward : Double2{});
+    }
+    for (int r = 0; r < 3; ++r)
+      gradient[r] = row_times(world_R_local[r], local_gradient[0], local_gradient[1], local_gradient[2]);
+  }
+};
 
 class Esdf final : public DistanceField {
  public:
@@ -188,41 +271,77 @@ class Esdf final : public DistanceField {
     edt::squared_distance(solid.data(), kFree, nx_, ny_, nz_, squared.data(), label, label);
     end_stage(1);
     std::vector<Eigen::Isometry3d> shape_T_world;
-    for (const WorldShape& shape : world.shapes) shape_T_world.push_back(shape.pose.inverse());
+    std::vector<BoxLanes> box_of_shape;  // valid for the box-like shapes
+    for (const WorldShape& shape : world.shapes) {
+      shape_T_world.push_back(shape.pose.inverse());
+      box_of_shape.emplace_back(shape);
+    }
     // The voxel field is within ~0.9 cell of the true distance; an analytic value more than this above it
     // belongs to a primitive that is not the nearest obstacle.
     const double tolerance = 1.5 * resolution_;
-    const std::size_t sy = static_cast<std::size_t>(nx_), sz = sy * ny_;
     const auto is_primitive = [](std::uint16_t l) { return l != kNoShape && l != kSeveralShapes; };
     for_two_halves(nz_, [&](int z0, int z1) {
+      // Locals, not the closure's references: the mask's byte stores may alias anything, and made the
+      // compiler reload every captured reference once per cell.
+      Cell* const cells = cells_.data();
+      std::uint8_t* const mask = solid.data();
+      const float* const squared_of = squared.data();
+      const std::uint16_t* const labels = label;
+      const BoxLanes* const boxes = box_of_shape.data();
+      const bool has_labels = labelled;
+      const int nx = nx_, ny = ny_, nz = nz_;
+      const std::size_t sy = static_cast<std::size_t>(nx), sz = sy * ny;
+      const double step = distance_step_, max = max_distance_, tol = tolerance, near = band, h = res,
+                   top = cap;
+      const auto steps = [max](double d) { return to_steps(d, max); };
+      const double origin_x = grid.origin.x();
+      // A cell takes the exact value where it agrees with the voxel field (see tolerance).
+      const auto take_exact = [&](std::size_t i, double voxel, double exact,
+                                  const Eigen::Vector3d& gradient) {
+        if (exact > voxel + tol) return;
+        cells[i].d = steps(exact);
+        set_direction(cells[i], gradient);
+        mask[i] = 1;
+      };
+      // A row's cells whose one candidate is box-like go two at a time once the row is classified: 94 % of
+      // the cells of the benchmark's map of boxes on a floor slab.
+      std::vector<int> batch_x(nx);
+      std::vector<double> batch_voxel(nx);
       for (int iz = z0; iz < z1; ++iz)
-        for (int iy = 0; iy < ny_; ++iy)
-          for (int ix = 0; ix < nx_; ++ix) {
-            const std::size_t i = cell_index(ix, iy, iz);
-            Cell& cell = cells_[i];
-            const bool inside = solid[i] == kSolid;
-            solid[i] = 0;  // from here on: 1 where the cell holds an exact gradient
+        for (int iy = 0; iy < ny; ++iy) {
+          const std::size_t row = cell_index(0, iy, iz);
+          int batched = 0;
+          for (int ix = 0; ix < nx; ++ix) {
+            const std::size_t i = row + ix;
+            Cell& cell = cells[i];
+            const bool inside = mask[i] == kSolid;
+            mask[i] = 0;  // from here on: 1 where the cell holds an exact gradient
             const double voxel =
-                inside ? cell.d * distance_step_ : std::clamp((std::sqrt(squared[i]) - 0.5) * res, 0.0, cap);
-            cell.d = to_steps(voxel);
+                inside ? cell.d * step : std::clamp((std::sqrt(squared_of[i]) - 0.5) * h, 0.0, top);
+            cell.d = steps(voxel);
             // A solid cell's label is its own shape's; a free one's, its nearest solid cell's. Next to a cell
             // of another label (the medial surface between two obstacles) either may be the nearer: the cell
             // takes the smaller of their exact distances, and that one's gradient.
-            if (!labelled || !is_primitive(label[i]) || std::abs(voxel) > band) continue;
-            std::uint16_t candidate[7] = {label[i]};
+            if (!has_labels || !is_primitive(labels[i]) || std::abs(voxel) > near) continue;
+            std::uint16_t candidate[7] = {labels[i]};
             int candidates = 1;
             const auto consider = [&](bool exists, std::size_t j) {
-              if (!exists || !is_primitive(label[j])) return;
+              if (!exists || !is_primitive(labels[j])) return;
               for (int m = 0; m < candidates; ++m)
-                if (candidate[m] == label[j]) return;
-              candidate[candidates++] = label[j];
+                if (candidate[m] == labels[j]) return;
+              candidate[candidates++] = labels[j];
             };
             consider(ix > 0, i - 1);
-            consider(ix + 1 < nx_, i + 1);
+            consider(ix + 1 < nx, i + 1);
             consider(iy > 0, i - sy);
-            consider(iy + 1 < ny_, i + sy);
+            consider(iy + 1 < ny, i + sy);
             consider(iz > 0, i - sz);
-            consider(iz + 1 < nz_, i + sz);
+            consider(iz + 1 < nz, i + sz);
+            if (candidates == 1 && boxes[labels[i] - 1u].valid) {
+              batch_x[batched] = ix;
+              batch_voxel[batched++] = voxel;
+              continue;
+            }
             const Eigen::Vector3d p = grid.centre(ix, iy, iz);
             double exact = HUGE_VAL;
             Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
@@ -234,19 +353,40 @@ class Esdf final : public DistanceField {
               exact = d;
               gradient = world.shapes[k].pose.linear() * g;
             }
-            if (exact > voxel + tolerance) continue;
-            cell.d = to_steps(exact);
-            set_direction(cell, gradient);
-            solid[i] = 1;
+            take_exact(i, voxel, exact, gradient);
           }
+          // Two consecutive batched cells of one shape at a time (or one).
+          const Eigen::Vector3d centre = grid.centre(0, iy, iz);
+          for (int b = 0; b < batched;) {
+            const std::uint16_t shape = labels[row + batch_x[b]];
+            const int lanes = b + 1 < batched && labels[row + batch_x[b + 1]] == shape ? 2 : 1;
+            const Double2 x{origin_x + h * (batch_x[b] + 0.5), origin_x + h * (batch_x[b + lanes - 1] + 0.5)};
+            Double2 d, g[3];
+            boxes[shape - 1u].distance(x, centre.y(), centre.z(), d, g);
+            // take_exact, with to_steps and set_direction two lanes at once.
+            const Long2 d_steps = quantise2((d < -max ? Double2{} - max : (d > max ? Double2{} + max : d)) *
+                                            (32767.0 / max)),
+                        gx = quantise2(32767.0 * g[0]), gy = quantise2(32767.0 * g[1]),
+                        gz = quantise2(32767.0 * g[2]);
+            for (int j = 0; j < lanes; ++j) {
+              if (d[j] > batch_voxel[b + j] + tol) continue;
+              const std::size_t i = row + batch_x[b + j];
+              cells[i] = Cell{static_cast<std::int16_t>(d_steps[j]), static_cast<std::int16_t>(gx[j]),
+                              static_cast<std::int16_t>(gy[j]), static_cast<std::int16_t>(gz[j])};
+              mask[i] = 1;
+            }
+            b += lanes;
+          }
+        }
     });
     end_stage(2);
     finish_cells(solid.data(), squared);
     end_stage(3);
   }
 
-  std::int16_t to_steps(double distance) const {
-    return quantise(std::clamp(distance, -max_distance_, max_distance_) * (32767.0 / max_distance_));
+  std::int16_t to_steps(double distance) const { return to_steps(distance, max_distance_); }
+  static std::int16_t to_steps(double distance, double max_distance) {
+    return quantise(std::clamp(distance, -max_distance, max_distance) * (32767.0 / max_distance));
   }
 
   static double since(std::chrono::steady_clock::time_point start) {
