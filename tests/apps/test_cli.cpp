@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -42,6 +43,25 @@ Result run(const std::string& args) {
   std::remove(err_file.c_str());
   return r;
 }
+
+// An output folder of this process's own, removed with everything in it when the test ends, unless the test
+// failed (then it is kept, and its path printed, to look at). Without it every run of the suite left ~45 MB
+// of run folders in the temporary directory.
+struct ScratchDir {
+  const std::string path;
+  explicit ScratchDir(const std::string& name)
+      : path(::testing::TempDir() + name + "_" + std::to_string(getpid())) {
+    std::filesystem::remove_all(path);
+  }
+  ~ScratchDir() {
+    if (::testing::Test::HasFailure())
+      std::printf("[ kept ] %s\n", path.c_str());
+    else
+      std::filesystem::remove_all(path);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+};
 
 const std::string kSource = EMMA_SOURCE_DIR;
 const std::string kUr5e = kSource + "/robots/raigor_ur5e/manifest.yaml";
@@ -265,7 +285,8 @@ std::vector<std::string> read_lines(const std::string& file) {
 }  // namespace
 
 TEST(Cli, PlanWritesThePathTheJsonAndSaysFeasibleOrNot) {
-  const std::string dir = ::testing::TempDir() + "emma_cli_plan_" + std::to_string(getpid());
+  const ScratchDir scratch("emma_cli_plan");
+  const std::string& dir = scratch.path;
   const Result r =
       run("plan " + kUr5e + " " + kSource + "/scenarios/grasping_during_locomotion.yaml -o " + dir);
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 5) << r.err;
@@ -281,7 +302,8 @@ TEST(Cli, PlanWritesThePathTheJsonAndSaysFeasibleOrNot) {
 }
 
 TEST(Cli, PlanThroughAWallIsInfeasibleWithExitFiveAndStillWritesThePath) {
-  const std::string dir = ::testing::TempDir() + "emma_cli_wall_" + std::to_string(getpid());
+  const ScratchDir scratch("emma_cli_wall");
+  const std::string& dir = scratch.path;
   const Result r = run("plan " + kUr5e + " " + kSource + "/tests/data/good/plan_wall.yaml -o " + dir);
   EXPECT_EQ(r.exit_code, 5) << r.out << r.err;
   EXPECT_NE(r.err.find("infeasible"), std::string::npos) << r.err;
@@ -290,7 +312,8 @@ TEST(Cli, PlanThroughAWallIsInfeasibleWithExitFiveAndStillWritesThePath) {
 }
 
 TEST(Cli, PlanWithoutAWorldAvoidsNothingAndSaysItDidNotValidate) {
-  const std::string dir = ::testing::TempDir() + "emma_cli_noworld_" + std::to_string(getpid());
+  const ScratchDir scratch("emma_cli_noworld");
+  const std::string& dir = scratch.path;
   const Result r = run("plan " + kUr5e + " " + kSource + "/tests/data/good/plan_no_world.yaml -o " + dir);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("not validated"), std::string::npos) << r.out;
@@ -302,7 +325,8 @@ TEST(Cli, PlanWithoutAWorldAvoidsNothingAndSaysItDidNotValidate) {
 }
 
 TEST(Cli, RunStopsTheArmOnASensorFaultAndLeavesCompleteFiles) {
-  const std::string dir = ::testing::TempDir() + "emma_cli_fault_" + std::to_string(getpid());
+  const ScratchDir scratch("emma_cli_fault");
+  const std::string& dir = scratch.path;
   const Result r = run("run " + kUr5e + " " + kSource + "/tests/data/good/run_sensor_fault.yaml -o " + dir);
   EXPECT_EQ(r.exit_code, 6) << r.out << r.err;
   EXPECT_NE(r.out.find("base pose measurement is NaN"), std::string::npos) << r.out;
@@ -321,7 +345,8 @@ TEST(Cli, RunStopsTheArmOnASensorFaultAndLeavesCompleteFiles) {
 // A run that replans writes each accepted replan's path, on the run's clock, in path.csv's columns; a run
 // into the same folder that does not replan leaves no replans.csv behind from the earlier one.
 TEST(Cli, RunWritesTheReplannedPathsAndNoStaleOnes) {
-  const std::string dir = ::testing::TempDir() + "emma_cli_replans_" + std::to_string(getpid());
+  const ScratchDir scratch("emma_cli_replans");
+  const std::string& dir = scratch.path;
   const std::string scenario = kSource + "/tests/data/good/run_stall_replan.yaml";
   const Result r = run("run " + kUr5e + " " + scenario + " -o " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -355,7 +380,8 @@ TEST(Cli, RunWritesTheReplannedPathsAndNoStaleOnes) {
 }
 
 TEST(Cli, RunWritesTheAblationTableWithEveryVariant) {
-  const std::string dir = ::testing::TempDir() + "emma_cli_ablation_" + std::to_string(getpid());
+  const ScratchDir scratch("emma_cli_ablation");
+  const std::string& dir = scratch.path;
   const Result r = run("run " + kUr5e + " " + kSource + "/scenarios/ablation_glass_holding.yaml -o " + dir);
   EXPECT_EQ(r.exit_code == 0 || r.exit_code == 6, true) << r.err;
   const std::vector<std::string> table = read_lines(dir + "/table.md");
@@ -372,7 +398,8 @@ TEST(Cli, RunWritesTheAblationTableWithEveryVariant) {
 }
 
 TEST(Cli, RunWithAnUnknownControllerSaysWhichAndWhere) {
-  const std::string dir = ::testing::TempDir() + "emma_cli_badrun_" + std::to_string(getpid());
+  const ScratchDir scratch("emma_cli_badrun");
+  const std::string& dir = scratch.path;
   const Result r =
       run("run " + kUr5e + " " + kSource + "/tests/data/bad/scenario_run_unknown_controller.yaml -o " + dir);
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
@@ -390,7 +417,8 @@ std::string read_file(const std::string& path) {
 // Issue 7, Must show 3 and 1 (in small): a short scenario through `emma eval`, its metrics against the
 // scenario's success criteria, twice with identical tables.
 TEST(Cli, EvalRunsASuiteAndItsMetricsMeetTheScenariosCriteria) {
-  const std::string dir = ::testing::TempDir() + "emma_cli_eval_" + std::to_string(getpid());
+  const ScratchDir scratch("emma_cli_eval");
+  const std::string& dir = scratch.path;
   const std::string suite = kSource + "/tests/data/good/suite_short.yaml";
   const Result r = run("eval --suite " + suite + " -o " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -424,7 +452,7 @@ TEST(Cli, EvalRunsASuiteAndItsMetricsMeetTheScenariosCriteria) {
         "/runs/short_inspection/emma/trial_0/3d.png", "/runs/short_inspection/emma/trial_0/motion.png"})
     EXPECT_EQ(read_file(dir + png).substr(1, 3), "PNG") << png;
   // Seeded: a second evaluation writes the same tables, byte for byte.
-  const std::string again = dir + "_again";
+  const std::string again = dir + "/again";
   ASSERT_EQ(run("eval --suite " + suite + " -o " + again).exit_code, 0);
   EXPECT_EQ(read_file(again + "/tables.md"), tables);
   EXPECT_EQ(read_file(again + "/runs.csv"), read_file(dir + "/runs.csv"));
@@ -432,7 +460,8 @@ TEST(Cli, EvalRunsASuiteAndItsMetricsMeetTheScenariosCriteria) {
 
 // Issue 7, Must show 4: a suite whose scenario drives through a wall stops before any run, saying where.
 TEST(Cli, EvalStopsBeforeAnyRunOnABadScenario) {
-  const std::string dir = ::testing::TempDir() + "emma_cli_eval_bad_" + std::to_string(getpid());
+  const ScratchDir scratch("emma_cli_eval_bad");
+  const std::string& dir = scratch.path;
   const Result r = run("eval --suite " + kSource + "/tests/data/suite_with_a_bad_scenario.yaml -o " + dir);
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("nothing was run"), std::string::npos) << r.err;
