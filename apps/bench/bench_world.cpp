@@ -129,15 +129,9 @@ class DenseGrid {
       return static_cast<Value>(metres);
   }
   double query(const Eigen::Vector3d& p, Eigen::Vector3d& g) const {
-    const double u[3] = {(p.x() + 10) / 0.05 - 0.5, (p.y() + 10) / 0.05 - 0.5, p.z() / 0.05 - 0.5};
     int i[3];
     double t[3];
-    for (int k = 0; k < 3; ++k) {
-      const double c = std::clamp(u[k], 0.0, n_[k] - 1.0);
-      i[k] = std::min(static_cast<int>(c), n_[k] - 2);
-      t[k] = c - i[k];
-    }
-    const Value* c = &d_[index(i[0], i[1], i[2])];
+    const Value* c = corner(p, i, t);
     const std::size_t sy = n_[0], sz = static_cast<std::size_t>(n_[0]) * n_[1];
     const double c000 = c[0], c100 = c[1], c010 = c[sy], c110 = c[sy + 1], c001 = c[sz], c101 = c[sz + 1],
                  c011 = c[sy + sz], c111 = c[sy + sz + 1];
@@ -150,8 +144,29 @@ class DenseGrid {
     g.normalize();
     return (y0 + t[2] * (y1 - y0)) * kStep;
   }
+  // The trilinear distance alone.
+  double distance(const Eigen::Vector3d& p) const {
+    int i[3];
+    double t[3];
+    const Value* c = corner(p, i, t);
+    const std::size_t sy = n_[0], sz = static_cast<std::size_t>(n_[0]) * n_[1];
+    const auto lerp = [](double a, double b, double f) { return a + f * (b - a); };
+    const double y0 = lerp(lerp(c[0], c[1], t[0]), lerp(c[sy], c[sy + 1], t[0]), t[1]),
+                 y1 = lerp(lerp(c[sz], c[sz + 1], t[0]), lerp(c[sy + sz], c[sy + sz + 1], t[0]), t[1]);
+    return lerp(y0, y1, t[2]) * kStep;
+  }
 
  private:
+  // The cell below p and the fractions along each axis, clamped to the centres' span.
+  const Value* corner(const Eigen::Vector3d& p, int (&i)[3], double (&t)[3]) const {
+    const double u[3] = {(p.x() + 10) / 0.05 - 0.5, (p.y() + 10) / 0.05 - 0.5, p.z() / 0.05 - 0.5};
+    for (int k = 0; k < 3; ++k) {
+      const double c = std::clamp(u[k], 0.0, n_[k] - 1.0);
+      i[k] = std::min(static_cast<int>(c), n_[k] - 2);
+      t[k] = c - i[k];
+    }
+    return &d_[index(i[0], i[1], i[2])];
+  }
   std::size_t index(int ix, int iy, int iz) const {
     return ix + static_cast<std::size_t>(n_[0]) * (iy + static_cast<std::size_t>(n_[1]) * iz);
   }
@@ -163,6 +178,17 @@ template <class Value>
 double dense_query(const Eigen::Vector3d& p, Eigen::Vector3d& g) {
   static const DenseGrid<Value> grid;
   return grid.query(p, g);
+}
+
+double field_distance(const Eigen::Vector3d& p, Eigen::Vector3d&) {
+  static const emma::DistanceField& f = field();
+  return f.distance(p);
+}
+
+template <class Value>
+double dense_distance(const Eigen::Vector3d& p, Eigen::Vector3d&) {
+  static const DenseGrid<Value> grid;
+  return grid.distance(p);
 }
 
 // Distance and gradient (query(p, g)) at each point of a ring of 65,536, as the planner asks for them; the
@@ -183,6 +209,16 @@ BENCHMARK_CAPTURE(BM_QueryGradient, esdf_along_path, field_query, path_points);
 BENCHMARK_CAPTURE(BM_QueryGradient, dense_float_reference_random, dense_query<float>, random_points);
 BENCHMARK_CAPTURE(BM_QueryGradient, dense_float_reference_along_path, dense_query<float>, path_points);
 BENCHMARK_CAPTURE(BM_QueryGradient, dense_int16_reference_random, dense_query<std::int16_t>, random_points);
+
+// The same with the distance alone (g untouched): what a lookup costs without the gradient.
+template <class Query>
+void BM_QueryDistance(benchmark::State& state, Query query, std::vector<Eigen::Vector3d> (*make_points)()) {
+  BM_QueryGradient(state, query, make_points);
+}
+BENCHMARK_CAPTURE(BM_QueryDistance, esdf_random, field_distance, random_points);
+BENCHMARK_CAPTURE(BM_QueryDistance, esdf_along_path, field_distance, path_points);
+BENCHMARK_CAPTURE(BM_QueryDistance, dense_float_reference_random, dense_distance<float>, random_points);
+BENCHMARK_CAPTURE(BM_QueryDistance, dense_float_reference_along_path, dense_distance<float>, path_points);
 
 void BM_FclWholeBodyCheck(benchmark::State& state) {
   const emma::RobotModel model = emma::RobotModel::from_urdf_file(
