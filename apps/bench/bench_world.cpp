@@ -174,10 +174,16 @@ class DenseGrid {
   std::vector<Value> d_;
 };
 
+// One grid of each kind for all the benchmarks that read it.
+template <class Value>
+const DenseGrid<Value>& dense_grid() {
+  static const DenseGrid<Value> grid;
+  return grid;
+}
+
 template <class Value>
 double dense_query(const Eigen::Vector3d& p, Eigen::Vector3d& g) {
-  static const DenseGrid<Value> grid;
-  return grid.query(p, g);
+  return dense_grid<Value>().query(p, g);
 }
 
 double field_distance(const Eigen::Vector3d& p, Eigen::Vector3d&) {
@@ -187,8 +193,7 @@ double field_distance(const Eigen::Vector3d& p, Eigen::Vector3d&) {
 
 template <class Value>
 double dense_distance(const Eigen::Vector3d& p, Eigen::Vector3d&) {
-  static const DenseGrid<Value> grid;
-  return grid.distance(p);
+  return dense_grid<Value>().distance(p);
 }
 
 // Distance and gradient (query(p, g)) at each point of a ring of 65,536, as the planner asks for them; the

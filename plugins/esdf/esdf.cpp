@@ -119,8 +119,10 @@ inline Long2 quantise2(Double2 steps) noexcept {
 // A box-like shape (a box, or a plane with an extent: a slab) for two cells of a row at once: the per-cell
 // exact evaluation was the build's largest stage. Every operation is the one-cell path's
 // (signed_distance_local with detail::box_distance, Eigen's products), in the same order, so the field is the
-// same bit for bit (checked cell by cell on the test worlds and the benchmark's map; a build that contracts
-// products into FMAs may round the two paths differently in the last bit).
+// same bit for bit (checked cell by cell, distance and gradient before quantisation, on the test worlds, the
+// benchmark's map and boxes turned about all three axes). The order is Eigen 3.4's with SSE2 (row_times); a
+// build with AVX or FMA contraction may round the two paths differently in the last bit, which the cells'
+// 16-bit steps hide but for a value on a rounding boundary.
 struct BoxLanes {
   bool valid = false;  // whether the shape is box-like
   bool slab = false;
@@ -141,9 +143,12 @@ struct BoxLanes {
       }
     }
   }
-  // Row r of a 3 x 3 matrix times (a, b, c), summed as Eigen sums a 3-vector product.
-  static Double2 row_times(const double (&m)[3], Double2 a, Double2 b, Double2 c) noexcept {
-    return m[0] * a + m[1] * b + m[2] * c;
+  // Row r of a 3 x 3 matrix times (a, b, c), summed as Eigen sums Matrix3d * Vector3d with SSE2: rows 0 and 1
+  // as one packet, (a + b) + c, and row 2 alone, a + (b + c). (Isometry3d * point sums every row as
+  // (a + b) + c: `last_row_apart` false.)
+  static Double2 row_times(const double (&m)[3], Double2 a, Double2 b, Double2 c,
+                           bool last_row_apart) noexcept {
+    return last_row_apart ? m[0] * a + (m[1] * b + m[2] * c) : m[0] * a + m[1] * b + m[2] * c;
   }
   // detail::box_distance at the world points (x[j], y, z), its gradient turned into the world frame.
   void distance(Double2 x, double y, double z, Double2& d, Double2 (&gradient)[3]) const noexcept {
@@ -151,7 +156,7 @@ struct BoxLanes {
     Double2 local[3], q[3], outside[3];
     Long2 any_outside = Long2{};
     for (int r = 0; r < 3; ++r) {
-      local[r] = row_times(local_R_world[r], x, py, pz) + local_t_world[r];
+      local[r] = row_times(local_R_world[r], x, py, pz, false) + local_t_world[r];
       if (r == 2 && slab) local[r] = local[r] + slab_shift;
       q[r] = reinterpret_cast<Double2>(reinterpret_cast<Long2>(local[r]) &
                                        std::numeric_limits<std::int64_t>::max()) -
@@ -161,7 +166,7 @@ struct BoxLanes {
       any_outside |= positive;
     }
     const Double2 norm = sqrt2(outside[0] * outside[0] + outside[1] * outside[1] + outside[2] * outside[2]);
-    const Double2 inverse = 1.0 / norm;  // used where some q > 0, so norm > 0
+    const Double2 inverse = 1.0 / norm;  // in every lane, but used only where some q > 0 (norm > 0)
     // Inside: along the axis of the largest q (the first of equals, as Eigen's maxCoeff).
     const Long2 along_x = (q[0] >= q[1]) & (q[0] >= q[2]), along_y = ~along_x & (q[1] >= q[2]);
     const Long2 along[3] = {along_x, along_y, ~along_x & ~along_y};
@@ -173,7 +178,8 @@ struct BoxLanes {
           any_outside ? bits_or(outside[r] * inverse, sign_of(local[r])) : (along[r] ? inward : Double2{});
     }
     for (int r = 0; r < 3; ++r)
-      gradient[r] = row_times(world_R_local[r], local_gradient[0], local_gradient[1], local_gradient[2]);
+      gradient[r] =
+          row_times(world_R_local[r], local_gradient[0], local_gradient[1], local_gradient[2], r == 2);
   }
 };
 
@@ -291,9 +297,9 @@ class Esdf final : public DistanceField {
       const bool has_labels = labelled;
       const int nx = nx_, ny = ny_, nz = nz_;
       const std::size_t sy = static_cast<std::size_t>(nx), sz = sy * ny;
-      const double step = distance_step_, max = max_distance_, tol = tolerance, near = band, h = res,
-                   top = cap;
-      const auto steps = [max](double d) { return to_steps(d, max); };
+      const double step = distance_step_, limit = max_distance_, tol = tolerance, exact_within = band,
+                   resolution = res, top = cap;
+      const auto steps = [limit](double d) { return to_steps(d, limit); };
       const double origin_x = grid.origin.x();
       // A cell takes the exact value where it agrees with the voxel field (see tolerance).
       const auto take_exact = [&](std::size_t i, double voxel, double exact,
@@ -317,12 +323,12 @@ class Esdf final : public DistanceField {
             const bool inside = mask[i] == kSolid;
             mask[i] = 0;  // from here on: 1 where the cell holds an exact gradient
             const double voxel =
-                inside ? cell.d * step : std::clamp((std::sqrt(squared_of[i]) - 0.5) * h, 0.0, top);
+                inside ? cell.d * step : std::clamp((std::sqrt(squared_of[i]) - 0.5) * resolution, 0.0, top);
             cell.d = steps(voxel);
             // A solid cell's label is its own shape's; a free one's, its nearest solid cell's. Next to a cell
             // of another label (the medial surface between two obstacles) either may be the nearer: the cell
             // takes the smaller of their exact distances, and that one's gradient.
-            if (!has_labels || !is_primitive(labels[i]) || std::abs(voxel) > near) continue;
+            if (!has_labels || !is_primitive(labels[i]) || std::abs(voxel) > exact_within) continue;
             std::uint16_t candidate[7] = {labels[i]};
             int candidates = 1;
             const auto consider = [&](bool exists, std::size_t j) {
@@ -360,12 +366,14 @@ class Esdf final : public DistanceField {
           for (int b = 0; b < batched;) {
             const std::uint16_t shape = labels[row + batch_x[b]];
             const int lanes = b + 1 < batched && labels[row + batch_x[b + 1]] == shape ? 2 : 1;
-            const Double2 x{origin_x + h * (batch_x[b] + 0.5), origin_x + h * (batch_x[b + lanes - 1] + 0.5)};
+            const Double2 x{origin_x + resolution * (batch_x[b] + 0.5),
+                            origin_x + resolution * (batch_x[b + lanes - 1] + 0.5)};
             Double2 d, g[3];
             boxes[shape - 1u].distance(x, centre.y(), centre.z(), d, g);
             // take_exact, with to_steps and set_direction two lanes at once.
-            const Long2 d_steps = quantise2((d < -max ? Double2{} - max : (d > max ? Double2{} + max : d)) *
-                                            (32767.0 / max)),
+            const Long2 d_steps =
+                            quantise2((d < -limit ? Double2{} - limit : (d > limit ? Double2{} + limit : d)) *
+                                      (32767.0 / limit)),
                         gx = quantise2(32767.0 * g[0]), gy = quantise2(32767.0 * g[1]),
                         gz = quantise2(32767.0 * g[2]);
             for (int j = 0; j < lanes; ++j) {

@@ -45,8 +45,9 @@ Result run(const std::string& args) {
 }
 
 // An output folder of this process's own, removed with everything in it when the test ends, unless the test
-// failed (then it is kept, and its path printed, to look at). Without it every run of the suite left ~45 MB
-// of run folders in the temporary directory.
+// failed (then it is kept, and its path printed, to look at; a test that throws is recorded as failed only
+// after this has gone, so its folder is removed). Without it every run of the suite left ~45 MB of run
+// folders in the temporary directory.
 struct ScratchDir {
   const std::string path;
   explicit ScratchDir(const std::string& name)
@@ -54,10 +55,11 @@ struct ScratchDir {
     std::filesystem::remove_all(path);
   }
   ~ScratchDir() {
+    std::error_code ignored;  // the overload that does not throw, in a destructor
     if (::testing::Test::HasFailure())
       std::printf("[ kept ] %s\n", path.c_str());
     else
-      std::filesystem::remove_all(path);
+      std::filesystem::remove_all(path, ignored);
   }
   ScratchDir(const ScratchDir&) = delete;
   ScratchDir& operator=(const ScratchDir&) = delete;
