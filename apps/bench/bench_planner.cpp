@@ -1,8 +1,10 @@
 // The planner end to end on the paper's four scenarios, FCL validation of the planned path included, with
 // the time of each stage as counters: planned from the task, and the warm start of a running robot (replan
-// from the previous solution after a 5 cm drift).
+// from the previous solution after a 5 cm drift; its counters also say how far the replan moved the EE path).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "emma/kernel/planner.hpp"
@@ -53,6 +55,24 @@ void BM_Plan(benchmark::State& state, const std::string& name) {
   report(state, r);
 }
 
+// Largest and mean distance (m) from the EE waypoints of `path` to the EE polyline of `previous`: how far a
+// replan moves the path the robot was following.
+std::pair<double, double> ee_deviation(const emma::Path& path, const emma::Path& previous) {
+  double largest = 0.0, sum = 0.0;
+  for (const emma::Waypoint& w : path) {
+    const Eigen::Vector3d p = w.ee.translation();
+    double nearest = HUGE_VAL;
+    for (std::size_t i = 0; i + 1 < previous.size(); ++i) {
+      const Eigen::Vector3d a = previous[i].ee.translation(), d = previous[i + 1].ee.translation() - a;
+      const double f = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+      nearest = std::min(nearest, (a + f * d - p).norm());
+    }
+    largest = std::max(largest, nearest);
+    sum += nearest;
+  }
+  return {largest, path.empty() ? 0.0 : sum / static_cast<double>(path.size())};
+}
+
 void BM_Replan(benchmark::State& state, const std::string& name) {
   Loaded& l = loaded(name);
   const emma::PlanResult first = l.planner->plan(*l.scenario.task, false);
@@ -65,6 +85,9 @@ void BM_Replan(benchmark::State& state, const std::string& name) {
     benchmark::DoNotOptimize(r.path.data());
   }
   report(state, r);
+  const auto [largest, mean] = ee_deviation(r.path, first.path);
+  state.counters["ee_moved_max_mm"] = 1e3 * largest;
+  state.counters["ee_moved_mean_mm"] = 1e3 * mean;
 }
 
 const char* const kScenarios[] = {"obstacle_aware_grasping", "grasping_during_locomotion",
