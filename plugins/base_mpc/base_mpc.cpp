@@ -66,6 +66,8 @@ struct StallBlock {
   double start_num = 0.0, start_den = 0.0, start_gain = 1.0;
   double stalled_travel = 0.0;  // commanded travel of the blocks taken back in a row
   bool below_a_quarter() const { return num < 0.5 * kMinGain * den; }
+  // Whether the block, judged now, would be taken back: below a quarter, within the limit of stalled travel.
+  bool taken_back(double limit) const { return below_a_quarter() && stalled_travel + travel <= limit; }
 };
 
 const ParamSpec kParams[] = {
@@ -354,19 +356,17 @@ class BaseMpc final : public Controller {
         // look like one) holds the gain where it was until it is judged. Enough motion: as much as
         // kMinAdaptationRate (m/s, rad/s) held over the forgetting window gives (rate window)^2 *
         // (time / window) in the denominator.
-        const bool stalling = b.travel >= 0.5 * kStallBlockTravel[c] && b.below_a_quarter() &&
-                              b.stalled_travel + b.travel <= kStallLimitTravel[c];
+        const bool stalling = b.travel >= 0.5 * kStallBlockTravel[c] && b.taken_back(kStallLimitTravel[c]);
         const double window = t - ws.adapt_time;
         if (!stalling && ws.gain_den[c] > kMinAdaptationRate * kMinAdaptationRate * window * adaptation_time_)
           ws.gain[c] = std::clamp(ws.gain_num[c] / ws.gain_den[c], kMinGain, kMaxGain);
         if (b.travel < kStallBlockTravel[c]) continue;
-        if (!b.below_a_quarter()) {
-          b.stalled_travel = 0.0;
-        } else if ((b.stalled_travel += b.travel) <= kStallLimitTravel[c]) {
+        if (b.taken_back(kStallLimitTravel[c])) {
           ws.gain_num[c] = b.start_num;  // a stall: back to the block's start
           ws.gain_den[c] = b.start_den;
           ws.gain[c] = b.start_gain;
         }
+        b.stalled_travel = b.below_a_quarter() ? b.stalled_travel + b.travel : 0.0;
         b.travel = b.num = b.den = 0.0;
       }
     }
