@@ -24,6 +24,7 @@
 #include "figures.hpp"
 #include "plot.hpp"
 #include "run_outputs.hpp"
+#include "set_option.hpp"
 
 namespace emma::cli {
 namespace {
@@ -31,6 +32,7 @@ namespace {
 struct EvalOptions {
   std::string suite = "paper";
   std::string output;
+  std::vector<std::string> sets;  // --set INSTANCE.PARAM=VALUE, for every method's robot
 };
 
 // A (suite entry, method) pair, loaded and checked before anything runs.
@@ -73,7 +75,7 @@ std::string find_suite(const std::string& name) {
 }
 
 // Loads every (entry, method) and checks it: scenario, robot, controllers, task. Collects every problem.
-std::vector<Prepared> prepare(const Suite& suite) {
+std::vector<Prepared> prepare(const Suite& suite, const std::vector<std::string>& sets) {
   std::vector<Prepared> out;
   std::vector<std::string> problems;
   std::map<std::string, int> labels;
@@ -88,6 +90,7 @@ std::vector<Prepared> prepare(const Suite& suite) {
         p.method_index = k;
         p.scenario = load_scenario(entry.scenario);
         p.scenario.robot_manifest = method.manifest;
+        apply_set_options(sets, p.scenario.robot_options);
         p.label = entry.label.empty() ? p.scenario.name : entry.label;
         if (k == 0 && labels[p.label]++ > 0)
           throw ConfigError(entry.where, "entries", "the label '" + p.label + "' is used twice in the suite");
@@ -175,8 +178,13 @@ Outcome run_one(const Prepared& p, const Robot& robot, const Path& reference,
   std::filesystem::create_directories(dir);
   write_file_atomically(dir + "/metrics.json", [&](std::ostream& out) {
     Json j = metrics_json(p.scenario, o.seed, settings, variant, arm, run, o.metrics);
-    j["suite"] = {{"entry", p.label}, {"method", p.method->name},         {"v_max_m_per_s", v_max},
-                  {"trial", trial},   {"plan_feasible", o.plan_feasible}, {"plan_violations", plan_problems}};
+    if (!settings.swing) j["settings"]["reference"] = to_string(p.method->reference);
+    j["suite"] = {{"entry", p.label},
+                  {"method", p.method->name},
+                  {"v_max_m_per_s", v_max},
+                  {"trial", trial},
+                  {"plan_feasible", o.plan_feasible},
+                  {"plan_violations", plan_problems}};
     out << j.dump(2) << '\n';
   });
   if (figures) {
@@ -201,6 +209,8 @@ void run_prepared(const Prepared& p, const std::string& output, Progress& progre
   std::optional<Planner> planner;  // a fresh one per plan; the run replans with it
   const auto plan = [&](const PlanTask& task, std::vector<std::string>& problems) {
     if (p.settings.swing) return swing_reference_path(*p.robot, p.settings.swing_reference);
+    // A method from the task never sees EMMa's plan, and never replans with EMMa's planner.
+    if (p.method->reference == ReferenceSource::kTask) return Planner(*p.robot).task_path(task);
     PlanResult r = planner.emplace(*p.robot).plan(task);
     problems = r.violations;  // infeasible plans still run: the table says so
     return std::move(r.path);
@@ -390,7 +400,7 @@ void run_eval(const EvalOptions& o) {
   const Suite suite = load_suite(find_suite(o.suite));
   std::cerr << fmt::format("emma eval: checking the {} entries of suite '{}'...\n", suite.entries.size(),
                            suite.name);
-  const std::vector<Prepared> prepared = prepare(suite);
+  const std::vector<Prepared> prepared = prepare(suite, o.sets);
   std::filesystem::create_directories(o.output);
   Progress progress(run_count(prepared));
   std::vector<Outcome> runs;
@@ -432,6 +442,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--suite", o->suite, "suite name (scenarios/suites/NAME.yaml) or file")
       ->capture_default_str();
   cmd->add_option("-o,--output", o->output, "output folder (created)")->required();
+  add_set_option(*cmd, o->sets);
   cmd->callback([o] { run_eval(*o); });
 }
 

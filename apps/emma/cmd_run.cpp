@@ -21,6 +21,7 @@
 #include "figures.hpp"
 #include "json_output.hpp"
 #include "run_outputs.hpp"
+#include "set_option.hpp"
 
 namespace emma::cli {
 namespace {
@@ -32,11 +33,14 @@ struct RunOptions {
   std::string variant;
   bool run_infeasible = false;
   std::optional<double> replan_drift;  // m, in place of the scenario's execution.replan_drift_m
+  std::string reference = "plan";      // plan: EMMa's planned path; task: the task alone (a baseline's input)
+  std::vector<std::string> sets;       // --set INSTANCE.PARAM=VALUE
 };
 
 void run_run(const RunOptions& o) {
   Scenario scenario = load_scenario(o.scenario);
   scenario.robot_manifest = o.manifest;  // the command line's manifest runs the scenario
+  apply_set_options(o.sets, scenario.robot_options);
   ExecutionSettings settings = scenario.execution ? *scenario.execution : ExecutionSettings{};
   if (o.replan_drift) settings.replan_drift = *o.replan_drift;
   if (!settings.swing && !scenario.task)
@@ -63,6 +67,8 @@ void run_run(const RunOptions& o) {
   std::optional<Planner> planner;  // plans the task, and replans during the runs
   if (settings.swing) {
     reference = swing_reference_path(*robot, settings.swing_reference);
+  } else if (o.reference == "task") {
+    reference = Planner(*robot).task_path(*scenario.task);  // no plan, and no replanning with it
   } else {
     std::cerr << fmt::format("emma run: planning {} ({} waypoints)...\n", scenario.name,
                              scenario.task->base_path.size());
@@ -115,9 +121,9 @@ void run_run(const RunOptions& o) {
     std::filesystem::create_directories(dir);
     write_trajectory_csv(dir + "/trajectory.csv", run);
     write_file_atomically(dir + "/metrics.json", [&](std::ostream& out) {
-      out << metrics_json(scenario, scenario.seed, run_settings, variant.name, variant.arm_controller, run, m)
-                 .dump(2)
-          << '\n';
+      Json j = metrics_json(scenario, scenario.seed, run_settings, variant.name, variant.arm_controller, run, m);
+      if (!settings.swing) j["settings"]["reference"] = o.reference;
+      out << j.dump(2) << '\n';
     });
     const bool replanned = write_replans_csv(dir, run);
     write_run_figures(dir, label, runner->world(), reference, run, m);
@@ -163,6 +169,13 @@ void add_run_command(CLI::App& app) {
                   "m: replan when the chassis is this far from its reference (0: never); in place of the "
                   "scenario's execution.replan_drift_m")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--reference", o->reference,
+                  "what the controllers track: plan (EMMa's planned path) or task (the task alone: initial "
+                  "base path and posture, fixed poses over their windows, timed at the task's limits; "
+                  "what the paper gives its baselines, never replanned)")
+      ->check(CLI::IsMember({"plan", "task"}))
+      ->capture_default_str();
+  add_set_option(*cmd, o->sets);
   cmd->callback([o] { run_run(*o); });
 }
 

@@ -470,6 +470,27 @@ struct Planner::Impl {
     r.times.total = seconds_since(start);
   }
 
+  // Stage 1: the initial EE path is the FK of the initial base path and posture (paper Sec. III); the EE
+  // vertices of each window are the desired pose, held there (Eq. 13).
+  Path initial_path(const PlanTask& task) const {
+    JointVector q(model.dof());
+    for (int j = 0; j < q.size(); ++j) q[j] = task.arm_posture[j];
+    Path path;
+    for (const Pose2& base : task.base_path) {
+      Waypoint& x = path.emplace_back();
+      x.base = base;
+      x.q = q;
+      x.ee = model.ee_pose_world(to_isometry(base), q);
+    }
+    for (const FixedPoseWindow& w : task.fixed_poses) {
+      for (int i = w.first; i <= w.last; ++i) {
+        path[i].ee = w.pose;
+        path[i].flags |= kWaypointFixed;
+      }
+    }
+    return path;
+  }
+
   void check_task(const PlanTask& task) const {
     if (static_cast<int>(task.arm_posture.size()) != model.dof())
       throw ConfigError(task.posture_where, "task.arm_posture",
@@ -530,6 +551,13 @@ struct Planner::Impl {
   }
 };
 
+Path Planner::task_path(const PlanTask& task) const {
+  impl_->check_task(task);
+  Path path = impl_->initial_path(task);
+  impl_->time_path(path, task, task.step / task.v_max, RobotState{}, true);
+  return path;
+}
+
 Planner::Planner(const Robot& robot, PlannerOptions options)
     : impl_(std::make_unique<Impl>(robot, std::move(options))) {}
 
@@ -543,23 +571,7 @@ PlanResult Planner::plan(const PlanTask& task, bool validate) {
   const auto start = Clock::now();
   impl_->check_task(task);
   PlanResult r;
-  JointVector q(impl_->model.dof());
-  for (int j = 0; j < q.size(); ++j) q[j] = task.arm_posture[j];
-  // Stage 1: the initial EE path is the FK of the initial base path and posture (paper Sec. III).
-  for (const Pose2& base : task.base_path) {
-    Waypoint x;
-    x.base = base;
-    x.q = q;
-    x.ee = impl_->model.ee_pose_world(to_isometry(base), q);
-    r.path.push_back(x);
-  }
-  // Eq. (13): the EE vertices of each window are the desired pose, and held there.
-  for (const FixedPoseWindow& w : task.fixed_poses) {
-    for (int i = w.first; i <= w.last; ++i) {
-      r.path[i].ee = w.pose;
-      r.path[i].flags |= kWaypointFixed;
-    }
-  }
+  r.path = impl_->initial_path(task);
   r.initial_path = r.path;
   if (validate && impl_->validator != nullptr)
     r.initial_validation = impl_->validator->validate(r.initial_path);

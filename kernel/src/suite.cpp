@@ -15,7 +15,7 @@ std::string existing_file(const yaml::Field& f, const std::string& directory, co
 
 SuiteMethod parse_method(const yaml::Field& f, const std::string& directory) {
   f.expect_map();
-  f.check_keys({"name", "manifest", "base_controller", "arm_controller"});
+  f.check_keys({"name", "manifest", "base_controller", "arm_controller", "reference"});
   SuiteMethod m;
   m.where = f.where();
   m.name = f.child("name").as_string();
@@ -23,6 +23,14 @@ SuiteMethod parse_method(const yaml::Field& f, const std::string& directory) {
   m.manifest = existing_file(f.child("manifest"), directory, "manifest");
   if (f.has("base_controller")) m.base_controller = f.child("base_controller").as_string();
   if (f.has("arm_controller")) m.arm_controller = f.child("arm_controller").as_string();
+  if (f.has("reference")) {
+    const yaml::Field r = f.child("reference");
+    const std::string reference = r.as_string();
+    if (reference == "task")
+      m.reference = ReferenceSource::kTask;
+    else if (reference != "plan")
+      r.fail("reference must be plan or task, not '" + reference + "'");
+  }
   return m;
 }
 

@@ -3,16 +3,19 @@
 //  * q_des: iterative IK (an IkSolver of the manifest, dls_ik by default) of the reference EE pose seen from
 //    the measured SE(3) chassis pose, seeded by the planned joints q*_r (Sec. III-D);
 //  * u_fb: PID on q_err = q_des - q (Eq. 25; Kp, Kd of Table I, Ki 0 by default);
-//  * u_ff: minus the joint-space image of the EE velocity the chassis induces (Eq. 22-23), plus the
-//    derivative term of Eq. (26) with gain N0, plus the joint image of the reference's own EE velocity;
+//  * u_ff: the compensation of the EE velocity the chassis induces (Eq. 22-23), shaped by Eq. (26)'s N0
+//    (`n0_reading`, below), plus the joint image of the reference's own EE velocity;
 //  * qdot = u_fb + u_ff (Eq. 24), scaled down as a whole to the joint speed limits.
 // With `feedforward: false` it is the FB controller of the ablation (Sec. V-C): u_fb alone.
 //
 // Choices where the paper is silent (PAPER_NOTES 10-11):
 //  * Sign: v_ind is the EE velocity the base causes; the arm cancels it, so u_ff carries -qdot_ind.
-//  * Eq. (26): u_ff = -qdot_ind + N0 * d(qdot_ind)/dt, i.e. -(qdot_ind + 0.3 s * its derivative) for
-//    N0 = -0.3: a lead of |N0| seconds on the compensation, to make up for the servo lag, the sensor
-//    latency and the twist filter. The derivative is a filtered difference (derivative_time_constant).
+//  * Eq. (26) names N0 (Table I, "DFF gain") but not its place; two readings are selectable (docs/eq26.md
+//    gives the evidence between them):
+//      lead: u_ff = -qdot_ind + N0 * d(qdot_ind)/dt, a lead of |N0| s on the full compensation for N0 < 0
+//            (the derivative is a filtered difference, derivative_time_constant);
+//      gain: u_ff = N0 * qdot_ind, N0 the 0-th coefficient of the derivatives D^n_y, with Eq. (23)'s
+//            sign: N0 = -1 cancels the induced motion, -0.3 a third of it, 0 none.
 //  * The measured chassis twist passes a first-order filter (twist_time_constant) before Eq. (22): it goes
 //    straight to the joints, and so would its sensor noise.
 //  * The paper feeds forward only the base-induced velocity; on a moving reference (EE travelling with the
@@ -38,14 +41,18 @@
 namespace emma {
 namespace {
 
+const char* const kReadings[] = {"lead", "gain", nullptr};
+
 const ParamSpec kParams[] = {
     {"kp", ParamType::kDouble, "3.0", 0.0, 1e4, 0, nullptr, "1/s", "proportional gain on q_err (Table I)"},
     {"ki", ParamType::kDouble, "0.0", 0.0, 1e4, 0, nullptr, "1/s^2",
      "integral gain on q_err (the paper's PID; 0 as Table I gives none)"},
     {"kd", ParamType::kDouble, "0.1", 0.0, 1e3, 0, nullptr, "",
      "derivative gain on q_err (Table I), on the filtered error rate"},
-    {"n0", ParamType::kDouble, "-0.3", -10.0, 10.0, 0, nullptr, "s",
-     "DFF gain of Eq. (26) (Table I): u_ff = -qdot_ind + n0 * d(qdot_ind)/dt"},
+    {"n0", ParamType::kDouble, "-0.3", -10.0, 10.0, 0, nullptr, "s (lead) or none (gain)",
+     "DFF gain of Eq. (26) (Table I), read as n0_reading says"},
+    {"n0_reading", ParamType::kString, "lead", 0, 0, 0, kReadings, "",
+     "Eq. (26): lead = -qdot_ind + n0 * d(qdot_ind)/dt; gain = n0 * qdot_ind"},
     {"feedforward", ParamType::kBool, "true", 0, 0, 0, nullptr, "",
      "false: feedback only (the FB controller of the ablation, Sec. V-C)"},
     {"ik", ParamType::kString, "iterative_ik", 0, 0, 0, nullptr, "",
@@ -97,6 +104,7 @@ class F3b final : public Controller {
         ki_(c.parameters().get_double("ki")),
         kd_(c.parameters().get_double("kd")),
         n0_(c.parameters().get_double("n0")),
+        gain_reading_(c.parameters().get_string("n0_reading") == "gain"),
         feedforward_(c.parameters().get_bool("feedforward")),
         filter_tau_(c.parameters().get_double("derivative_time_constant")),
         twist_tau_(c.parameters().get_double("twist_time_constant")),
@@ -232,8 +240,12 @@ class F3b final : public Controller {
       const JointVector qdot_ref = jacobian.transpose() * factor.solve(reference);
       if (dt > 0.0) low_pass(w.qdot_ind_rate, (qdot_ind - w.qdot_ind) / dt, dt, filter_tau_);
       w.qdot_ind = qdot_ind;
-      // Eq. (24), (26): the compensation with its derivative lead, and the reference's own motion.
-      command += qdot_ref - qdot_ind + n0_ * w.qdot_ind_rate;
+      // Eq. (24), (26): the compensation as n0_reading reads it, and the reference's own motion.
+      command += qdot_ref;
+      if (gain_reading_)
+        command += n0_ * qdot_ind;
+      else
+        command += n0_ * w.qdot_ind_rate - qdot_ind;
     }
     w.last_t = in.t;
     w.started = true;
@@ -253,6 +265,7 @@ class F3b final : public Controller {
   const RobotModel* model_;
   const IkSolver* ik_ = nullptr;
   double kp_, ki_, kd_, n0_;
+  bool gain_reading_;  // Eq. (26): u_ff = n0 qdot_ind; otherwise the lead reading
   bool feedforward_;
   double filter_tau_, twist_tau_, damping_, singular_damping_, singular_threshold_, branch_jump_, max_error_;
 };

@@ -15,8 +15,10 @@
 // run, its amplitude growing with track speed and each cleat's height scaled by a seeded random gain, so
 // the hull does not vibrate standing still.
 //
-// Arm. Each joint velocity follows its command through a first-order servo lag, limited in acceleration and
-// to the URDF velocity limit (the UR5e data-sheet speeds); positions integrate and stop at the limits.
+// Arm. Each joint velocity command reaches the servos after a dead time (the controller's transport and
+// interpolation delay), then the velocity follows it through a first-order servo lag, limited in
+// acceleration and to the URDF velocity limit (the UR5e data-sheet speeds); positions integrate and stop at
+// the limits.
 //
 // Sensors. The base pose as a motion-capture system reports it (delayed by a fixed latency through a ring
 // buffer sized in make_workspace, with Gaussian position and angle noise) and the joint encoders (noise,
@@ -95,6 +97,9 @@ const ParamSpec kParams[] = {
     {"vibration_full_speed", ParamType::kDouble, "0.2", 1e-3, 10.0, 0, nullptr, "m/s",
      "track speed at which the vibration reaches its peak; below it grows linearly from none standing still"},
     // Arm servos.
+    {"joint_command_delay", ParamType::kDouble, "0.0", 0.0, 1.0, 0, nullptr, "s",
+     "dead time from a joint velocity command to the servo acting on it (transport, the controller's "
+     "interpolation), rounded to whole steps; the manifests give the measured figures (docs/eq26.md)"},
     {"joint_time_constant", ParamType::kDouble, "0.02", 1e-4, 1.0, 0, nullptr, "s",
      "first-order lag of each joint velocity behind its command (a UR joint servo answers speed commands "
      "within a few of its 2 ms control cycles)"},
@@ -177,6 +182,9 @@ class PlantWorkspace final : public Workspace {
   Twist twist = Twist::Zero();
   // Arm.
   JointVector q, qdot;
+  // The last command_delay_steps + 1 joint velocity commands, newest at `command_head`.
+  std::vector<JointVector> commands;
+  std::size_t command_head = 0;
   // Motion capture: the last latency_steps + 1 true poses, newest at `head`.
   std::vector<Eigen::Isometry3d> history;
   std::size_t head = 0;
@@ -231,6 +239,8 @@ class TrackedPlant final : public Plant {
     vibration_pitch_ = p.get_double("vibration_pitch");
     vibration_randomness_ = p.get_double("vibration_randomness");
     vibration_full_speed_ = p.get_double("vibration_full_speed");
+    command_delay_steps_ =
+        static_cast<std::size_t>(std::llround(p.get_double("joint_command_delay") / dt_));
     joint_alpha_ = 1.0 - std::exp(-dt_ / p.get_double("joint_time_constant"));
     joint_delta_ = p.get_double("joint_acceleration_limit") * dt_;
     mocap_position_noise_ = p.get_double("mocap_position_noise");
@@ -265,6 +275,7 @@ class TrackedPlant final : public Plant {
     auto ws = std::make_unique<PlantWorkspace>();
     ws->seed = seed;
     ws->history.assign(latency_steps_ + 1, Eigen::Isometry3d::Identity());
+    ws->commands.assign(command_delay_steps_ + 1, JointVector::Zero(model_->dof()));
     PlantState initial;
     initial.q =
         JointVector::Zero(model_->dof()).cwiseMax(model_->lower_limits()).cwiseMin(model_->upper_limits());
@@ -313,6 +324,8 @@ class TrackedPlant final : public Plant {
     ws.twist.setZero();
     for (Eigen::Isometry3d& h : ws.history) h = ws.pose;  // as if it had stood there
     ws.head = 0;
+    for (JointVector& c : ws.commands) c = ws.qdot;  // as if it had been commanded what it does
+    ws.command_head = 0;
     update_measurement(ws);
     return Status::kOk;
   }
@@ -360,11 +373,14 @@ class TrackedPlant final : public Plant {
     ws.twist.head<3>() = (ws.pose.translation() - previous.translation()) / dt_;
     ws.twist.tail<3>() = rotation_log(ws.pose.linear() * previous.linear().transpose()) / dt_;
 
-    // Arm servos.
+    // Arm servos, on the command of command_delay_steps ago.
+    ws.command_head = (ws.command_head + 1) % ws.commands.size();
+    ws.commands[ws.command_head] = command.qdot;
+    const JointVector& servo_command = ws.commands[(ws.command_head + 1) % ws.commands.size()];
     const JointVector& lower = model_->lower_limits();
     const JointVector& upper = model_->upper_limits();
     for (int i = 0; i < n; ++i) {
-      double qd = lag(ws.qdot[i], command.qdot[i], joint_alpha_, joint_delta_);
+      double qd = lag(ws.qdot[i], servo_command[i], joint_alpha_, joint_delta_);
       qd = std::clamp(qd, -velocity_limit_[i], velocity_limit_[i]);
       double q = ws.q[i] + qd * dt_;
       if (q > upper[i]) {
@@ -541,6 +557,7 @@ class TrackedPlant final : public Plant {
   JointVector velocity_limit_;
   double mocap_position_noise_ = 0.0, mocap_angle_noise_ = 0.0;
   std::size_t latency_steps_ = 0;
+  std::size_t command_delay_steps_ = 0;
   double encoder_noise_ = 0.0, encoder_resolution_ = 0.0, encoder_velocity_noise_ = 0.0;
   bool imu_twist_ = true;
   double imu_linear_noise_ = 0.0, imu_angular_noise_ = 0.0;

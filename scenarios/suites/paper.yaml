@@ -4,15 +4,19 @@
 name: paper
 description: EMMa's simulations (Sec. IV), experiments (Sec. V) and control ablation (Sec. V-C)
 methods:
-  # A row of the tables: a manifest and its controllers (empty: the scenario's execution section). A
-  # baseline is one more entry here.
+  # A row of the tables: a manifest, its controllers (empty: the scenario's execution section) and what they
+  # track (reference: plan, EMMa's planned path, the default; task: the task alone, as the paper gives its
+  # baselines). A baseline is one more entry here.
   - {name: EMMa, manifest: ../../robots/raigor_ur5e/manifest.yaml}
   # EMMa with F3B at N0 = 0 (Eq. 26 without its lead), the ablation's best row: one manifest instance.
   - {name: EMMa N0=0, manifest: ../../robots/raigor_ur5e/manifest.yaml, arm_controller: f3b_no_lead}
-  # The ReDyn baseline (issue 8): one whole-body reactive QP driving chassis and arm on the same plan.
-  - {name: ReDyn, manifest: ../../robots/raigor_ur5e/manifest.yaml, base_controller: none, arm_controller: redyn}
-  # The GP baseline (issue 8): a whole-body kinematic MPC (Gauss-Newton SQP) driving chassis and arm.
-  - {name: GP, manifest: ../../robots/raigor_ur5e/manifest.yaml, base_controller: none, arm_controller: gp}
+  # The paper's baselines, each given the task alone: ReDyn, one whole-body reactive QP driving chassis and
+  # arm; GP, a whole-body kinematic MPC (Gauss-Newton SQP) driving chassis and arm.
+  - {name: ReDyn, manifest: ../../robots/raigor_ur5e/manifest.yaml, base_controller: none, arm_controller: redyn, reference: task}
+  - {name: GP, manifest: ../../robots/raigor_ur5e/manifest.yaml, base_controller: none, arm_controller: gp, reference: task}
+  # The same controllers on EMMa's plan: they isolate the controllers from the planning.
+  - {name: ReDyn on EMMa's plan, manifest: ../../robots/raigor_ur5e/manifest.yaml, base_controller: none, arm_controller: redyn}
+  - {name: GP on EMMa's plan, manifest: ../../robots/raigor_ur5e/manifest.yaml, base_controller: none, arm_controller: gp}
 entries:
   - {scenario: ../obstacle_aware_grasping.yaml, label: IV-A obstacle-aware grasping, table: simulation}
   - {scenario: ../grasping_during_locomotion.yaml, label: IV-B grasping during locomotion, table: simulation}

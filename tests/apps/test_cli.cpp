@@ -460,6 +460,47 @@ TEST(Cli, EvalRunsASuiteAndItsMetricsMeetTheScenariosCriteria) {
   EXPECT_EQ(read_file(again + "/runs.csv"), read_file(dir + "/runs.csv"));
 }
 
+// The baselines are given the task, never EMMa's plan: their runs are the same bytes whatever the planner
+// makes of the task (here a solver cut to one step), while EMMa's run changes with it.
+TEST(Cli, EvalBaselinesFromTheTaskNeverReadThePlan) {
+  const ScratchDir scratch("emma_cli_eval_task");
+  const std::string& dir = scratch.path;
+  const std::string suite = kSource + "/tests/data/good/suite_from_the_task.yaml";
+  ASSERT_EQ(run("eval --suite " + suite + " -o " + dir + "/normal").exit_code, 0);
+  const Result cut = run("eval --suite " + suite + " --set solver.max_iterations=1 -o " + dir + "/cut");
+  ASSERT_EQ(cut.exit_code, 0) << cut.out << cut.err;
+  const std::string runs = "/runs/short_inspection/";
+  for (const std::string method : {"redyn", "gp"}) {
+    const std::string trajectory = read_file(dir + "/normal" + runs + method + "/trajectory.csv");
+    EXPECT_GT(trajectory.size(), 1000u) << method;
+    EXPECT_EQ(read_file(dir + "/cut" + runs + method + "/trajectory.csv"), trajectory) << method;
+    const nlohmann::json m =
+        nlohmann::json::parse(std::ifstream(dir + "/normal" + runs + method + "/metrics.json"));
+    EXPECT_EQ(m["settings"]["reference"], "task") << method;
+    EXPECT_TRUE(m["replans"].empty()) << method;
+  }
+  EXPECT_NE(read_file(dir + "/cut" + runs + "emma/trajectory.csv"),
+            read_file(dir + "/normal" + runs + "emma/trajectory.csv"));
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(dir + "/normal" + runs + "emma/metrics.json"))["settings"]
+                                 ["reference"],
+            "plan");
+}
+
+TEST(Cli, SetOverridesAreCheckedLikeManifestValues) {
+  const ScratchDir scratch("emma_cli_set");
+  const std::string scenario = kSource + "/tests/data/good/short_inspection.yaml";
+  Result r = run("run " + kUr5e + " " + scenario + " --set f3b.n0 -o " + scratch.path);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("expected INSTANCE.PARAM=VALUE"), std::string::npos) << r.err;
+  r = run("run " + kUr5e + " " + scenario + " --set f3x.n0=0 -o " + scratch.path);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("no plugin instance 'f3x' (did you mean 'f3b'?)"), std::string::npos) << r.err;
+  r = run("run " + kUr5e + " " + scenario + " --set f3b.n0_reading=sideways -o " + scratch.path);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("sideways"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(scratch.path + "/metrics.json"));
+}
+
 // Issue 7, Must show 4: a suite whose scenario drives through a wall stops before any run, saying where.
 TEST(Cli, EvalStopsBeforeAnyRunOnABadScenario) {
   const ScratchDir scratch("emma_cli_eval_bad");

@@ -136,6 +136,38 @@ TEST(Planner, GraspingDuringLocomotionHoldsTheEeExactlyWhileTheBaseMoves) {
   EXPECT_LE(r.constraints.max_joint_speed_ratio, 1.0 + 1e-9);
 }
 
+// The baselines' input: the task's own base path and posture, the grasp pose over its window, timed at the
+// task's limits; nothing of the optimisation.
+TEST(Planner, TheTaskPathIsTheTaskTimedAtItsLimits) {
+  const Scenario scenario = load_scenario(kSource + "/scenarios/grasping_during_locomotion.yaml");
+  const std::unique_ptr<Robot> robot = load_robot(scenario);
+  const PlanTask& task = *scenario.task;
+  const Path path = Planner(*robot).task_path(task);
+  ASSERT_EQ(path.size(), task.base_path.size());
+  const FixedPoseWindow& window = task.fixed_poses.at(0);
+  EXPECT_EQ(path.front().t, 0.0);
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Waypoint& x = path[i];
+    EXPECT_EQ(x.base.x, task.base_path[i].x);
+    EXPECT_EQ(x.base.y, task.base_path[i].y);
+    for (int j = 0; j < x.q.size(); ++j) EXPECT_EQ(x.q[j], task.arm_posture[j]);
+    const bool held = static_cast<int>(i) >= window.first && static_cast<int>(i) <= window.last;
+    EXPECT_EQ((x.flags & kWaypointFixed) != 0, held) << i;
+    const Eigen::Isometry3d expected =
+        held ? window.pose : robot->model().ee_pose_world(to_isometry(x.base), x.q);
+    EXPECT_LT((x.ee.matrix() - expected.matrix()).cwiseAbs().maxCoeff(), 1e-12) << i;
+    if (i == 0) continue;
+    const Waypoint& a = path[i - 1];
+    const double dt = x.t - a.t;
+    // Never faster than the task's limits, nor than its nominal step.
+    EXPECT_GE(dt, task.step / task.v_max - 1e-9) << i;
+    EXPECT_LE(std::hypot(x.base.x - a.base.x, x.base.y - a.base.y) / dt, task.v_max + 1e-9) << i;
+    EXPECT_LE((x.ee.translation() - a.ee.translation()).norm() / dt, task.ee_v_max + 1e-9) << i;
+  }
+  // The EE's step onto the grasp pose takes longer than a nominal step: it is timed at ee_v_max.
+  EXPECT_GT(path[window.first].t - path[window.first - 1].t, task.step / task.v_max);
+}
+
 // The whole plan, validated by FCL against the world with Table I clearances.
 class FeasibleScenario : public ::testing::TestWithParam<const char*> {};
 

@@ -123,6 +123,11 @@ class EMMA_API Planner {
   // Checks the task as check() does, then plans it.
   PlanResult plan(const PlanTask& task, bool validate = true);
 
+  // The task alone as a timed reference, for methods that plan for themselves (the paper's baselines): the
+  // initial path of plan()'s stage 1 (initial base path, uniform posture, EE by FK, the fixed poses over
+  // their windows) timed as plan() times its result. No optimisation, no Algorithm 1 or 2.
+  Path task_path(const PlanTask& task) const;
+
   // Warm start (the execution loop, when the robot drifts from the path or the world changes): waypoint 0
   // is the robot's current base pose and joints (EE by FK, held), followed by the waypoints of `previous`
   // from the first the robot has not passed (found along the path from its start: pass the part not yet

@@ -11,12 +11,20 @@
 
 namespace emma {
 
+// What a method's controllers track: EMMa's planned path, or the task alone (the initial base path and arm
+// posture with the fixed poses over their windows, timed at the task's limits; Planner::task_path), as the
+// paper gives its baselines.
+enum class ReferenceSource { kPlan, kTask };
+
+inline const char* to_string(ReferenceSource s) { return s == ReferenceSource::kTask ? "task" : "plan"; }
+
 // One row of the tables: a robot manifest and the controllers it runs the scenarios with.
 struct SuiteMethod {
   std::string name;             // "EMMa", "ReDyn", ...
   std::string manifest;         // resolved path
   std::string base_controller;  // instances of the manifest; empty: the scenario's execution section's
   std::string arm_controller;
+  ReferenceSource reference = ReferenceSource::kPlan;
   SourceLocation where;
 };
 

@@ -1,0 +1,31 @@
+#include "set_option.hpp"
+
+#include "emma/kernel/errors.hpp"
+
+namespace emma::cli {
+
+void add_set_option(CLI::App& cmd, std::vector<std::string>& sets) {
+  cmd.add_option("--set", sets,
+                 "override a plugin parameter of the manifest: INSTANCE.PARAM=VALUE (YAML value, e.g. "
+                 "f3b.n0=-0.1 or plant.joint_command_delay=0.014); repeatable, the last one wins")
+      ->take_all();
+}
+
+void apply_set_options(const std::vector<std::string>& sets, RobotLoadOptions& options) {
+  for (const std::string& set : sets) {
+    const std::size_t dot = set.find('.');
+    const std::size_t equals = set.find('=');
+    if (dot == std::string::npos || equals == std::string::npos || dot == 0 || equals < dot + 2 ||
+        equals + 1 == set.size())
+      throw Error("--set '" + set + "': expected INSTANCE.PARAM=VALUE, e.g. f3b.n0=-0.1");
+    const std::string instance = set.substr(0, dot);
+    RawParameter raw;
+    raw.key = set.substr(dot + 1, equals - dot - 1);
+    raw.yaml = set.substr(equals + 1);
+    raw.field = "--set " + instance + "." + raw.key;
+    raw.where.file = "--set";
+    options.overrides.emplace_back(instance, std::move(raw));
+  }
+}
+
+}  // namespace emma::cli
