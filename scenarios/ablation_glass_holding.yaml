@@ -30,7 +30,5 @@ execution:
     - {name: F3B-P1, arm_controller: f3b, params: {kp: 1.0}}
     - {name: FB-P3, arm_controller: fb, params: {kp: 3.0}}
     - {name: FB-P1, arm_controller: fb, params: {kp: 1.0}}
-    # The Eq. (26) choice (PAPER_NOTES 11): n0 is a lead time on the compensation. Without it, and with a
-    # shorter lead.
-    - {name: F3B-P3-no-DFF, arm_controller: f3b, params: {kp: 3.0, n0: 0.0}}
-    - {name: F3B-P3-N0-0.08, arm_controller: f3b, params: {kp: 3.0, n0: -0.08}}
+    # F3B-P3 with Table I's N0 = -0.3 as printed (the default's N0 is this platform's delay: docs/eq26.md).
+    - {name: F3B-P3-N0-0.3, arm_controller: f3b_table1, params: {kp: 3.0}}

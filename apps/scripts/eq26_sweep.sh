@@ -20,7 +20,7 @@ plants=(
   "speedj|plant.joint_command_delay=0.014 plant.mocap_latency=0.007 plant.joint_acceleration_limit=0.5"
 )
 readings=(lead gain)
-n0s=(0 -0.1 -0.3 -1)
+n0s=(0 -0.05 -0.1 -0.3 -1)
 
 cell() {  # cell FILE ROW-PREFIX COLUMN: one column of the markdown table row starting with ROW-PREFIX
   awk -F'|' -v row="$2" -v col="$3" 'index($0, row) == 1 { gsub(/^ +| +$/, "", $col); print $col; exit }' "$1"
@@ -35,9 +35,10 @@ for plant in "${plants[@]}"; do
   for reading in "${readings[@]}"; do
     for n0 in "${n0s[@]}"; do
       dir="$out/${name// /_}/$reading/n0_$n0"
+      mkdir -p "$dir"
       echo "eq26_sweep: $name, $reading, N0 = $n0" >&2
       "$emma" eval --suite "$suite" "${sets[@]}" --set f3b.n0_reading="$reading" --set f3b.n0="$n0" \
-        -o "$dir" > /dev/null 2> "$dir.log" || { echo "eq26_sweep: failed, see $dir.log" >&2; exit 1; }
+        -o "$dir" > /dev/null 2> "$dir/eval.log" || { echo "eq26_sweep: failed, see $dir/eval.log" >&2; exit 1; }
       t="$dir/tables.md"
       f3b3=$(cell "$t" "| F3B-P3 |" 3)
       fb3=$(cell "$t" "| FB-P3 |" 3)

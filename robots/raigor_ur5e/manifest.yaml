@@ -115,22 +115,35 @@ plugins:
     plugin: nullspace_interpolator
     kind: interpolator
     params: {delta_j: 3.0, steps: 7}
-  - name: plant                 # issue 6: the simulated heavy tracked chassis + arm servos, 1 kHz
+  - name: plant                 # the simulated heavy tracked chassis + arm servos, 1 kHz
     plugin: tracked_plant
     kind: plant
-  - name: base_mpc              # issue 6, Sec. III-D: the chassis tracks the optimised base path X*_base
+    params:
+      # The hardware's delays, as measured (docs/eq26.md). The arm: 34 ms from a servoj command to the joint's
+      # motion on a UR10e, by cross-correlation at 2 ms (github.com/UniversalRobots/Universal_Robots_Client_Library/issues/86),
+      # ~35 ms on a UR5 under the ROS 2 driver (github.com/UniversalRobots/Universal_Robots_ROS2_Driver/issues/1311):
+      # the 20 ms servo lag (joint_time_constant) plus this dead time.
+      joint_command_delay: 0.014
+      # Motion capture: 6-7 ms end to end, a Qualisys system measured at ETH Zurich (qualisys.com, "Real-time
+      # latency tests ... at ETH Zurich"); OptiTrack gives 5.6 ms of camera latency below 180 Hz plus the solve.
+      mocap_latency: 0.007
+  - name: base_mpc              # Sec. III-D: the chassis tracks the optimised base path X*_base
     plugin: base_mpc
     kind: controller
-  - name: f3b                   # Sec. III-D, Eq. (22)-(26): Kp 3.0, Kd 0.1, N0 -0.3 (Table I)
+  # Sec. III-D, Eq. (22)-(26): Kp 3.0, Kd 0.1 (Table I). Eq. (26)'s N0 read as a lead of |N0| s on the
+  # compensation (n0_reading: lead; docs/eq26.md gives the evidence). Table I's N0 = -0.3 s leads the arm by six
+  # times this platform's delay and misses the grasp windows; N0 here is minus that delay, from the plant's
+  # figures above: twist filter 0.02 s + arm 0.034 s = 0.054 s.
+  - name: f3b
     plugin: f3b
     library: f3b_controller
     kind: controller
-    params: {kp: 3.0, kd: 0.1, n0: -0.3, ik: iterative_ik}
-  - name: f3b_no_lead           # F3B without Eq. (26)'s lead (N0 = 0): the ablation's best row, a method of the paper suite
+    params: {kp: 3.0, kd: 0.1, n0: -0.05, n0_reading: lead, ik: iterative_ik}
+  - name: f3b_table1            # F3B with Table I's values as printed (N0 = -0.3, lead): a method of the paper suite
     plugin: f3b
     library: f3b_controller
     kind: controller
-    params: {kp: 3.0, kd: 0.1, n0: 0.0, ik: iterative_ik}
+    params: {kp: 3.0, kd: 0.1, n0: -0.3, n0_reading: lead, ik: iterative_ik}
   - name: fb                    # the ablation's feedback-only arm controller (Sec. V-C): F3B without feedforward
     plugin: f3b
     library: f3b_controller

@@ -1,12 +1,12 @@
-# Replanning mid-run (issue 5, the warm start of a running robot): the task and world of
-# inspection_during_locomotion.yaml (paper Sec. IV-C), with the chassis drive held at rest for 3 s from
+# Replanning mid-run (the warm start of a running robot): the task and world of
+# inspection_during_locomotion.yaml (paper Sec. IV-C), with the chassis drive held at rest for 5 s from
 # t = 47 s (tracks blocked, an operator's pause), shortly before the second viewpoint (waypoints 60-62).
 # The reference runs on meanwhile. With replan_drift_m 0.05 the run replans from the measured state each
 # time the chassis is more than 5 cm from the reference's base position (at most once a second) and holds
 # every viewpoint; with replan_drift_m 0 it tracks the old reference, the chassis sprints after it at the
 # MPC's 0.6 m/s, and F3B's joint-error guard stops the run at the viewpoint (README, "Replanning").
 name: inspection with a chassis stall
-description: Sec. IV-C with the chassis held 3 s before its second viewpoint; replans on drift
+description: Sec. IV-C with the chassis held 5 s before its second viewpoint; replans on drift
 robot: ../../robots/raigor_ur5e/manifest.yaml
 seed: 3
 world:
@@ -30,6 +30,6 @@ task:
     - {position: [9.4, 0.6, 0.9], rpy: [-1.5707963, 0.0, 0.0], first: 90, last: 92}
     - {position: [12.4, -0.6, 0.9], rpy: [1.5707963, 0.0, 0.0], first: 120, last: 122}
 execution:
-  chassis_stall: {at_s: 47.0, duration_s: 3.0}
+  chassis_stall: {at_s: 47.0, duration_s: 5.0}
   replan_drift_m: 0.05     # m; 0: never replan
   replan_interval_s: 1.0   # s between replans at most

@@ -8,8 +8,8 @@ methods:
   # track (reference: plan, EMMa's planned path, the default; task: the task alone, as the paper gives its
   # baselines). A baseline is one more entry here.
   - {name: EMMa, manifest: ../../robots/raigor_ur5e/manifest.yaml}
-  # EMMa with F3B at N0 = 0 (Eq. 26 without its lead), the ablation's best row: one manifest instance.
-  - {name: EMMa N0=0, manifest: ../../robots/raigor_ur5e/manifest.yaml, arm_controller: f3b_no_lead}
+  # EMMa with F3B at Table I's N0 = -0.3 as printed (the default's N0 is this platform's delay: docs/eq26.md).
+  - {name: EMMa Table I N0, manifest: ../../robots/raigor_ur5e/manifest.yaml, arm_controller: f3b_table1}
   # The paper's baselines, each given the task alone: ReDyn, one whole-body reactive QP driving chassis and
   # arm; GP, a whole-body kinematic MPC (Gauss-Newton SQP) driving chassis and arm.
   - {name: ReDyn, manifest: ../../robots/raigor_ur5e/manifest.yaml, base_controller: none, arm_controller: redyn, reference: task}

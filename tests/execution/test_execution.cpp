@@ -53,11 +53,11 @@ TEST(Execution, AblationOrderingAsInThePaper) {
   EXPECT_LT(m["F3B-P1"].p_max, m["FB-P3"].p_max);
   EXPECT_LT(m["FB-P3"].p_max, m["FB-P1"].p_max);
   EXPECT_LT(2.0 * m["F3B-P3"].p_max, m["FB-P3"].p_max);
-  // The glass is held within the scenario's 2 cm and 0.05 rad by F3B without the Eq. (26) lead (the
-  // paper's N0 = -0.3 s overshoots on this plant, whose loop delay is ~20 ms: README, "Closed-loop runs").
-  EXPECT_TRUE(m["F3B-P3-no-DFF"].success);
-  for (const std::string& f : m["F3B-P3-no-DFF"].failures) ADD_FAILURE() << f;
-  EXPECT_LT(m["F3B-P3-no-DFF"].p_max, m["F3B-P3"].p_max);
+  // The glass is held within the scenario's 2 cm and 0.05 rad by the default F3B, whose Eq. (26) lead is
+  // this platform's delay; Table I's N0 = -0.3 s leads by six times that and holds it worse (docs/eq26.md).
+  EXPECT_TRUE(m["F3B-P3"].success);
+  for (const std::string& f : m["F3B-P3"].failures) ADD_FAILURE() << f;
+  EXPECT_LT(m["F3B-P3"].p_max, m["F3B-P3-N0-0.3"].p_max);
 }
 
 // A reference with the EE held in the world while the chassis stands for 1 s, then drives straight at

@@ -94,6 +94,53 @@ TEST(F3b, FeedforwardHoldsTheEeWhileTheChassisTurnsAndFeedbackAloneLags) {
   EXPECT_GT(without, 10.0 * with_ff);
 }
 
+// The arm commands of an F3B whose manifest parameters are overridden, over the same inputs (the chassis
+// turning at 0.2 rad/s, the joints held at q0, so the feedback part is the same for every variant).
+std::vector<JointVector> commands(const Fixture& f, const std::string& instance,
+                                  const std::vector<std::pair<std::string, std::string>>& params) {
+  RobotLoadOptions options;
+  for (const auto& [key, value] : params)
+    options.overrides.push_back({instance, RawParameter{key, value, key, {}}});
+  const std::unique_ptr<Robot> robot =
+      Robot::load(std::string(EMMA_SOURCE_DIR) + "/robots/raigor_ur5e/manifest.yaml", options);
+  const auto* c = robot->find<Controller>(instance);
+  const Path path = hold_path(f, 1.0);
+  std::unique_ptr<Workspace> ws = c->make_workspace();
+  EXPECT_EQ(c->reset(view(path), *ws), Status::kOk);
+  std::vector<JointVector> out;
+  ControllerInput in;
+  ControllerOutput o;
+  for (int k = 0; k < 500; ++k) {
+    in.t = k * kDt;
+    in.world_T_chassis = chassis_at(in.t, 0.0, 0.2);
+    in.chassis_twist = chassis_twist(in.t, 0.0, 0.2);
+    in.q = f.q0;
+    in.qdot = JointVector::Zero(6);
+    EXPECT_EQ(c->tick(in, o, *ws), Status::kOk);
+    out.push_back(o.qdot_command);
+  }
+  return out;
+}
+
+// Eq. (26)'s two readings: the gain reading scales Eq. (23)'s compensation by N0 (-1 is the lead reading
+// without its lead, 0 is feedback alone); the lead reading adds N0 times the compensation's derivative.
+TEST(F3b, TheTwoReadingsOfEq26) {
+  Fixture f;
+  const auto lead0 = commands(f, "f3b", {{"n0_reading", "lead"}, {"n0", "0"}});
+  const auto gain1 = commands(f, "f3b", {{"n0_reading", "gain"}, {"n0", "-1"}});
+  const auto gain0 = commands(f, "f3b", {{"n0_reading", "gain"}, {"n0", "0"}});
+  const auto gain3 = commands(f, "f3b", {{"n0_reading", "gain"}, {"n0", "-0.3"}});
+  const auto fb = commands(f, "fb", {});
+  const auto lead3 = commands(f, "f3b", {{"n0_reading", "lead"}, {"n0", "-0.3"}});
+  for (std::size_t k = 0; k < lead0.size(); ++k) {
+    EXPECT_EQ(gain1[k], lead0[k]) << k;
+    EXPECT_EQ(gain0[k], fb[k]) << k;
+    EXPECT_LT((gain3[k] - fb[k] - 0.3 * (lead0[k] - fb[k])).cwiseAbs().maxCoeff(), 1e-12) << k;
+  }
+  // A steady turn induces a constant compensation in the chassis frame: the lead acts on its changes only.
+  EXPECT_LT((lead3.back() - lead0.back()).norm(), 1e-6 * (lead0.back() - fb.back()).norm());
+}
+
 // At the straight elbow (an elbow flip through full extension, as Algorithm 2 plans for obstacle-aware
 // grasping) the Jacobian's smallest singular value is ~3e-3: a pseudo-inverse damped only by pinv_damping
 // maps a 0.1 m/s chassis motion to tens of rad/s. The singularity damping keeps the feedforward's command

@@ -458,10 +458,15 @@ TEST(TrackedPlant, JointVelocitiesStayWithinTheUrdfLimitsAndAcceleration) {
   EXPECT_TRUE(reached);
 }
 
-TEST(TrackedPlant, JointServoLagReaches63PercentAtItsTimeConstant) {
+// A command reaches the servos after the dead time (nothing moves before), then the lag answers it.
+TEST(TrackedPlant, JointServoLagReaches63PercentAtItsTimeConstantAfterTheDeadTime) {
   Sim s = load({{"joint_acceleration_limit", "1000"}});
   const double tau = parameter(s, "joint_time_constant"), dt = s.plant->time_step();
+  const int dead = static_cast<int>(std::lround(parameter(s, "joint_command_delay") / dt));
+  ASSERT_GT(dead, 0) << "the manifest's plant has the arm's measured dead time";
   s.command.qdot.setConstant(0.5);
+  for (int k = 0; k < dead; ++k) ASSERT_EQ(s.step(), Status::kOk);
+  EXPECT_EQ(s.state.qdot.cwiseAbs().maxCoeff(), 0.0);
   const int at_tau = static_cast<int>(std::lround(tau / dt));
   for (int k = 0; k < at_tau; ++k) ASSERT_EQ(s.step(), Status::kOk);
   const double per_tick = 0.5 / tau * std::exp(-1.0) * dt;
