@@ -73,17 +73,17 @@ plugins:
     library: emma_costs
     kind: cost
     weight: 100000
-  - name: workspace             # Eq. (14)-(15), Omega_ew = 1e3; eps_ew = 1.3 m, the UR10e reach
+  - name: workspace             # Eq. (14)-(15), Omega_ew = 1e3; eps_ew = 1.3 m: the UR10e datasheet gives reach 1300 mm
     plugin: workspace
     library: emma_costs
     kind: cost
     weight: 1000
     params: {epsilon_ew: 1.3}
-  - name: reach                 # Eq. (12) checked on the planned path: what the penalty left violated
+  - name: reach                 # Eq. (12) checked on the planned path: the bound the penalty above enforces, 1.3 m
     plugin: workspace_bound
     library: emma_costs
     kind: constraint
-    params: {epsilon_ew: 0.85}
+    params: {epsilon_ew: 1.3}
   - name: obstacle_distance     # Eq. (16), Omega_op = 1e2
     plugin: obstacle_distance
     library: emma_costs
@@ -126,8 +126,57 @@ plugins:
     library: f3b_controller
     kind: controller
     params: {kp: 3.0, kd: 0.1, n0: -0.3, ik: iterative_ik}
+  - name: f3b_no_lead           # F3B without Eq. (26)'s lead (N0 = 0): the ablation's best row, a method of the paper suite
+    plugin: f3b
+    library: f3b_controller
+    kind: controller
+    params: {kp: 3.0, kd: 0.1, n0: 0.0, ik: iterative_ik}
   - name: fb                    # the ablation's feedback-only arm controller (Sec. V-C): F3B without feedforward
     plugin: f3b
     library: f3b_controller
     kind: controller
     params: {kp: 3.0, kd: 0.1, feedforward: false, ik: iterative_ik}
+  # The ReDyn baseline (paper Sec. V, issue 8): one whole-body reactive QP for chassis (v, omega) and arm; it
+  # drives the chassis itself (`base_controller: none`). The baseline's gains, not the arm's: the same values
+  # as the UR5e manifest (whose comments say how they were chosen), so both robots run the same baseline.
+  - name: redyn
+    plugin: redyn
+    library: redyn_controller
+    kind: controller
+    params:
+      position_gain: 8.0
+      orientation_gain: 8.0
+      slack_weight: 1000.0
+      joint_weight: 0.01
+      manipulability_gain: 0.01
+      base_tracking_weight: 1.0
+      base_along_gain: 0.5
+      base_cross_gain: 0.5
+      base_heading_gain: 0.5
+      v_max: 0.5
+      omega_max: 1.0
+      field: field
+  # The GP baseline (paper Sec. V: Go Fetch! with perceptive MPC, issue 8): a whole-body kinematic MPC for
+  # chassis and arm (`base_controller: none`). The baseline's settings, not the arm's: the same values as the
+  # UR5e manifest (whose comments say how they were chosen); its clearances are the gripper's and the hull's.
+  - name: gp
+    plugin: gp
+    library: gp_controller
+    kind: controller
+    params:
+      horizon: 10
+      dt: 0.1
+      rate_hz: 100
+      iterations: 2
+      position_weight: 100.0
+      orientation_weight: 10.0
+      fixed_weight_factor: 20.0
+      base_position_weight: 0.0
+      base_yaw_weight: 0.0
+      posture_weight: 0.01
+      obstacle_weight: 1.0e4
+      ee_clearance: 0.12
+      base_clearance: 0.25
+      v_max: 0.5
+      omega_max: 1.0
+      field: field
