@@ -61,6 +61,7 @@ void run_run(const RunOptions& o) {
 
   Path reference;
   std::optional<Planner> planner;  // plans the task, and replans during the runs
+  Json plan_json = nullptr;        // the plan's feasibility in metrics.json; null for a swing reference
   if (settings.swing) {
     reference = swing_reference_path(*robot, settings.swing_reference);
   } else {
@@ -77,6 +78,7 @@ void run_run(const RunOptions& o) {
       }
     }
     reference = plan.path;
+    plan_json = {{"feasible", plan.feasible}, {"violations", plan.violations}};
   }
   std::unique_ptr<CollisionValidator> validator;
   if (robot->world() != nullptr)
@@ -115,9 +117,10 @@ void run_run(const RunOptions& o) {
     std::filesystem::create_directories(dir);
     write_trajectory_csv(dir + "/trajectory.csv", run);
     write_file_atomically(dir + "/metrics.json", [&](std::ostream& out) {
-      out << metrics_json(scenario, scenario.seed, run_settings, variant.name, variant.arm_controller, run, m)
-                 .dump(2)
-          << '\n';
+      Json j =
+          metrics_json(scenario, scenario.seed, run_settings, variant.name, variant.arm_controller, run, m);
+      j["plan"] = plan_json;
+      out << j.dump(2) << '\n';
     });
     const bool replanned = write_replans_csv(dir, run);
     write_run_figures(dir, label, runner->world(), reference, run, m);
