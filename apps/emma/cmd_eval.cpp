@@ -5,6 +5,7 @@
 // motion.png) for the first trial. Every scenario, robot, controller and task is checked before the first
 // run (a bad one stops the suite with every problem listed). Runs that fail are in the tables with why; the
 // exit code is 0 once the suite ran (README, "Evaluation").
+// --robot MANIFEST runs every method on that manifest in place of the suite's: the same suite, another robot.
 #include <unistd.h>
 
 #include <cmath>
@@ -30,6 +31,7 @@ namespace {
 
 struct EvalOptions {
   std::string suite = "paper";
+  std::string robot;  // a manifest in place of every method's; empty: the suite's
   std::string output;
 };
 
@@ -387,7 +389,10 @@ void write_runs_csv(const std::string& file, const std::vector<Outcome>& runs) {
 }
 
 void run_eval(const EvalOptions& o) {
-  const Suite suite = load_suite(find_suite(o.suite));
+  Suite suite = load_suite(find_suite(o.suite));
+  // Each method's controllers then name instances of this manifest; prepare() reports any it lacks.
+  if (!o.robot.empty())
+    for (SuiteMethod& m : suite.methods) m.manifest = o.robot;
   std::cerr << fmt::format("emma eval: checking the {} entries of suite '{}'...\n", suite.entries.size(),
                            suite.name);
   const std::vector<Prepared> prepared = prepare(suite);
@@ -406,7 +411,7 @@ void run_eval(const EvalOptions& o) {
       "at 100 Hz (README, \"Closed-loop runs\"); success = ran to the end, no collision (FCL), fixed-pose "
       "windows held within the scenario's tolerances; a plan that is infeasible is run anyway and counts "
       "as failed.\n\n",
-      suite.name, suite.description, o.suite);
+      suite.name, suite.description, o.robot.empty() ? o.suite : o.suite + " --robot " + o.robot);
   if (has_sim)
     tables +=
         "## Table II: EE stability in simulation (paper Sec. IV), first trial\n\n" + sim +
@@ -431,6 +436,10 @@ void add_eval_command(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   cmd->add_option("--suite", o->suite, "suite name (scenarios/suites/NAME.yaml) or file")
       ->capture_default_str();
+  cmd->add_option("--robot", o->robot,
+                  "robot manifest run by every method in place of the suite's (each method's controllers "
+                  "must be instances of it)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "output folder (created)")->required();
   cmd->callback([o] { run_eval(*o); });
 }
