@@ -11,3 +11,14 @@ find_package(ZLIB REQUIRED)
 add_executable(test_plot test_plot.cpp)
 target_link_libraries(test_plot PRIVATE emma_plot emma_warnings GTest::gtest_main ZLIB::ZLIB)
 gtest_discover_tests(test_plot DISCOVERY_TIMEOUT 60)
+
+# Every shipped robot x every shipped scenario through `emma run`, one ctest test per pair (listed when ctest
+# runs, so a new robot or scenario is covered without a rebuild). Not under sanitizers: the matrix runs the
+# code test_cli runs there, on more data, and at -O1 with ASan its ~40 CPU-seconds grew out of CI's budget.
+if(NOT EMMA_SANITIZE)
+  add_executable(test_robots test_robots.cpp)
+  target_link_libraries(test_robots PRIVATE emma_kernel emma_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_robots PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMMA_BINARY="$<TARGET_FILE:emma>")
+  add_dependencies(test_robots test_cli)  # the plugins test_cli waits for
+  gtest_discover_tests(test_robots DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()

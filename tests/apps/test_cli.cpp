@@ -1,14 +1,11 @@
 // The `emma` command line end to end: outputs checked against the kernel, errors against their messages.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
-#include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+
+#include "cli_helpers.hpp"
 
 #include "emma/distance_field.hpp"
 #include "emma/kernel/robot.hpp"
@@ -16,56 +13,13 @@
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
+using cli_test::read_file;
+using cli_test::read_lines;
+using cli_test::Result;
+using cli_test::run;
+using cli_test::ScratchDir;
 
-Result run(const std::string& args) {
-  // One file per process and call: ctest runs these tests in parallel processes.
-  static int calls = 0;
-  const std::string err_file = ::testing::TempDir() + "emma_cli_stderr_" + std::to_string(getpid()) + "_" +
-                               std::to_string(calls++) + ".txt";
-  const std::string command = std::string(EMMA_BINARY) + " " + args + " 2>" + err_file;
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (FILE* f = fopen(err_file.c_str(), "r")) {
-    while ((n = fread(buffer.data(), 1, buffer.size(), f)) > 0) r.err.append(buffer.data(), n);
-    fclose(f);
-  }
-  std::remove(err_file.c_str());
-  return r;
-}
-
-// An output folder of this process's own, removed with everything in it when the test ends, unless the test
-// failed (then it is kept, and its path printed, to look at; a test that throws is recorded as failed only
-// after this has gone, so its folder is removed). Without it every run of the suite left ~45 MB of run
-// folders in the temporary directory.
-struct ScratchDir {
-  const std::string path;
-  explicit ScratchDir(const std::string& name)
-      : path(::testing::TempDir() + name + "_" + std::to_string(getpid())) {
-    std::filesystem::remove_all(path);
-  }
-  ~ScratchDir() {
-    std::error_code ignored;  // the overload that does not throw, in a destructor
-    if (::testing::Test::HasFailure())
-      std::printf("[ kept ] %s\n", path.c_str());
-    else
-      std::filesystem::remove_all(path, ignored);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-};
-
-const std::string kSource = EMMA_SOURCE_DIR;
+const std::string& kSource = cli_test::kSource;
 const std::string kUr5e = kSource + "/robots/raigor_ur5e/manifest.yaml";
 const std::string kUr10e = kSource + "/robots/raigor_ur10e/manifest.yaml";
 
@@ -277,13 +231,6 @@ const std::string kPathCsvHeader =
     "i,t,ee_x,ee_y,ee_z,ee_roll,ee_pitch,ee_yaw,base_x,base_y,base_yaw,q1,q2,q3,q4,q5,q6,fixed,marked,"
     "inserted";
 
-std::vector<std::string> read_lines(const std::string& file) {
-  std::ifstream in(file);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
 }  // namespace
 
 TEST(Cli, PlanWritesThePathTheJsonAndSaysFeasibleOrNot) {
@@ -409,11 +356,6 @@ TEST(Cli, RunWithAnUnknownControllerSaysWhichAndWhere) {
       r.err.find("scenario_run_unknown_controller.yaml:15:19: field 'execution.arm_controller': 'f3bb'"),
       std::string::npos)
       << r.err;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 // Issue 7, Must show 3 and 1 (in small): a short scenario through `emma eval`, its metrics against the
