@@ -11,8 +11,10 @@
 //  * Cost, a sum of squares at the end of each step k = 1..N against the timed reference sampled at
 //    t + k dt (ReferenceCursor): the EE position error and the rotation vector of R R_ref', weighted
 //    fixed_weight_factor times higher over the reference's fixed-pose windows (Eq. 13 waypoints, a soft
-//    constraint); a light pull of the joints to the reference's joint path (the redundancy: the arm and the
-//    chassis give 8 DOF for 6) and, off by default, of the chassis to its base path; each input's
+//    constraint), with final_*_weight added at step N (OCS2's final cost); a pull of the joints to the
+//    reference's joint path (the redundancy: the arm and the chassis give 8 DOF for 6) at the steps where
+//    those joints reach the reference's EE (a task's uniform posture does not reach a fixed pose) and, off
+//    by default, of the chassis to its base path; each input's
 //    distance to the reference's own velocities (the input effort, led by the plan's feedforward) and its
 //    change from the previous step (from the command being played); and the soft obstacle cost
 //    w max(0, clearance - d)^2 on the scenario's DistanceField at the EE point and the hull's points.
@@ -52,6 +54,7 @@ namespace {
 constexpr int kMaxInputs = 120;
 constexpr int kMaxHorizon = 30;
 constexpr int kMaxLimitRows = 64;
+constexpr double kPostureReach = 0.01;  // m: the reference's joints reach its EE (FK on its base) this close
 constexpr int kMaxStepRows = 6 + 3 + kMaxDof + 1 + kMaxBasePoints;  // residual rows of one step
 
 using Qp = DenseQp<kMaxInputs, kMaxLimitRows>;
@@ -78,8 +81,13 @@ const ParamSpec kParams[] = {
      "pull of the chassis to the reference's base path, per step (0 = off)"},
     {"base_yaw_weight", ParamType::kDouble, "0.0", 0.0, 1e9, 0, nullptr, "1/rad^2",
      "pull of the chassis' heading to the reference's, per step (0 = off)"},
+    {"final_position_weight", ParamType::kDouble, "0.0", 0.0, 1e9, 0, nullptr, "1/m^2",
+     "EE position error at the horizon's end, on top of its step's weight (OCS2's final cost; 0 = off)"},
+    {"final_orientation_weight", ParamType::kDouble, "0.0", 0.0, 1e9, 0, nullptr, "1/rad^2",
+     "EE rotation error at the horizon's end, on top of its step's weight (0 = off)"},
     {"posture_weight", ParamType::kDouble, "0.01", 0.0, 1e9, 0, nullptr, "1/rad^2",
-     "pull of each joint to the reference's joint path, per step (0 = off)"},
+     "pull of each joint to the reference's joint path, per step, at the steps where those joints reach "
+     "the reference's EE (0 = off)"},
     {"joint_speed_weight", ParamType::kDouble, "0.01", 1e-9, 1e9, 0, nullptr, "s^2/rad^2",
      "input effort: each joint speed's distance to the reference's, per step"},
     {"linear_speed_weight", ParamType::kDouble, "0.1", 1e-9, 1e9, 0, nullptr, "s^2/m^2",
@@ -144,6 +152,8 @@ class Gp final : public Controller {
         fixed_factor_(c.parameters().get_double("fixed_weight_factor")),
         w_base_(c.parameters().get_double("base_position_weight")),
         w_yaw_(c.parameters().get_double("base_yaw_weight")),
+        w_final_position_(c.parameters().get_double("final_position_weight")),
+        w_final_orientation_(c.parameters().get_double("final_orientation_weight")),
         w_posture_(c.parameters().get_double("posture_weight")),
         w_joint_speed_(c.parameters().get_double("joint_speed_weight")),
         w_linear_speed_(c.parameters().get_double("linear_speed_weight")),
@@ -401,7 +411,9 @@ class Gp final : public Controller {
       }
     }
     const double factor = r.fixed ? fixed_factor_ : 1.0;
-    const double sp = std::sqrt(w_position_ * factor), so = std::sqrt(w_orientation_ * factor);
+    const bool last = k == horizon_;
+    const double sp = std::sqrt((w_position_ + (last ? w_final_position_ : 0.0)) * factor);
+    const double so = std::sqrt((w_orientation_ + (last ? w_final_orientation_ : 0.0)) * factor);
     const Eigen::AngleAxisd rotation_error(world_T_ee.linear() * r.ee.linear().transpose());
     w.residual.head<3>() = sp * (world_T_ee.translation() - r.ee.translation());
     w.residual.segment<3>(3) = so * rotation_error.angle() * rotation_error.axis();
@@ -416,7 +428,11 @@ class Gp final : public Controller {
       rows.block(row + 2, 0, 1, columns) = sy * s.row(2).head(columns);
       row += 3;
     }
-    if (w_posture_ > 0.0) {
+    // The joint path only where it reaches the reference's EE: a task's uniform posture does not reach a
+    // fixed pose (nor the EE's way onto it), and a pull to it there fights the EE term.
+    if (w_posture_ > 0.0 && (model_->ee_pose_world(to_isometry(r.base), r.q).translation() -
+                             r.ee.translation())
+                                    .norm() <= kPostureReach) {
       const double sq = std::sqrt(w_posture_);
       w.residual.segment(row, n) = sq * (w.q[k] - r.q);
       for (int j = 0; j < k; ++j) rows.block(row, j * m, n, n).diagonal().setConstant(sq * dt_);
@@ -481,7 +497,8 @@ class Gp final : public Controller {
   int horizon_;
   double dt_, period_;
   int iterations_;
-  double w_position_, w_orientation_, fixed_factor_, w_base_, w_yaw_, w_posture_;
+  double w_position_, w_orientation_, fixed_factor_, w_base_, w_yaw_, w_final_position_, w_final_orientation_,
+      w_posture_;
   double w_joint_speed_, w_linear_speed_, w_angular_speed_, w_joint_rate_, w_linear_rate_, w_angular_rate_;
   double damping_, w_obstacle_, ee_clearance_, base_clearance_;
   double v_max_, omega_max_, limit_margin_, limit_band_;

@@ -119,6 +119,34 @@ TEST(Gp, HoldsTheEeClosedLoopOnThePlant) {
   EXPECT_LT(run.arm_timing.ticks, 450);
 }
 
+// The posture pull applies only where the reference's joints reach its EE: a task's reference keeps its
+// uniform posture through a fixed-pose window, whose EE those joints do not reach. With a strong pull
+// (posture_weight 1/rad^2 against the EE's 1/m^2) to joints that miss the EE by 8 cm, the EE still tracks
+// its reference (pulled there too, it settled 17 mm off).
+TEST(Gp, PosturePullYieldsWhereTheReferenceJointsMissItsEe) {
+  RobotLoadOptions options;
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"posture_weight", "1.0"},
+                                   {"position_weight", "1.0"}})
+    options.overrides.emplace_back("gp", RawParameter{key, value, "test." + key, {}});
+  const std::unique_ptr<Robot> robot = Robot::load(kSource + "/robots/raigor_ur5e/manifest.yaml", options);
+  const auto* gp = robot->find<Controller>("gp");
+  ASSERT_NE(gp, nullptr);
+  Path path = carried_path(robot->model(), kWholeBodyQ0, 0.0, 0.0, 3.0);
+  for (Waypoint& w : path) {
+    w.ee.translation().z() += 0.08;  // the EE reference 8 cm above what the reference's joints reach
+    w.flags |= kWaypointFixed;
+  }
+  Sim s{Pose2{}, kWholeBodyQ0};
+  ASSERT_EQ(simulate(*gp, robot->model(), path, s, 3.0, 2.0), Status::kOk);
+  EXPECT_LT(s.worst_error, 5e-3);
+  // Where they do reach it, the pull holds the joints to them: the same reference without the offset.
+  Sim held{Pose2{}, kWholeBodyQ0};
+  held.q[0] += 0.05;  // the arm starts off the reference's joints (its EE off too, by ~4 cm)
+  const Path reached = carried_path(robot->model(), kWholeBodyQ0, 0.0, 0.0, 3.0);
+  ASSERT_EQ(simulate(*gp, robot->model(), reached, held, 3.0, 2.0), Status::kOk);
+  EXPECT_LT((held.q - kWholeBodyQ0).norm(), 0.01);
+}
+
 TEST(Gp, KeepsTheChassisAndTheJointsWithinTheirSpeedLimits) {
   Fixture f;
   // A reference beyond the chassis' 0.5 m/s.
