@@ -24,8 +24,9 @@
 //    base path (the planned one that the base MPC tracks for EMMa) by a soft term on (v, omega) towards a
 //    unicycle tracking law (Kanayama et al. 1990), weighted below the EE task; base_tracking_weight 0 drops
 //    it (then only the EE task and the manipulability term move the chassis).
-//  * Haviland's 1/e scaling of the weights (for point-to-point reaching) is left out: here the target moves
-//    with the plan, so the error stays small and the scaling would freeze the base.
+//  * error_scaling: Haviland's 1/e weights (the slack's weight and the chassis' velocity weights over e, the
+//    L1 norm of the position error in the EE frame, floored). The base tracking term scales with them, so
+//    near the target the chassis keeps to its path rather than coming to rest as a reaching base would.
 //
 // Solved by DenseQp (emma/kernel/dense_qp.hpp), a dual active-set method that needs no feasible start. When
 // the constraints are inconsistent (a point inside its stop distance that the speed limits cannot pull out in
@@ -67,6 +68,12 @@ const ParamSpec kParams[] = {
      "pure servo"},
     {"slack_weight", ParamType::kDouble, "1e3", 1e-6, 1e12, 0, nullptr, "",
      "S: weight of the slack delta = nu - J x (per (m/s)^2 and (rad/s)^2)"},
+    {"error_scaling", ParamType::kBool, "false", 0, 0, 0, nullptr, "",
+     "Haviland's 1/e weights: the slack's weight slack_weight / e and the chassis' velocity weights "
+     "divided by e too, e the L1 norm of the position error in the EE frame (m, at least error_floor); "
+     "false: the weights as given"},
+    {"error_floor", ParamType::kDouble, "1e-3", 1e-9, 1.0, 0, nullptr, "m",
+     "smallest e of the 1/e weights (the slack's weight is at most slack_weight / error_floor)"},
     {"joint_weight", ParamType::kDouble, "0.01", 1e-9, 1e6, 0, nullptr, "",
      "velocity regularisation of each arm joint, per (rad/s)^2 (Haviland's Y)"},
     {"linear_weight", ParamType::kDouble, "0.01", 1e-9, 1e6, 0, nullptr, "",
@@ -139,6 +146,8 @@ class Redyn final : public Controller {
         k_r_(c.parameters().get_double("orientation_gain")),
         feedforward_(c.parameters().get_bool("feedforward")),
         slack_(c.parameters().get_double("slack_weight")),
+        error_scaling_(c.parameters().get_bool("error_scaling")),
+        error_floor_(c.parameters().get_double("error_floor")),
         joint_weight_(c.parameters().get_double("joint_weight")),
         linear_weight_(c.parameters().get_double("linear_weight")),
         angular_weight_(c.parameters().get_double("angular_weight")),
@@ -226,14 +235,20 @@ class Redyn final : public Controller {
     nu << k_p_ * position_error, k_r_ * rotation_error.angle() * rotation_error.axis();
     if (feedforward_) nu += r.ee_twist;
 
-    // Cost: W + S J'J, c - S J' nu (the slack eliminated).
+    // Cost: W + S J'J, c - S J' nu (the slack eliminated); with error_scaling Haviland's S = 1/e and the
+    // chassis' weights over e (the base takes over far from the target, the arm close to it).
+    const double scale =
+        error_scaling_
+            ? 1.0 / std::max(error_floor_, (world_T_ee.linear().transpose() * position_error).lpNorm<1>())
+            : 1.0;
+    const double slack = slack_ * scale;
     Qp& qp = w.qp;
     qp.resize(nx, 0);
-    qp.H.noalias() = slack_ * j.transpose() * j;
+    qp.H.noalias() = slack * j.transpose() * j;
     qp.H.diagonal().head(n).array() += joint_weight_;
-    qp.H(n, n) += linear_weight_;
-    qp.H(n + 1, n + 1) += angular_weight_;
-    qp.g.noalias() = -slack_ * j.transpose() * nu;
+    qp.H(n, n) += linear_weight_ * scale;
+    qp.H(n + 1, n + 1) += angular_weight_ * scale;
+    qp.g.noalias() = -slack * j.transpose() * nu;
     if (lambda_m_ > 0.0) {
       const double m = manipulability(arm);
       JointVector q = in.q;
@@ -243,7 +258,9 @@ class Redyn final : public Controller {
         q[i] = in.q[i];
       }
     }
-    if (base_weight_ > 0.0) add_base_tracking(in.world_T_chassis, r, n, qp);
+    // The tracking term scales with the chassis' weights: near the target the base keeps to its own path
+    // (Limerick's chassis driving on) instead of Haviland's reaching base coming to rest.
+    if (base_weight_ > 0.0) add_base_tracking(in.world_T_chassis, r, n, base_weight_ * scale, qp);
 
     // Bounds: speed limits and joint-limit dampers (Haviland), then the acceleration limits per tick.
     for (int i = 0; i < n; ++i) {
@@ -331,7 +348,7 @@ class Redyn final : public Controller {
   // 0.5 w ((v - v_d)^2 + (omega - omega_d)^2) towards the tracking law on the reference's base path
   // (Kanayama et al. 1990, with a heading term that acts also at v_ref = 0).
   void add_base_tracking(const Eigen::Isometry3d& world_T_chassis, const ReferenceSample& r, int n,
-                         Qp& qp) const {
+                         double weight, Qp& qp) const {
     const Eigen::Matrix3d& rc = world_T_chassis.linear();
     const double yaw = std::atan2(rc(1, 0), rc(0, 0));
     const double c = std::cos(yaw), s = std::sin(yaw);
@@ -342,10 +359,10 @@ class Redyn final : public Controller {
     const double v_ref = std::cos(r.base.yaw) * r.base_rate.x() + std::sin(r.base.yaw) * r.base_rate.y();
     const double v_d = v_ref * std::cos(heading) + along_gain_ * along;
     const double omega_d = r.base_rate.z() + cross_gain_ * v_ref * cross + heading_gain_ * std::sin(heading);
-    qp.H(n, n) += base_weight_;
-    qp.H(n + 1, n + 1) += base_weight_;
-    qp.g[n] -= base_weight_ * v_d;
-    qp.g[n + 1] -= base_weight_ * omega_d;
+    qp.H(n, n) += weight;
+    qp.H(n + 1, n + 1) += weight;
+    qp.g[n] -= weight * v_d;
+    qp.g[n + 1] -= weight * omega_d;
   }
 
   const RobotModel* model_;
@@ -353,7 +370,10 @@ class Redyn final : public Controller {
   std::vector<Eigen::Vector3d> base_points_;  // chassis frame
   double k_p_, k_r_;
   bool feedforward_;
-  double slack_, joint_weight_, linear_weight_, angular_weight_, lambda_m_;
+  double slack_;
+  bool error_scaling_;
+  double error_floor_;
+  double joint_weight_, linear_weight_, angular_weight_, lambda_m_;
   double base_weight_, along_gain_, cross_gain_, heading_gain_;
   double joint_influence_, joint_stop_, joint_gain_;
   double xi_, ee_influence_, ee_stop_, base_influence_, base_stop_;
