@@ -136,26 +136,45 @@ plugins:
     library: f3b_controller
     kind: controller
     params: {kp: 3.0, kd: 0.1, feedforward: false, ik: iterative_ik}
-  # The ReDyn baseline (paper Sec. V, issue 8): one whole-body reactive QP for chassis (v, omega) and arm per
-  # tick; it drives the chassis itself, so it runs with `base_controller: none`. Tuned on this plant for the
-  # best tracking it gives (payload_transport and grasping_during_locomotion, 4 seeds each): servo gain 8/s
-  # (4/s lagged, 5.0 mm mean on payload, and missed the grasp window by 11 mm; 12/s missed it by 5 mm and,
-  # like 20/s, oscillated against the 10 ms motion-capture latency and 20 ms servo lag until the 0.5 m guard
-  # stopped a run);
-  # the chassis drawn to the planned base path at weight 1 with tracking-law gains 0.5 (at weight 0 the
-  # chassis wandered, the arm wound joint 1 towards its limit and both runs stopped near 45 s); Haviland's
-  # joint dampers (0.9 / 0.1 rad), NEO's distance dampers at the EE (0.3 / 0.1 m: gripper radius + eps_ed)
-  # and the hull (0.5 / 0.2 m: eps_bd) with xi = 1 m/s.
+  # The ReDyn baseline (paper Sec. V): one whole-body reactive QP for chassis (v, omega) and arm per tick; it
+  # drives the chassis itself, so it runs with `base_controller: none`. Gains from Haviland's holistic
+  # controller as published in robotics-toolbox-python's roboticstoolbox/examples/holistic_mm_non_holonomic.py
+  # and Haviland & Corke's NEO (the distance damper of the toolbox's examples/neo.py); docs/baselines.md has
+  # the table. p_servo gain 1.5/s on the position error and 1.5 x 1.3 = 1.95/s on the rotation (the example's
+  # v[3:] *= 1.3); the slack weighted 1/e and the base's two velocity weights Y/e, e the L1 position error
+  # in m (error_scaling, slack_weight 1; e floored at 1 mm); Y = 0.01 on every joint velocity; the
+  # manipulability gradient at unit gain (the example's c = -J_m); Haviland's joint dampers rho_i 0.9 rad,
+  # rho_s 0.1 rad, gain 1; NEO's distance damper d_i 0.3 m, d_s 0.05 m, xi 1 m/s from a link's surface,
+  # here from points: the EE point (tool origin) adds the gripper radius 0.05 m (0.35 / 0.1 m), the hull's
+  # points lie on its surface (0.3 / 0.05 m). Left out of the example script: its post-scaling of the
+  # solution (x 1.4 near the goal, x 0.7/e far from it), a reaching heuristic that would also scale the
+  # feedforward and break the speed limits. The base: the example's term turning the base to face the EE
+  # (k_eps 0.5) assumes an arm reaching forward; as in Limerick et al. (the chassis drives on towards the
+  # next objective while the arm reacts to the current target) the chassis is drawn to the task's base path
+  # at weight 1 by a tracking law whose heading gain is k_eps = 0.5 rad/s per rad (along and cross gains
+  # 0.5: ours, not published).
   - name: redyn
     plugin: redyn
     library: redyn_controller
     kind: controller
     params:
-      position_gain: 8.0
-      orientation_gain: 8.0
-      slack_weight: 1000.0
+      position_gain: 1.5
+      orientation_gain: 1.95
+      error_scaling: true
+      slack_weight: 1.0
+      error_floor: 0.001
       joint_weight: 0.01
-      manipulability_gain: 0.01
+      linear_weight: 0.01
+      angular_weight: 0.01
+      manipulability_gain: 1.0
+      joint_influence: 0.9
+      joint_stop: 0.1
+      joint_damper_gain: 1.0
+      obstacle_damper_gain: 1.0
+      ee_influence: 0.35
+      ee_stop: 0.1
+      base_influence: 0.3
+      base_stop: 0.05
       base_tracking_weight: 1.0
       base_along_gain: 0.5
       base_cross_gain: 0.5
@@ -163,20 +182,20 @@ plugins:
       v_max: 0.5
       omega_max: 1.0
       field: field
-  # The GP baseline (paper Sec. V: Go Fetch! with perceptive MPC on OCS2, issue 8): a whole-body kinematic MPC
-  # (unicycle chassis + arm joints, horizon 10 x 0.1 s, two Gauss-Newton SQP iterations per solve at 100 Hz,
-  # the solved inputs played in between); it drives the chassis itself, so it runs with
-  # `base_controller: none`. Tuned on this plant for the best tracking and EE stability it gives (the four
-  # simulations of Sec. IV, first trial; one change at a time from a first guess, then combined):
-  # 100 Hz against 50 and 20 Hz (20 Hz: fixed windows 2.5-3 mm worse, sigma_la up to 26% higher); two
-  # iterations against one (one: sigma_la 1.47 against 0.53 on obstacle_aware_grasping, where the EE
-  # reference swings far); EE weights 100/m^2 and 10/rad^2 per step (x3 and x10 took 0.1-0.5 mm off the mean
-  # tracking error and raised sigma_la by 4-18%); fixed-window factor 20 (100: no better); rate weights 0.1
-  # (joints) and 1 (v, omega) (x0.1: sigma_la +8-48%); no pull to EMMa's planned base path (as in Go Fetch!,
-  # the MPC moves the chassis itself; a pull of 1/m^2 gave 0.6 mm more mean tracking error and a 15.8 against
-  # 12.6 mm window on grasping), the joints drawn lightly (0.01/rad^2) to the plan's joint path (0 or 0.001:
-  # level); horizon 10 (5: windows 1-3 mm worse; 15: level but 0.9 mm better on the grasp window, at 3x the
-  # solve time). Soft obstacle cost 1e4/m^2 below 0.12 m (EE) and 0.25 m (the hull's 9 points).
+  # The GP baseline (paper Sec. V: Go Fetch! with perceptive MPC on OCS2): a whole-body kinematic MPC
+  # (unicycle chassis + arm joints, Gauss-Newton SQP); it drives the chassis itself, so it runs with
+  # `base_controller: none`. Settings from OCS2's mobile manipulator (ocs2_mobile_manipulator/config/
+  # mpc/task.info and mabi_mobile/task.info; ridgeback_ur5/task.info for the UR5 arm) and perceptive_mpc's
+  # config/task.info; docs/baselines.md has the table. OCS2's costs are integrals over time,
+  # 0.5 mu |e|^2 dt, ours a sum per step of 0.5 w |e|^2: w = mu dt with dt 0.1 s. Horizon 1.0 s (10 x 0.1 s),
+  # re-solved at 100 Hz (mpcDesiredFrequency), one SQP iteration per solve (runtimeMaxNumIterations 1);
+  # EE muPosition 10 -> 1.0/m^2 per step, muOrientation 5 on OCS2's quaternion error (the vector part,
+  # |theta|/2) -> 5/4 on the rotation vector -> 0.125/rad^2; the final EE cost (finalEndEffector, not
+  # integrated) 10/m^2 and 1.25/rad^2 at the horizon's end; input cost R = 0.01 x diag(5 chassis, 1 arm) ->
+  # 0.005 (v, omega) and 0.001 (joints) per step; no input-rate cost and no posture cost (OCS2 has neither).
+  # Ours, unpublished: the fixed-pose windows' factor 20 on the EE weights (the paper's hard fixed-pose
+  # constraints, held soft), the obstacle cost 100/m^2 below 0.12 m (EE) and 0.25 m (the hull's 9 points)
+  # (the earlier 1e4 against EE weight 100, kept in proportion), damping 1e-6 (likewise).
   - name: gp
     plugin: gp
     library: gp_controller
@@ -185,14 +204,23 @@ plugins:
       horizon: 10
       dt: 0.1
       rate_hz: 100
-      iterations: 2
-      position_weight: 100.0
-      orientation_weight: 10.0
+      iterations: 1
+      position_weight: 1.0
+      orientation_weight: 0.125
+      final_position_weight: 10.0
+      final_orientation_weight: 1.25
       fixed_weight_factor: 20.0
       base_position_weight: 0.0
       base_yaw_weight: 0.0
-      posture_weight: 0.01
-      obstacle_weight: 1.0e4
+      posture_weight: 0.0
+      joint_speed_weight: 0.001
+      linear_speed_weight: 0.005
+      angular_speed_weight: 0.005
+      joint_rate_weight: 0.0
+      linear_rate_weight: 0.0
+      angular_rate_weight: 0.0
+      damping: 1.0e-6
+      obstacle_weight: 100.0
       ee_clearance: 0.12
       base_clearance: 0.25
       v_max: 0.5

@@ -86,14 +86,14 @@ TEST(Redyn, ServoClosesAnInitialPoseError) {
       (f.model().ee_pose_world(Eigen::Isometry3d::Identity(), s.q).translation() - path[0].ee.translation())
           .norm();
   ASSERT_GT(initial, 0.03);
-  double at_half_second = 0.0;
-  ASSERT_EQ(simulate(f, path, s, 2.0, 1.5,
+  double at_two_seconds = 0.0;
+  ASSERT_EQ(simulate(f, path, s, 4.0, 3.5,
                      [&](double t, const Sim&, const Eigen::Isometry3d& ee) {
-                       if (std::abs(t - 0.5) < 1e-9)
-                         at_half_second = (ee.translation() - path[0].ee.translation()).norm();
+                       if (std::abs(t - 2.0) < 1e-9)
+                         at_two_seconds = (ee.translation() - path[0].ee.translation()).norm();
                      }),
             Status::kOk);
-  EXPECT_LT(at_half_second, 0.1 * initial);  // exponential at the 8/s gain: e^-4 = 0.02
+  EXPECT_LT(at_two_seconds, 0.1 * initial);  // exponential at p_servo's 1.5/s: e^-3 = 0.05
   EXPECT_LT(s.worst_error, 1e-3);
 }
 
@@ -150,7 +150,7 @@ TEST(Redyn, DistanceDampersKeepTheEeAndTheHullOutsideTheirStopDistances) {
             Status::kOk);
   EXPECT_GE(nearest, 0.1 - 2e-3);  // ee_stop
   EXPECT_LT(nearest, 0.1 + 0.02);  // it approached as far as allowed
-  // The chassis' path backs it 0.4 m into the wall behind it (the arm fixed): the hull stops 0.2 m short.
+  // The chassis' path backs it 0.4 m into the wall behind it (the arm fixed): the hull stops 0.05 m short.
   Sim b{Pose2{}, kQ0};
   double hull = HUGE_VAL;
   const Status status = simulate(f, carried_path(f, kQ0, 0.0, -0.2, 2.0), b, 3.0, 0.0,
@@ -162,8 +162,8 @@ TEST(Redyn, DistanceDampersKeepTheEeAndTheHullOutsideTheirStopDistances) {
                                    }
                                  });
   EXPECT_EQ(status, Status::kOk);
-  EXPECT_GE(hull, 0.2 - 2e-3);  // base_stop
-  EXPECT_LT(hull, 0.2 + 0.03);
+  EXPECT_GE(hull, 0.05 - 2e-3);  // base_stop (NEO's d_s)
+  EXPECT_LT(hull, 0.05 + 0.03);
 }
 
 TEST(Redyn, NanInAnySensorStopsChassisAndArm) {
