@@ -157,11 +157,23 @@ plugins:
     library: redyn_controller
     kind: controller
     params:
-      position_gain: 8.0
-      orientation_gain: 8.0
-      slack_weight: 1000.0
+      position_gain: 1.5
+      orientation_gain: 1.95
+      error_scaling: true
+      slack_weight: 1.0
+      error_floor: 0.001
       joint_weight: 0.01
-      manipulability_gain: 0.01
+      linear_weight: 0.01
+      angular_weight: 0.01
+      manipulability_gain: 1.0
+      joint_influence: 0.9
+      joint_stop: 0.1
+      joint_damper_gain: 1.0
+      obstacle_damper_gain: 1.0
+      ee_influence: 0.35
+      ee_stop: 0.1
+      base_influence: 0.3
+      base_stop: 0.05
       base_tracking_weight: 1.0
       base_along_gain: 0.5
       base_cross_gain: 0.5
@@ -169,9 +181,20 @@ plugins:
       v_max: 0.5
       omega_max: 1.0
       field: field
-  # The GP baseline (paper Sec. V: Go Fetch! with perceptive MPC): a whole-body kinematic MPC for
-  # chassis and arm (`base_controller: none`). The baseline's settings, not the arm's: the same values as the
-  # UR5e manifest (whose comments say how they were chosen); its clearances are the gripper's and the hull's.
+  # The GP baseline (paper Sec. V: Go Fetch! with perceptive MPC on OCS2): a whole-body kinematic MPC
+  # (unicycle chassis + arm joints, Gauss-Newton SQP); it drives the chassis itself, so it runs with
+  # `base_controller: none`. Settings from OCS2's mobile manipulator example (its mpc and mabi_mobile
+  # configurations; ridgeback_ur5 for the UR5 arm) and perceptive MPC's task settings; docs/baselines.md has
+  # the table. OCS2's costs are integrals over time,
+  # 0.5 mu |e|^2 dt, ours a sum per step of 0.5 w |e|^2: w = mu dt with dt 0.1 s. Horizon 1.0 s (10 x 0.1 s),
+  # re-solved at 100 Hz (mpcDesiredFrequency), one SQP iteration per solve (runtimeMaxNumIterations 1);
+  # EE muPosition 10 -> 1.0/m^2 per step, muOrientation 5 on OCS2's quaternion error (the vector part,
+  # |theta|/2) -> 5/4 on the rotation vector -> 0.125/rad^2; the final EE cost (finalEndEffector, not
+  # integrated) 10/m^2 and 1.25/rad^2 at the horizon's end; input cost R = 0.01 x diag(5 chassis, 1 arm) ->
+  # 0.005 (v, omega) and 0.001 (joints) per step; no input-rate cost and no posture cost (OCS2 has neither).
+  # Ours, unpublished: the fixed-pose windows' factor 20 on the EE weights (the paper's hard fixed-pose
+  # constraints, held soft), the obstacle cost 100/m^2 below 0.12 m (EE) and 0.25 m (the hull's 9 points)
+  # (the earlier 1e4 against EE weight 100, kept in proportion), damping 1e-6 (likewise).
   - name: gp
     plugin: gp
     library: gp_controller
@@ -180,14 +203,23 @@ plugins:
       horizon: 10
       dt: 0.1
       rate_hz: 100
-      iterations: 2
-      position_weight: 100.0
-      orientation_weight: 10.0
+      iterations: 1
+      position_weight: 1.0
+      orientation_weight: 0.125
+      final_position_weight: 10.0
+      final_orientation_weight: 1.25
       fixed_weight_factor: 20.0
       base_position_weight: 0.0
       base_yaw_weight: 0.0
-      posture_weight: 0.01
-      obstacle_weight: 1.0e4
+      posture_weight: 0.0
+      joint_speed_weight: 0.001
+      linear_speed_weight: 0.005
+      angular_speed_weight: 0.005
+      joint_rate_weight: 0.0
+      linear_rate_weight: 0.0
+      angular_rate_weight: 0.0
+      damping: 1.0e-6
+      obstacle_weight: 100.0
       ee_clearance: 0.12
       base_clearance: 0.25
       v_max: 0.5
