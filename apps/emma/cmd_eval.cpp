@@ -365,7 +365,8 @@ void sigma_figure(const std::string& file, const std::vector<Outcome>& runs, con
 void write_runs_csv(const std::string& file, const std::vector<Outcome>& runs) {
   write_file_atomically(file, [&](std::ostream& out) {
     out << "entry,method,variant,v_max,trial,seed,success,plan_feasible,sigma_la,sigma_aa,kappa_max,"
-           "ee_error_mean,ee_error_max,fixed_error_max,fixed_rotation_error_max,clearance_ee,clearance_arm,"
+           "kappa_max_speed_floor,ee_error_mean,ee_error_max,fixed_error_max,fixed_rotation_error_max,"
+           "clearance_ee,clearance_arm,"
            "clearance_base,failures\n";
     for (const Outcome& o : runs) {
       const RunMetrics& m = o.metrics;
@@ -374,12 +375,13 @@ void write_runs_csv(const std::string& file, const std::vector<Outcome>& runs) {
       for (char& c : failures)
         if (c == '"') c = '\'';
       out << fmt::format(
-          "\"{}\",\"{}\",\"{}\",{},{},{},{},{},{:.6f},{:.6f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f},{:.4f}"
+          "\"{}\",\"{}\",\"{}\",{},{},{},{},{},{:.6f},{:.6f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{:.4f}"
+          ",{:.4f}"
           ",{:.4f},\"{}\"\n",
           o.entry, o.method, o.variant, o.v_max, o.trial, o.seed, o.success() ? 1 : 0,
-          o.plan_feasible ? 1 : 0, m.sigma_la, m.sigma_aa, m.kappa_max, m.position_error_mean,
-          m.position_error_max, m.fixed_position_error_max, m.fixed_orientation_error_max,
-          m.min_clearance[static_cast<int>(BodyPart::kEndEffector)],
+          o.plan_feasible ? 1 : 0, m.sigma_la, m.sigma_aa, m.kappa_max, m.kappa_max_speed_floor,
+          m.position_error_mean, m.position_error_max, m.fixed_position_error_max,
+          m.fixed_orientation_error_max, m.min_clearance[static_cast<int>(BodyPart::kEndEffector)],
           m.min_clearance[static_cast<int>(BodyPart::kArm)],
           m.min_clearance[static_cast<int>(BodyPart::kBase)], failures);
     }

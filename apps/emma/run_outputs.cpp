@@ -122,6 +122,8 @@ Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionS
   j["ee_motion"] = {{"sigma_la_m_per_s2", m.sigma_la},
                     {"sigma_aa_rad_per_s2", m.sigma_aa},
                     {"kappa_max_per_m", m.kappa_max},
+                    {"kappa_spacing_m", m.kappa_spacing},
+                    {"kappa_max_speed_floor_per_m", m.kappa_max_speed_floor},
                     {"kappa_speed_floor_m_per_s", m.speed_floor},
                     {"p_max_m", m.p_max},
                     {"v_mean_m_per_s", m.v_mean},

@@ -26,10 +26,41 @@ double vector_std(const std::vector<Eigen::Vector3d>& x) {
 
 }  // namespace
 
+std::vector<Eigen::Vector3d> resample_by_chord(const std::vector<Eigen::Vector3d>& points, double spacing) {
+  std::vector<Eigen::Vector3d> out;
+  if (points.empty() || !(spacing > 0.0)) return out;
+  out.push_back(points[0]);
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    // Invariant: `from` (the previous sample, or the last kept point on this segment) is within `spacing`
+    // of the last kept point, so |from + t d - last| = spacing has one root t in (0, 1] while points[i] is
+    // beyond it.
+    Eigen::Vector3d from = points[i - 1];
+    while ((points[i] - out.back()).norm() >= spacing) {
+      const Eigen::Vector3d d = points[i] - from, e = from - out.back();
+      const double a = d.squaredNorm(), b = e.dot(d), c = e.squaredNorm() - spacing * spacing;
+      const double t = (-b + std::sqrt(std::max(0.0, b * b - a * c))) / a;
+      from += t * d;
+      out.push_back(from);
+    }
+  }
+  return out;
+}
+
+double chord_curvature_max(const std::vector<Eigen::Vector3d>& points, double spacing) {
+  const std::vector<Eigen::Vector3d> q = resample_by_chord(points, spacing);
+  double kappa = 0.0;
+  for (std::size_t k = 1; k + 1 < q.size(); ++k) {
+    const Eigen::Vector3d a = q[k] - q[k - 1], b = q[k + 1] - q[k];
+    kappa = std::max(kappa, std::atan2(a.cross(b).norm(), a.dot(b)) / spacing);
+  }
+  return kappa;
+}
+
 RunMetrics compute_metrics(const RunResult& run, const ExecutionSettings& settings,
                            const CollisionValidator* validator) {
   RunMetrics m;
   m.speed_floor = settings.speed_floor;
+  m.kappa_spacing = settings.curvature_spacing;
   const std::vector<RunSample>& s = run.samples;
   if (s.size() < 2) {
     m.failures.push_back("the run has fewer than two samples");
@@ -93,7 +124,8 @@ RunMetrics compute_metrics(const RunResult& run, const ExecutionSettings& settin
     m.v_max = std::max(m.v_max, speed);
     m.a_max = std::max(m.a_max, a.norm());
     if (speed >= settings.speed_floor)
-      m.kappa_max = std::max(m.kappa_max, v.cross(a).norm() / (speed * speed * speed));
+      m.kappa_max_speed_floor =
+          std::max(m.kappa_max_speed_floor, v.cross(a).norm() / (speed * speed * speed));
   }
   for (std::size_t k = 1; k + 1 < angular_velocity.size(); ++k)
     angular_acceleration.push_back((angular_velocity[k + 1] - angular_velocity[k - 1]) / (2.0 * h));
@@ -101,6 +133,12 @@ RunMetrics compute_metrics(const RunResult& run, const ExecutionSettings& settin
     m.v_mean = v_sum / static_cast<double>(acceleration.size());
     m.a_mean = a_sum / static_cast<double>(acceleration.size());
   }
+  // On the control-rate positions: chord ends interpolated between the 100 Hz means (3 mm apart at 0.3 m/s)
+  // fall up to d^2 / 8r inside the path and read a circle 8 % tight; at 1 kHz, 0.1 %.
+  std::vector<Eigen::Vector3d> positions;
+  positions.reserve(s.size());
+  for (const RunSample& x : s) positions.push_back(x.ee.translation());
+  m.kappa_max = chord_curvature_max(positions, settings.curvature_spacing);
   m.sigma_la = vector_std(acceleration);
   m.sigma_aa = vector_std(angular_acceleration);
   for (std::size_t i = 0; i < p.size(); ++i)

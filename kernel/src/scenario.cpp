@@ -98,9 +98,9 @@ std::shared_ptr<const PlanTask> parse_task(const yaml::Field& f) {
 std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
   f.expect_map();
   f.check_keys({"plant", "base_controller", "arm_controller", "control_rate_hz", "settle_s", "twist_window_s",
-                "twist_from", "metrics_rate_hz", "speed_floor", "collision_check_rate_hz",
-                "position_tolerance", "orientation_tolerance", "reference", "swing", "variants",
-                "sensor_fault", "chassis_stall", "replan_drift_m", "replan_interval_s"});
+                "twist_from", "metrics_rate_hz", "speed_floor", "curvature_spacing_m",
+                "collision_check_rate_hz", "position_tolerance", "orientation_tolerance", "reference", "swing",
+                "variants", "sensor_fault", "chassis_stall", "replan_drift_m", "replan_interval_s"});
   auto e = std::make_shared<ExecutionSettings>();
   e->where = f.where();
   if (f.has("plant")) {
@@ -122,6 +122,7 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
   positive("twist_window_s", e->twist_window);
   positive("metrics_rate_hz", e->metrics_rate);
   positive("speed_floor", e->speed_floor);
+  positive("curvature_spacing_m", e->curvature_spacing);
   positive("collision_check_rate_hz", e->collision_check_rate);
   positive("position_tolerance", e->position_tolerance);
   positive("orientation_tolerance", e->orientation_tolerance);

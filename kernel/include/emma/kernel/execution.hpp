@@ -70,7 +70,8 @@ struct ExecutionSettings {
   double twist_window = 0.1;           // s, window of the twist estimated from measured poses
   bool twist_from_poses = false;       // true: estimate even when the plant reports a twist (IMU)
   double metrics_rate = 100.0;         // Hz, the EE signal the metrics differentiate
-  double speed_floor = 0.05;           // m/s, curvature only where the EE is at least this fast
+  double speed_floor = 0.05;           // m/s, kappa_max_speed_floor only where the EE is at least this fast
+  double curvature_spacing = 0.005;    // m, chord of the resampled EE path kappa_max is measured on
   double collision_check_rate = 20.0;  // Hz, FCL checks along the executed run
   double position_tolerance = 0.02;    // m, EE error allowed over fixed-pose windows (task success)
   double orientation_tolerance = 0.05;  // rad
