@@ -7,6 +7,7 @@ add_library(emma_kernel SHARED
   src/log.cpp
   src/manifest.cpp
   src/metrics.cpp
+  src/paper_values.cpp
   src/parameters.cpp
   src/path_problem.cpp
   src/planner.cpp

@@ -1,6 +1,7 @@
 // emma eval [--suite paper] -o DIR: runs every scenario, speed and seeded trial of a suite with every method
 // (a manifest and its controllers), then writes DIR/tables.md (shaped like the paper's Tables II, III, IV and
-// the Sec. IV-D sigma_la figure), DIR/runs.csv (a row per run), DIR/sigma_la.png, and per run
+// the Sec. IV-D sigma_la figure), DIR/runs.csv (a row per run), DIR/sigma_la.png, DIR/reproduction.md (the
+// paper's values beside ours, when the suite names them in `paper_values`), and per run
 // DIR/runs/ENTRY/METHOD[/v_V][/trial_K]/metrics.json, with trajectory.csv and the figures (top.png, 3d.png,
 // motion.png) for the first trial. Every scenario, robot, controller and task is checked before the first
 // run (a bad one stops the suite with every problem listed). Runs that fail are in the tables with why; the
@@ -243,17 +244,21 @@ void run_eval(const EvalOptions& o) {
   std::cerr << fmt::format("emma eval: checking the {} entries of suite '{}'...\n", suite.entries.size(),
                            suite.name);
   const std::vector<Prepared> prepared = prepare(suite);
+  // Read before the runs, so a bad file stops the suite before minutes of work.
+  std::optional<PaperValues> paper;
+  if (!suite.paper_values.empty()) paper = load_paper_values(suite.paper_values);
   std::filesystem::create_directories(o.output);
   Progress progress(run_count(prepared));
   std::vector<Outcome> runs;
   for (const Prepared& p : prepared) run_prepared(p, o.output, progress, runs);
   progress.finish();
 
-  const std::string tables = write_eval_reports(o.output, o.suite, suite, runs);
+  const std::string tables = write_eval_reports(o.output, o.suite, suite, runs, paper ? &*paper : nullptr);
   int succeeded = 0;
   for (const Outcome& r : runs) succeeded += r.success() ? 1 : 0;
-  fmt::print("{}\n{} runs, {} succeeded. Written: {}/tables.md, {}/runs.csv, {}/sigma_la.png, {}/runs/\n",
-             tables, runs.size(), succeeded, o.output, o.output, o.output, o.output);
+  fmt::print("{}\n{} runs, {} succeeded. Written: {}/tables.md, {}/runs.csv, {}/sigma_la.png, {}{}/runs/\n",
+             tables, runs.size(), succeeded, o.output, o.output, o.output,
+             paper ? o.output + "/reproduction.md, " : "", o.output);
 }
 
 }  // namespace

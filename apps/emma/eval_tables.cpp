@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <tuple>
 
@@ -9,6 +10,7 @@
 
 #include "emma/kernel/files.hpp"
 #include "plot.hpp"
+#include "reproduction.hpp"
 #include "run_outputs.hpp"
 
 namespace emma::cli {
@@ -154,7 +156,8 @@ void write_runs_csv(const std::string& file, const std::vector<Outcome>& runs) {
 }  // namespace
 
 std::string write_eval_reports(const std::string& output, const std::string& suite_argument,
-                               const Suite& suite, const std::vector<Outcome>& runs) {
+                               const Suite& suite, const std::vector<Outcome>& runs,
+                               const PaperValues* paper) {
   const std::string sim = simulation_table(runs), exp = experiment_table(runs, suite),
                     abl = ablation_tables(runs);
   const bool has_sim = sim.find("\n|", sim.find("|---")) != std::string::npos;
@@ -175,6 +178,11 @@ std::string write_eval_reports(const std::string& output, const std::string& sui
   tables += "## Runs that failed, and why\n\n" + failure_list(runs);
   write_file_atomically(output + "/tables.md", [&](std::ostream& out) { out << tables; });
   write_runs_csv(output + "/runs.csv", runs);
+  if (paper != nullptr)
+    write_file_atomically(output + "/reproduction.md",
+                          [&](std::ostream& out) { out << reproduction_markdown(*paper, runs); });
+  else
+    std::filesystem::remove(output + "/reproduction.md");  // an earlier eval's, of another suite
   return tables;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "emma/kernel/paper_values.hpp"
 #include "emma/kernel/suite.hpp"
 #include "eval_outcome.hpp"
 
@@ -14,8 +15,10 @@ namespace emma::cli {
 // `v` with `decimals` decimals, or "-" when it is not finite.
 std::string fixed(double v, int decimals);
 
-// Writes the files above into `output`; returns tables.md's text. `suite_argument` is the --suite given.
+// Writes the files above into `output` (reproduction.md when `paper` is not null); returns tables.md's text.
+// `suite_argument` is the --suite given.
 std::string write_eval_reports(const std::string& output, const std::string& suite_argument,
-                               const Suite& suite, const std::vector<Outcome>& runs);
+                               const Suite& suite, const std::vector<Outcome>& runs,
+                               const PaperValues* paper);
 
 }  // namespace emma::cli

@@ -67,12 +67,14 @@ SuiteEntry parse_entry(const yaml::Field& f, const std::string& directory) {
 Suite load_suite(const std::string& path) {
   const yaml::Field root = yaml::load_file(path);
   root.expect_map();
-  root.check_keys({"name", "description", "methods", "entries"});
+  root.check_keys({"name", "description", "methods", "entries", "paper_values"});
   const std::string directory = std::filesystem::path(path).parent_path().string();
   Suite s;
   s.file = path;
   s.name = root.child("name").as_string();
   if (root.has("description")) s.description = root.child("description").as_string();
+  if (root.has("paper_values"))
+    s.paper_values = existing_file(root.child("paper_values"), directory, "paper values");
   const yaml::Field methods = root.child("methods");
   methods.expect_sequence();
   if (methods.node.size() == 0) methods.fail("a suite needs at least one method");

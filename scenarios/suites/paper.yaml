@@ -3,6 +3,8 @@
 # of Sec. V-C (Table IV). `emma eval --suite paper -o DIR` runs it; README, "Evaluation".
 name: paper
 description: EMMa's simulations (Sec. IV), experiments (Sec. V) and control ablation (Sec. V-C)
+# The values the paper reports, for DIR/reproduction.md.
+paper_values: paper_values.yaml
 methods:
   # A row of the tables: a manifest and its controllers (empty: the scenario's execution section). A
   # baseline is one more entry here.

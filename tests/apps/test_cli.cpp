@@ -416,6 +416,19 @@ std::string read_file(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+std::string fixed3(const nlohmann::json& v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", v.get<double>());
+  return text;
+}
+
+// A markdown row of reproduction.md: the name, then each cell.
+std::string fmt_row(const std::string& name, const std::vector<std::string>& cells) {
+  std::string row = "| " + name + " |";
+  for (const std::string& c : cells) row += " " + c + " |";
+  return row;
+}
+
 // Issue 7, Must show 3 and 1 (in small): a short scenario through `emma eval`, its metrics against the
 // scenario's success criteria, twice with identical tables.
 TEST(Cli, EvalRunsASuiteAndItsMetricsMeetTheScenariosCriteria) {
@@ -458,6 +471,37 @@ TEST(Cli, EvalRunsASuiteAndItsMetricsMeetTheScenariosCriteria) {
   ASSERT_EQ(run("eval --suite " + suite + " -o " + again).exit_code, 0);
   EXPECT_EQ(read_file(again + "/tables.md"), tables);
   EXPECT_EQ(read_file(again + "/runs.csv"), read_file(dir + "/runs.csv"));
+}
+
+// reproduction.md: the paper's values from the suite's data file beside ours, the same twice; none for a
+// suite without one.
+TEST(Cli, EvalWritesTheReproductionTableFromThePapersValues) {
+  const ScratchDir scratch("emma_cli_reproduction");
+  const std::string& dir = scratch.path;
+  const std::string suite = kSource + "/tests/data/good/suite_reproduction.yaml";
+  ASSERT_EQ(run("eval --suite " + suite + " -o " + dir).exit_code, 0);
+  const std::string md = read_file(dir + "/reproduction.md");
+  const nlohmann::json m =
+      nlohmann::json::parse(std::ifstream(dir + "/runs/iv_c_inspection_during_locomotion/emma/metrics.json"));
+  // Table II's inspection row for EMMa (sigma_la 1.726, sigma_aa 1.500, kappa_max 44.8), ours beside it.
+  EXPECT_NE(md.find(fmt_row("EMMa", {"1.726", fixed3(m["ee_motion"]["sigma_la_m_per_s2"]), "1.500",
+                                     fixed3(m["ee_motion"]["sigma_aa_rad_per_s2"]), "44.8"})),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| ReDyn | 1.555 | - | 1.642 | - | 133.2 | - |"), std::string::npos) << md;
+  // Every figure group is there, with the paper's numbers and a verdict; those the suite did not run say so.
+  for (const char* text :
+       {"## Table II, grasp during locomotion", "| ReDyn | 1.358 | - | 2.837 | - | 349.4 | - |",
+        "| GP | 3.772 | - |", "| EMMa | 100% (5/5) | - | 60% (3/5) | - | 40% (2/5) | - |",
+        "| FB-P1 | 0.2052 | - | 0.0424 | - |", "| F3B-P3 / FB-P3 | 0.32 / - |",
+        "**Verdict: not run in this suite.**", "given only as plots"})
+    EXPECT_NE(md.find(text), std::string::npos) << text << "\n" << md;
+  const std::string again = dir + "/again";
+  ASSERT_EQ(run("eval --suite " + suite + " -o " + again).exit_code, 0);
+  EXPECT_EQ(read_file(again + "/reproduction.md"), md);
+  // A suite without paper values writes none (and removes an earlier one in the same folder).
+  ASSERT_EQ(run("eval --suite " + kSource + "/tests/data/good/suite_short.yaml -o " + again).exit_code, 0);
+  EXPECT_FALSE(std::filesystem::exists(again + "/reproduction.md"));
 }
 
 // Issue 7, Must show 4: a suite whose scenario drives through a wall stops before any run, saying where.

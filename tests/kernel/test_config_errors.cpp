@@ -7,6 +7,7 @@
 #include <regex>
 
 #include "emma/kernel/errors.hpp"
+#include "emma/kernel/paper_values.hpp"
 #include "emma/kernel/planner.hpp"
 #include "emma/kernel/robot.hpp"
 #include "emma/kernel/scenario.hpp"
@@ -61,6 +62,8 @@ TEST_P(BadConfig, FailsWithFileLineAndField) {
       if (scenario.execution) check_execution(*scenario.execution, *robot);
     } else if (file.filename().string().rfind("suite_", 0) == 0) {
       load_suite(file.string());
+    } else if (file.filename().string().rfind("paper_values_", 0) == 0) {
+      load_paper_values(file.string());
     } else {
       Robot::load(file.string());
     }
@@ -98,6 +101,30 @@ TEST(Scenario, OverridesReachThePluginAndTheSeedIsRead) {
   EXPECT_EQ(s.name, "fixture scenario");
   EXPECT_DOUBLE_EQ(robot->plugins()[0].parameters.get_double("tolerance"), 1e-3);  // manifest said 1e-6
   EXPECT_EQ(robot->plugins()[0].parameters.get_string("mode"), "exact");           // untouched
+}
+
+// The paper's values as transcribed (scenarios/suites/paper_values.yaml), named by the paper suite.
+TEST(PaperValues, TheShippedFileParsesWithThePapersFigures) {
+  const std::string dir = std::string(EMMA_SOURCE_DIR) + "/scenarios/suites";
+  EXPECT_EQ(load_suite(dir + "/paper.yaml").paper_values, dir + "/paper_values.yaml");
+  const PaperValues v = load_paper_values(dir + "/paper_values.yaml");
+  ASSERT_EQ(v.figures.size(), 8u);
+  EXPECT_EQ(v.units.at("kappa_max"), "1/m");
+  const PaperFigure& grasp = v.figures[1];  // Table II, grasp during locomotion
+  EXPECT_EQ(grasp.entry, "IV-B grasping during locomotion");
+  ASSERT_EQ(grasp.rows.size(), 3u);
+  EXPECT_EQ(grasp.rows[1].name, "ReDyn");
+  EXPECT_DOUBLE_EQ(grasp.rows[1].values[2], 349.4);
+  EXPECT_EQ(grasp.rows[0].text[0], "1.090");  // as written
+  const PaperFigure& hard = v.figures[5];     // Table III, hard scene
+  EXPECT_EQ(hard.kind, PaperFigure::Kind::kSuccessRate);
+  EXPECT_EQ(hard.trials, 5);
+  EXPECT_EQ(hard.rows[0].values, (std::vector<double>{100, 60, 40}));
+  const PaperFigure& ablation = v.figures[7];  // Table IV
+  EXPECT_EQ(ablation.kind, PaperFigure::Kind::kAblation);
+  EXPECT_EQ(ablation.rows[3].name, "FB-P1");
+  EXPECT_DOUBLE_EQ(ablation.rows[3].values[0], 0.2052);
+  EXPECT_EQ(ablation.ratios.size(), 4u);
 }
 
 TEST(Manifest, ShippedRobotsParse) {

@@ -38,6 +38,7 @@ struct Suite {
   std::string description;
   std::vector<SuiteMethod> methods;  // at least one; ablation entries run the first only (its variants)
   std::vector<SuiteEntry> entries;
+  std::string paper_values;  // resolved path of the paper's reported values (paper_values.hpp); may be empty
 };
 
 // Parses and validates the structure (files exist, names unique, values in range); throws ConfigError
