@@ -4,7 +4,7 @@
 # folder per variant and table.md, shaped like the paper's Table IV.
 # Chosen here (the paper gives only the swing and the duration): the arm posture (EE 0.86 m ahead of the
 # chassis centre at 0.69 m, gripper pointing forward so the glass stands upright), the wall 2 m away (so the
-# FCL validator has something to report clearance to) and the plant's defaults (README, "Closed-loop runs").
+# FCL validator has something to report clearance to) and the plant's defaults (docs/closed_loop.md).
 name: ablation glass holding
 description: Sec. V-C - chassis yaw swing in place, EE holds a glass level for 15 s; F3B/FB at Kp 3 and 1
 robot: ../robots/raigor_ur5e/manifest.yaml

@@ -1,7 +1,7 @@
 # Paper Sec. IV-D, transporting a force-sensitive payload over rough ground: the base drives the straight
 # line (0, 0) -> (10, 0) in 0.1 m steps with the arm uniformly elbow-up, carrying a payload at the EE; the
 # planner keeps the EE path smooth (Eq. 9-10) while debris beside the path is avoided. The pits and uneven
-# ground of the paper act on the executed run (the plant, issue 6); the planner plans the base in SE(2) on
+# ground of the paper act on the executed run (the plant); the planner plans the base in SE(2) on
 # the nominal ground plane (paper Sec. III-A), so this world holds only the debris. Sizes are chosen here.
 name: payload transport
 description: Sec. IV-D - 10 m line, elbow-up, payload carried past debris

@@ -1,7 +1,7 @@
 // The F3B arm controller's tick (Eq. 22-26) as the 1 kHz execution loop calls it: IK of the reference EE pose
 // from the measured base (dls_ik seeded by the planned joints), PID, and the feedforward of the base-induced
 // EE velocity. The chassis turns in place at the ablation's 0.2 rad/s, so every tick has a fresh IK target.
-// Issue 6 target: <= 5 us per tick.
+// Target: <= 5 us per tick (a 1 kHz loop leaves the plant and the MPC the rest).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -51,8 +51,12 @@ void tick(benchmark::State& state, const char* instance) {
   state.counters["failed_ticks"] = static_cast<double>(failures);
 }
 
-void BM_F3bTick(benchmark::State& state) { tick(state, "f3b"); }
-void BM_FeedbackOnlyTick(benchmark::State& state) { tick(state, "fb"); }
+void BM_F3bTick(benchmark::State& state) {
+  tick(state, "f3b");
+}
+void BM_FeedbackOnlyTick(benchmark::State& state) {
+  tick(state, "fb");
+}
 BENCHMARK(BM_F3bTick)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FeedbackOnlyTick)->Unit(benchmark::kMicrosecond);
 

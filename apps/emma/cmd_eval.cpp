@@ -5,7 +5,7 @@
 // DIR/runs/ENTRY/METHOD[/v_V][/trial_K]/metrics.json, with trajectory.csv and the figures (top.png, 3d.png,
 // motion.png) for the first trial. Every scenario, robot, controller and task is checked before the first
 // run (a bad one stops the suite with every problem listed). Runs that fail are in the tables with why; the
-// exit code is 0 once the suite ran (README, "Evaluation").
+// exit code is 0 once the suite ran (docs/evaluation.md).
 // --robot MANIFEST runs every method on that manifest in place of the suite's: the same suite, another robot.
 #include <unistd.h>
 
@@ -170,12 +170,8 @@ Outcome run_one(const Prepared& p, const Robot& robot, const Path& reference,
   write_file_atomically(dir + "/metrics.json", [&](std::ostream& out) {
     Json j = metrics_json(p.scenario, o.seed, settings, variant, arm, run, o.metrics);
     if (!settings.swing) j["settings"]["reference"] = to_string(p.method->reference);
-    j["suite"] = {{"entry", p.label},
-                  {"method", p.method->name},
-                  {"v_max_m_per_s", v_max},
-                  {"trial", trial},
-                  {"plan_feasible", o.plan_feasible},
-                  {"plan_violations", plan_problems}};
+    j["suite"] = {{"entry", p.label}, {"method", p.method->name},         {"v_max_m_per_s", v_max},
+                  {"trial", trial},   {"plan_feasible", o.plan_feasible}, {"plan_violations", plan_problems}};
     out << j.dump(2) << '\n';
   });
   if (figures) {

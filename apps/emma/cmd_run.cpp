@@ -1,6 +1,6 @@
 // emma run MANIFEST SCENARIO -o DIR: plans the scenario's task (or builds its swing reference), then runs it
 // closed loop (plant <-> base MPC + arm F3B, paper Sec. III-D) and writes per run
-// DIR[/VARIANT]/trajectory.csv (every control tick), metrics.json (README, "Closed-loop runs" for the
+// DIR[/VARIANT]/trajectory.csv (every control tick), metrics.json (docs/closed_loop.md for the
 // definitions) and the figures top.png, 3d.png, motion.png; with variants also DIR/table.md (shaped like the
 // paper's Table IV). Exit 0 when every run met its success criteria, 5 when the plan is infeasible (nothing
 // is run unless --run-infeasible), 6 when a run failed (files still written).
@@ -141,8 +141,7 @@ void run_run(const RunOptions& o) {
   if (settings.variants.size() > 0 && o.variant.empty()) {
     const std::string table = ablation_table_markdown(rows);
     write_file_atomically(o.output + "/table.md", [&](std::ostream& out) {
-      out << "# " << scenario.name
-          << "\n\nEE motion over the run (definitions: README, \"Closed-loop runs\").\n\n"
+      out << "# " << scenario.name << "\n\nEE motion over the run (definitions: docs/closed_loop.md).\n\n"
           << table;
     });
     fmt::print("\n{}written      {}/table.md\n", table, o.output);

@@ -5,8 +5,7 @@
 
 namespace emma::cli {
 
-// Exit codes beyond 0 (ok), 1 (a configuration or input error) and 2 (a usage error); README, "The command
-// line".
+// Exit codes beyond 0 (ok), 1 (a configuration or input error) and 2 (a usage error); docs/cli.md.
 inline constexpr int kExitNoSolution = 4;  // ik: no solution for --pose (the JSON still says why)
 inline constexpr int kExitInfeasible =
     5;  // plan, run: the plan is infeasible (the best path is still written)

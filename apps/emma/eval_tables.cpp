@@ -164,7 +164,7 @@ std::string write_eval_reports(const std::string& output, const std::string& sui
   if (has_sim) sigma_figure(output + "/sigma_la.png", runs, suite);
   std::string tables = fmt::format(
       "# Evaluation: suite '{}'\n\n{}\n\nMade by `emma eval --suite {} -o DIR`. Metrics on the true EE pose "
-      "at 100 Hz (README, \"Closed-loop runs\"); success = ran to the end, no collision (FCL), fixed-pose "
+      "at 100 Hz (docs/closed_loop.md); success = ran to the end, no collision (FCL), fixed-pose "
       "windows held within the scenario's tolerances; a plan that is infeasible is run anyway and counts "
       "as failed.\n\n",
       suite.name, suite.description, suite_argument);

@@ -1,5 +1,5 @@
 // What `emma run` and `emma eval` write and print for one closed-loop run: trajectory.csv (every control
-// tick), metrics.json (README, "Closed-loop runs", for the definitions), the Table IV-shaped table of a
+// tick), metrics.json (docs/closed_loop.md, for the definitions), the Table IV-shaped table of a
 // scenario's variants, and the console summary.
 #pragma once
 
@@ -14,7 +14,7 @@
 
 namespace emma::cli {
 
-// A timed path as `emma plan` writes it (README, "emma plan"), complete or not at all.
+// A timed path as `emma plan` writes it (docs/cli.md), complete or not at all.
 void write_path_csv(const std::string& file, const Path& path);
 
 // DIR/replans.csv if the run replanned: every accepted replan's path (ReplanEvent::path, t on the run's

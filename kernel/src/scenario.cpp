@@ -94,13 +94,29 @@ std::shared_ptr<const PlanTask> parse_task(const yaml::Field& f) {
   return task;
 }
 
-// execution: the closed-loop run (README, "Closed-loop runs").
+// execution: the closed-loop run (docs/closed_loop.md).
 std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
   f.expect_map();
-  f.check_keys({"plant", "base_controller", "arm_controller", "control_rate_hz", "settle_s", "twist_window_s",
-                "twist_from", "metrics_rate_hz", "speed_floor", "curvature_spacing_m",
-                "collision_check_rate_hz", "position_tolerance", "orientation_tolerance", "reference", "swing",
-                "variants", "sensor_fault", "chassis_stall", "replan_drift_m", "replan_interval_s"});
+  f.check_keys({"plant",
+                "base_controller",
+                "arm_controller",
+                "control_rate_hz",
+                "settle_s",
+                "twist_window_s",
+                "twist_from",
+                "metrics_rate_hz",
+                "speed_floor",
+                "curvature_spacing_m",
+                "collision_check_rate_hz",
+                "position_tolerance",
+                "orientation_tolerance",
+                "reference",
+                "swing",
+                "variants",
+                "sensor_fault",
+                "chassis_stall",
+                "replan_drift_m",
+                "replan_interval_s"});
   auto e = std::make_shared<ExecutionSettings>();
   e->where = f.where();
   if (f.has("plant")) {

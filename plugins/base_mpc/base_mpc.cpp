@@ -4,10 +4,10 @@
 //
 // Formulation, one real-time iteration of sequential quadratic programming per solve:
 //  * Prediction model: the unicycle x' = v cos(yaw), y' = v sin(yaw), yaw' = omega behind the first-order
-//    velocity lag of a heavy tracked hull (DESIGN.md Sec. 3), v_actual' = (v_command - v_actual) / tau_v and
-//    likewise omega with tau_omega; state s = [x, y, yaw, v_actual, omega_actual], input u = [v, omega]
-//    commands. Discretised with the command held over each step: the lag exactly, the pose with the step's
-//    mean velocity at the heading of the step's middle. tau = 0 makes the command the velocity.
+//    velocity lag of a heavy tracked hull (the ICR skid-steer model), v_actual' = (v_command - v_actual) /
+//    tau_v and likewise omega with tau_omega; state s = [x, y, yaw, v_actual, omega_actual], input u = [v,
+//    omega] commands. Discretised with the command held over each step: the lag exactly, the pose with the
+//    step's mean velocity at the heading of the step's middle. tau = 0 makes the command the velocity.
 //  * Time grid: the first step lasts until the next solve replaces its command (1 / rate_hz, at most dt), the
 //    other N - 1 are dt long; between solves the controller plays the solved sequence on that grid.
 //  * Linearisation about the nominal inputs (the previous solution moved to the new grid): the nonlinear

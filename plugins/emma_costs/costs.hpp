@@ -47,7 +47,8 @@ class BaseAcceleration final : public Cost {
                   Workspace& workspace) const noexcept override;
 };
 
-// Eq. (10): 1 - cos of the angle between successive EE displacements (normalised, PAPER_NOTES item 4).
+// Eq. (10): 1 - cos of the angle between successive EE displacements (normalised, docs/paper_decisions.md,
+// item 4).
 class EeCurvature final : public Cost {
  public:
   explicit EeCurvature(const PluginContext& context);
@@ -60,7 +61,8 @@ class EeCurvature final : public Cost {
   double min_segment_;
 };
 
-// Eq. (11): the base yaw against the direction of its last displacement, wrapped (PAPER_NOTES item 5).
+// Eq. (11): the base yaw against the direction of its last displacement, wrapped (docs/paper_decisions.md,
+// item 5).
 class BaseHeading final : public Cost {
  public:
   explicit BaseHeading(const PluginContext& context);
@@ -79,7 +81,7 @@ class BaseHeading final : public Cost {
 // along the mean heading, so the residual is zero on every path a skid-steer chassis drives without
 // skidding (straight, arcs, turning on the spot, forwards or backwards). Eq. (11) alone leaves the base free
 // to slide sideways wherever another term (obstacle distance, reach) pulls harder than the heading weight;
-// that base path cannot be driven (README, "Planning").
+// that base path cannot be driven (docs/planning.md).
 class BaseNonholonomic final : public Cost {
  public:
   explicit BaseNonholonomic(const PluginContext& context);
@@ -90,7 +92,8 @@ class BaseNonholonomic final : public Cost {
 };
 
 // Eq. (12), (14), (15): lambda_i (D_i^2 - eps_ew^2), lambda_i set before each outer iteration to the
-// multiplier where the workspace bound is violated and to 0 elsewhere (an active set, PAPER_NOTES item 6).
+// multiplier where the workspace bound is violated and to 0 elsewhere (an active set,
+// docs/paper_decisions.md, item 6).
 class WorkspaceLimit final : public Cost {
  public:
   explicit WorkspaceLimit(const PluginContext& context);

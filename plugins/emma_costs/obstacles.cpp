@@ -27,7 +27,8 @@ void write_point_derivative(double* row, int point, const Eigen::Vector3d& v) {
 }
 
 // Eq. (16)'s barrier on a margin d (the field's distance minus body radius and clearance): 1 / d, continued
-// below `floor` as its tangent line (PAPER_NOTES item 7). Returns the residual and writes d residual / d d.
+// below `floor` as its tangent line (docs/paper_decisions.md, item 7). Returns the residual and writes d
+// residual / d d.
 double barrier(double d, double floor, double& de_dd) {
   if (d > floor) {
     de_dd = -1.0 / (d * d);
@@ -53,14 +54,15 @@ ObstacleDistance::ObstacleDistance(const PluginContext& c)
   for (std::size_t k = 0; k < xy.size(); k += 2) base_points_.emplace_back(xy[k], xy[k + 1]);
 }
 
-// Eq. (16) for the EE and the base: 1 / SDF, evaluated at the waypoints Algorithm 1 marked (PAPER_NOTES item
-// 7: 1/SDF is singular at contact and meaningless inside). Below `floor` it continues as its tangent line in
-// the distance, so a point at or inside an obstacle is still pushed out along the field's gradient instead of
-// sitting on a flat top. Distances are margins: the field at the point minus the body's radius and the
-// clearance it must keep (Table I), so the term is a barrier at the clearance, not at contact.
-// The base is watched at `base_points` (chassis frame): the paper's base position is [0, 0]; the default
-// manifests add the hull's corners and every quarter of its sides, so a chassis turning its corner into an
-// obstacle is seen (Algorithm 1's footprint check sees it, the centre point does not).
+// Eq. (16) for the EE and the base: 1 / SDF, evaluated at the waypoints Algorithm 1 marked
+// (docs/paper_decisions.md, item 7: 1/SDF is singular at contact and meaningless inside). Below `floor` it
+// continues as its tangent line in the distance, so a point at or inside an obstacle is still pushed out
+// along the field's gradient instead of sitting on a flat top. Distances are margins: the field at the point
+// minus the body's radius and the clearance it must keep (Table I), so the term is a barrier at the
+// clearance, not at contact. The base is watched at `base_points` (chassis frame): the paper's base position
+// is [0, 0]; the default manifests add the hull's corners and every quarter of its sides, so a chassis
+// turning its corner into an obstacle is seen (Algorithm 1's footprint check sees it, the centre point does
+// not).
 Status ObstacleDistance::evaluate(const CostInput& in, double* r, double* const* jacobians,
                                   Workspace&) const noexcept {
   if (in.field == nullptr) return Status::kInvalidInput;
@@ -149,10 +151,10 @@ ObstacleVelocity::ObstacleVelocity(const PluginContext& c)
       base_height_(c.parameters().get_double("base_height")),
       hessian_step_(c.parameters().get_double("hessian_step")) {}
 
-// Eq. (17) for the EE and the base: 1 - u . grad SDF(p_i), u the unit displacement to x_{i+1} (PAPER_NOTES
-// item 4: normalised, zero below min_segment). The gradient's own derivative (the field's Hessian) enters the
-// Jacobian with respect to p_i; fields give distance and gradient only, so it is taken by central differences
-// of the gradient over hessian_step (half a voxel suits a sampled field).
+// Eq. (17) for the EE and the base: 1 - u . grad SDF(p_i), u the unit displacement to x_{i+1}
+// (docs/paper_decisions.md, item 4: normalised, zero below min_segment). The gradient's own derivative (the
+// field's Hessian) enters the Jacobian with respect to p_i; fields give distance and gradient only, so it is
+// taken by central differences of the gradient over hessian_step (half a voxel suits a sampled field).
 Status ObstacleVelocity::evaluate(const CostInput& in, double* r, double* const* jacobians,
                                   Workspace&) const noexcept {
   if (in.field == nullptr) return Status::kInvalidInput;

@@ -239,8 +239,7 @@ class TrackedPlant final : public Plant {
     vibration_pitch_ = p.get_double("vibration_pitch");
     vibration_randomness_ = p.get_double("vibration_randomness");
     vibration_full_speed_ = p.get_double("vibration_full_speed");
-    command_delay_steps_ =
-        static_cast<std::size_t>(std::llround(p.get_double("joint_command_delay") / dt_));
+    command_delay_steps_ = static_cast<std::size_t>(std::llround(p.get_double("joint_command_delay") / dt_));
     joint_alpha_ = 1.0 - std::exp(-dt_ / p.get_double("joint_time_constant"));
     joint_delta_ = p.get_double("joint_acceleration_limit") * dt_;
     mocap_position_noise_ = p.get_double("mocap_position_noise");

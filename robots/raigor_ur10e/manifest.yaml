@@ -1,5 +1,5 @@
 # Raigor tracked chassis + UR10e.
-# Format: see README.md, "Writing a manifest". Paths are relative to this file.
+# Format: see docs/manifests.md. Paths are relative to this file.
 description: "Raigor-class 150 kg tracked rescue robot with a UR10e: the same chassis, another arm, swapped by manifest alone."
 
 robot:
@@ -14,8 +14,8 @@ robot:
     arm: 0.1
 
 # Plugins are created in this order; a plugin may use instances listed above it.
-# Entries with `enabled: false` are listed (and shown by `emma info`) but not loaded: their libraries are
-# added by the open issues named beside them, which switch them on. Values are the paper's Table I.
+# Entries with `enabled: false` are listed (and shown by `emma info`) but not loaded. Values are the paper's
+# Table I where it gives them.
 plugins:
   - name: ik                    # closed-form IK, all eight branches, checked against this URDF
     plugin: ur_ik
@@ -63,12 +63,12 @@ plugins:
     library: emma_costs
     kind: cost
     weight: 100
-  - name: base_acceleration     # not in the paper (see README): keeps the base moving evenly, Omega = 1e2
+  - name: base_acceleration     # not in the paper (docs/plugins.md): keeps the base moving evenly, Omega = 1e2
     plugin: base_acceleration
     library: emma_costs
     kind: cost
     weight: 100
-  - name: base_nonholonomic     # not in the paper (see README): a tracked chassis cannot slide sideways, Omega = 1e5
+  - name: base_nonholonomic     # not in the paper (docs/plugins.md): a tracked chassis cannot slide sideways, Omega = 1e5
     plugin: base_nonholonomic
     library: emma_costs
     kind: cost
@@ -93,7 +93,7 @@ plugins:
       ee_margin: 0.1       # m: tube_envelope's EE radius 0.05 + eps_ed 0.05 (Table I)
       base_margin: 0.2     # m: eps_bd; the points below lie on the hull (1.1 m x 0.88 m): centre, corners, and every quarter of each side
       base_points: [0.0, 0.0, 0.55, 0.44, 0.55, -0.44, -0.55, 0.44, -0.55, -0.44, -0.275, 0.44, -0.275, -0.44, 0.0, 0.44, 0.0, -0.44, 0.275, 0.44, 0.275, -0.44, 0.55, -0.22, -0.55, -0.22, 0.55, 0.0, -0.55, 0.0, 0.55, 0.22, -0.55, 0.22]
-  - name: ee_chord_clearance    # not in the paper (see README): Eq. (16)'s EE term where Algorithm 2 inserts, Omega = 1e2
+  - name: ee_chord_clearance    # not in the paper (docs/plugins.md): Eq. (16)'s EE term where Algorithm 2 inserts, Omega = 1e2
     plugin: ee_chord_clearance
     library: emma_costs
     kind: cost

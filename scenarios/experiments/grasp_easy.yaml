@@ -16,7 +16,7 @@
 #   a grasp closer to the surface fight), held over waypoints 25..29 (0.4 m of base travel, the base
 #   centre at x = -0.5 .. -0.1: the shoulder, 0.25 m ahead of it, passes the can);
 # - the arm posture of Sec. IV-B/C (EE 0.6 m right of the chassis at 0.8 m, gripper down).
-# Success (README "Closed-loop runs"): the run ends, FCL finds no collision at the executed states, and at
+# Success (docs/closed_loop.md): the run ends, FCL finds no collision at the executed states, and at
 # gripper closure - over the whole grasp window - the EE stays within `position_tolerance` (2 cm: what a
 # two-finger gripper open 85 mm round a 66 mm can tolerates) and `orientation_tolerance` (0.05 rad) of
 # the grasp pose.

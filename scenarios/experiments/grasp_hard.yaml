@@ -18,10 +18,9 @@
 # Why a lower table than the easy setup's: the elbow-down arm must stay safe (Algorithm 1) at the grasp.
 # Over the easy setup's 0.72 m table it is not, Algorithm 1 flips the elbow, and every flip of this arm
 # passes full extension, where D = 0.88 m exceeds the reach bound eps_ew = 0.85 m: the plan is infeasible
-# (reach violated by h = 0.05 at 0.3 and 0.5 m/s, the arm 0.07 m from the table at 0.2 m/s; README
-# "Planning", as obstacle_aware_grasping). Here the planned path stays elbow-down, the arm 0.12 m from the
+# (reach violated by h = 0.05 at 0.3 and 0.5 m/s, the arm 0.07 m from the table at 0.2 m/s; docs/planning.md, as obstacle_aware_grasping). Here the planned path stays elbow-down, the arm 0.12 m from the
 # table.
-# Success (README "Closed-loop runs"): the run ends, FCL finds no collision at the executed states, and at
+# Success (docs/closed_loop.md): the run ends, FCL finds no collision at the executed states, and at
 # gripper closure - over the whole grasp window - the EE stays within `position_tolerance` (2 cm: what a
 # two-finger gripper open 85 mm round a 66 mm can tolerates) and `orientation_tolerance` (0.05 rad) of
 # the grasp pose.

@@ -22,8 +22,8 @@
 #   ground (paper Sec. III-A), so the ground is no obstacle to its distance field or to the FCL validator
 #   (the tracks rest on it); the plant (tracked_plant) sets the chassis' z, roll and pitch from the terrain.
 # The viewpoints' places along the path matter: moved by 0.1 m, the closed loop misses one by 20-43 mm in
-# three of four cases (the planner's base motion near fixed windows, README "Closed-loop runs").
-# Success (README "Closed-loop runs"): the run ends, FCL finds no collision at the executed states, and at
+# three of four cases (the planner's base motion near fixed windows, docs/closed_loop.md).
+# Success (docs/closed_loop.md): the run ends, FCL finds no collision at the executed states, and at
 # each viewpoint - over its whole window - the camera stays within `position_tolerance` (2 cm) and
 # `orientation_tolerance` (0.05 rad, 3 degrees) of the viewpoint pose: the target stays in view through the
 # opening.

@@ -4,7 +4,7 @@
 # The reference runs on meanwhile. With replan_drift_m 0.05 the run replans from the measured state each
 # time the chassis is more than 5 cm from the reference's base position (at most once a second) and holds
 # every viewpoint; with replan_drift_m 0 it tracks the old reference, the chassis sprints after it at the
-# MPC's 0.6 m/s, and F3B's joint-error guard stops the run at the viewpoint (README, "Replanning").
+# MPC's 0.6 m/s, and F3B's joint-error guard stops the run at the viewpoint (docs/closed_loop.md).
 name: inspection with a chassis stall
 description: Sec. IV-C with the chassis held 5 s before its second viewpoint; replans on drift
 robot: ../../robots/raigor_ur5e/manifest.yaml

@@ -1,6 +1,6 @@
 # The paper's evaluation: the four simulations of Sec. IV (Table II, the Sec. IV-D sigma_la figure), the
 # experiments of Sec. V (Table III: success over seeded trials at three base speeds) and the control ablation
-# of Sec. V-C (Table IV). `emma eval --suite paper -o DIR` runs it; README, "Evaluation".
+# of Sec. V-C (Table IV). `emma eval --suite paper -o DIR` runs it; docs/evaluation.md.
 name: paper
 description: EMMa's simulations (Sec. IV), experiments (Sec. V) and control ablation (Sec. V-C)
 # The values the paper reports, for DIR/reproduction.md.

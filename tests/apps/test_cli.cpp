@@ -371,7 +371,7 @@ std::string fmt_row(const std::string& name, const std::vector<std::string>& cel
   return row;
 }
 
-// Issue 7, Must show 3 and 1 (in small): a short scenario through `emma eval`, its metrics against the
+// A short scenario through `emma eval`, its metrics against the
 // scenario's success criteria, twice with identical tables.
 TEST(Cli, EvalRunsASuiteAndItsMetricsMeetTheScenariosCriteria) {
   const ScratchDir scratch("emma_cli_eval");
@@ -436,8 +436,8 @@ TEST(Cli, EvalBaselinesFromTheTaskNeverReadThePlan) {
   }
   EXPECT_NE(read_file(dir + "/cut" + runs + "emma/trajectory.csv"),
             read_file(dir + "/normal" + runs + "emma/trajectory.csv"));
-  EXPECT_EQ(nlohmann::json::parse(std::ifstream(dir + "/normal" + runs + "emma/metrics.json"))["settings"]
-                                 ["reference"],
+  EXPECT_EQ(nlohmann::json::parse(
+                std::ifstream(dir + "/normal" + runs + "emma/metrics.json"))["settings"]["reference"],
             "plan");
 }
 
@@ -487,7 +487,7 @@ TEST(Cli, EvalWritesTheReproductionTableFromThePapersValues) {
   EXPECT_FALSE(std::filesystem::exists(again + "/reproduction.md"));
 }
 
-// Issue 7, Must show 4: a suite whose scenario drives through a wall stops before any run, saying where.
+// A suite whose scenario drives through a wall stops before any run, saying where.
 TEST(Cli, EvalStopsBeforeAnyRunOnABadScenario) {
   const ScratchDir scratch("emma_cli_eval_bad");
   const std::string& dir = scratch.path;

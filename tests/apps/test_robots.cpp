@@ -20,9 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 using cli_test::kSource;
 
-// The runs known to miss a fixed-pose window, and why (measured with `emma run`, the scenario's seed; README,
-// "Robots"). Each must still run to its end, feasibly planned and collision-free, and miss only windows; one
-// that holds its windows fails this test, so that it is taken off the list.
+// The runs known to miss a fixed-pose window, and why (measured with `emma run`, the scenario's seed;
+// docs/robots.md). Each must still run to its end, feasibly planned and collision-free, and miss only
+// windows; one that holds its windows fails this test, so that it is taken off the list.
 struct ExpectedMiss {
   const char* robot;
   const char* scenario;

@@ -1,4 +1,4 @@
-# The closed loop on the real plugins: plant, base MPC and F3B together (issue 6's Must shows 1-3).
+# The closed loop on the real plugins: plant, base MPC and F3B together.
 add_executable(test_execution test_execution.cpp)
 target_link_libraries(test_execution PRIVATE emma_kernel emma_warnings GTest::gtest_main)
 target_compile_definitions(test_execution PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -47,8 +47,7 @@ TEST(Execution, AblationOrderingAsInThePaper) {
     EXPECT_TRUE(o.metrics.collision_free) << v.name;
     m[v.name] = o.metrics;
   }
-  // Table IV: p_max of F3B-P3 < F3B-P1 < FB-P3 < FB-P1, F3B-P3 at least 2x below FB-P3 (issue 6, Must show
-  // 1).
+  // Table IV: p_max of F3B-P3 < F3B-P1 < FB-P3 < FB-P1, F3B-P3 at least 2x below FB-P3.
   EXPECT_LT(m["F3B-P3"].p_max, m["F3B-P1"].p_max);
   EXPECT_LT(m["F3B-P1"].p_max, m["FB-P3"].p_max);
   EXPECT_LT(m["FB-P3"].p_max, m["FB-P1"].p_max);
@@ -186,7 +185,7 @@ TEST(Execution, ObstacleAwareGraspingFlipsTheElbowAndHoldsTheGrasp) {
   for (const std::string& f : m.failures) ADD_FAILURE() << f;
 }
 
-// The warm start in the loop (issue 5): Sec. IV-C with the chassis drive held for 3 s shortly before the
+// The warm start in the loop : Sec. IV-C with the chassis drive held for 5 s shortly before the
 // second viewpoint. Replanning from the measured state whenever the chassis is 5 cm off its reference holds
 // every viewpoint within the 2 cm tolerance; tracking the old reference, the chassis sprints after it and
 // the run fails at the viewpoint.

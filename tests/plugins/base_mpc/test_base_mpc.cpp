@@ -1,8 +1,8 @@
 // base_mpc in closed loop with a simulated chassis (a unicycle behind first-order velocity lags, the heavy
-// tracked hull of DESIGN.md Sec. 3, optionally slipping, integrated at the 1 kHz control rate; this file's
-// own, independent of the tracked_plant plugin): tracking accuracy on straight and curved paths, recovery
-// from an offset, in-place turning, stopping at the end, noisy delayed motion capture, track slip, limits,
-// bad input; and its QP solver on random problems.
+// tracked hull (first-order lag, ICR skid steer), optionally slipping, integrated at the 1 kHz control rate;
+// this file's own, independent of the tracked_plant plugin): tracking accuracy on straight and curved paths,
+// recovery from an offset, in-place turning, stopping at the end, noisy delayed motion capture, track slip,
+// limits, bad input; and its QP solver on random problems.
 #include <gtest/gtest.h>
 
 #include <random>

@@ -1,7 +1,7 @@
 // The execution loop of the isolated holistic control (paper Sec. III-D): the plant (a Plant plugin) runs at
 // its own rate; at the control rate the loop measures, estimates the chassis twist, ticks the base controller
 // (MPC on the planned base path) and the arm controller (F3B on the planned EE path) and logs the true state.
-// Everything the loop uses is in the scenario's `execution:` section (README, "Closed-loop runs").
+// Everything the loop uses is in the scenario's `execution:` section (docs/closed_loop.md).
 #pragma once
 
 #include <cstdint>
@@ -45,7 +45,7 @@ struct ExecutionVariant {
   SourceLocation where;
 };
 
-// A sensor fault injected on purpose, to show the controllers stop safely (issue 6, "Must show" 3).
+// A sensor fault injected on purpose, to show the controllers stop safely.
 struct SensorFault {
   enum class Signal { kNone, kBasePose, kJoints };
   Signal signal = Signal::kNone;

@@ -1,7 +1,7 @@
-// Metrics of an executed run (paper Tables II and IV; PAPER_NOTES 12), the same definitions for every
-// method. All on the TRUE EE pose the plant produced, resampled to `metrics_rate` by averaging each window of
-// control ticks (positions averaged, rotations by the normalised mean quaternion): the average is the
-// anti-alias filter that keeps the 1 kHz cleat vibration out of the differences. Then, with h = 1/rate:
+// Metrics of an executed run (paper Tables II and IV; docs/paper_decisions.md, item 12), the same definitions
+// for every method. All on the TRUE EE pose the plant produced, resampled to `metrics_rate` by averaging each
+// window of control ticks (positions averaged, rotations by the normalised mean quaternion): the average is
+// the anti-alias filter that keeps the 1 kHz cleat vibration out of the differences. Then, with h = 1/rate:
 //   v_k = (p_{k+1} - p_{k-1}) / 2h,  a_k = (p_{k+1} - 2 p_k + p_{k-1}) / h^2             (world frame)
 //   w_k = Log(R_{k+1} R_{k-1}^T) / 2h,  alpha_k = (w_{k+1} - w_{k-1}) / 2h   (from rotation matrices)
 //   sigma_la = sqrt(mean |a_k - mean(a)|^2), sigma_aa likewise on alpha (vector standard deviations)

@@ -1,6 +1,6 @@
 // An evaluation suite (`emma eval --suite FILE`): which scenarios run, how often, and which methods run them,
 // each method a manifest with its controllers, so a baseline's row in the tables is a manifest and a suite
-// entry, not code (README, "Evaluation").
+// entry, not code (docs/evaluation.md).
 #pragma once
 
 #include <string>
@@ -16,7 +16,9 @@ namespace emma {
 // paper gives its baselines.
 enum class ReferenceSource { kPlan, kTask };
 
-inline const char* to_string(ReferenceSource s) { return s == ReferenceSource::kTask ? "task" : "plan"; }
+inline const char* to_string(ReferenceSource s) {
+  return s == ReferenceSource::kTask ? "task" : "plan";
+}
 
 // One row of the tables: a robot manifest and the controllers it runs the scenarios with.
 struct SuiteMethod {

@@ -22,13 +22,13 @@ struct PlanTask {
   std::vector<Pose2> base_path;     // initial base path, heading along the direction of travel
   double step = 0.1;                // m between initial base waypoints
   std::vector<double> arm_posture;  // rad, the initial joint configuration of every waypoint
-  double v_max = 0.3;               // m/s, base speed limit (PAPER_NOTES 14: waypoint timing)
-  double omega_max = 0.5;           // rad/s, base yaw rate limit
-  double ee_v_max = 0.5;            // m/s, EE speed limit in the world (waypoint timing)
-  double ee_omega_max = 1.0;        // rad/s, EE angular speed limit in the world
-  double ee_a_max = 0.5;            // m/s^2, EE acceleration limit in the world (waypoint timing)
-  double base_a_max = 0.5;          // m/s^2, base acceleration limit (waypoint timing)
-  bool hold_last = true;            // the last waypoint is where the task ends: held like the first
+  double v_max = 0.3;         // m/s, base speed limit (docs/paper_decisions.md, item 14: waypoint timing)
+  double omega_max = 0.5;     // rad/s, base yaw rate limit
+  double ee_v_max = 0.5;      // m/s, EE speed limit in the world (waypoint timing)
+  double ee_omega_max = 1.0;  // rad/s, EE angular speed limit in the world
+  double ee_a_max = 0.5;      // m/s^2, EE acceleration limit in the world (waypoint timing)
+  double base_a_max = 0.5;    // m/s^2, base acceleration limit (waypoint timing)
+  bool hold_last = true;      // the last waypoint is where the task ends: held like the first
   std::vector<FixedPoseWindow> fixed_poses;
   std::string solver = "solver";  // Solver instance of the manifest to use
   SourceLocation where, posture_where;

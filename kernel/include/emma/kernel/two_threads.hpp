@@ -1,4 +1,4 @@
-// Work split over the machine's two cores: the field's grid passes (the build-time target of issue 4 assumes
+// Work split over the machine's two cores: the field's grid passes (the field's build-time target assumes
 // both) and path validation.
 #pragma once
 

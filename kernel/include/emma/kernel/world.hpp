@@ -61,7 +61,7 @@ struct WorldBounds {
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
 };
 
-// Parsed from a scenario's `world:` section (emma::load_scenario; see README, "Worlds").
+// Parsed from a scenario's `world:` section (emma::load_scenario; see docs/worlds.md).
 struct World {
   std::string file;          // the scenario it came from
   double resolution = 0.05;  // m per cell of the occupancy grid, field and octree

@@ -1,4 +1,4 @@
-# dls_ik on the Raigor ur10e: an iterative solver seeded within 0.1 rad of the answer (issue 3, must show 2).
+# dls_ik on the Raigor ur10e: an iterative solver seeded within 0.1 rad of the answer.
 manifest: robots/raigor_ur10e/manifest.yaml
 instance: iterative_ik
 analytic: false
