@@ -210,7 +210,7 @@ struct Planner::Impl {
 
   // Algorithm 1 over the path. The reference of waypoint i is the joint configuration chosen at i - 1 (at 0,
   // its own): a safe waypoint keeps the branch the path is on, so the joint path changes branch only where
-  // obstacles ask for it (docs/paper_decisions.md, item 8: each waypoint is handled and the loop goes on).
+  // obstacles ask for it (docs/paper_notes.md, item 8: each waypoint is handled and the loop goes on).
   // Unsafe waypoints are marked for the obstacle terms of Eq. (16)-(17) and stay marked.
   AvoidanceCounts avoid(Path& path) {
     AvoidanceCounts counts;
@@ -268,7 +268,7 @@ struct Planner::Impl {
   }
 
   // Times each segment at the slowest of: the base at v_max, its yaw at omega_max, the EE at ee_v_max and
-  // ee_omega_max, every joint at its URDF speed limit (docs/paper_decisions.md, item 14), and, between two of
+  // ee_omega_max, every joint at its URDF speed limit (docs/paper_notes.md, item 14), and, between two of
   // the task's waypoints, the nominal step / v_max the optimisation assumed (Eq. 9). Where the optimum brings
   // the base waypoints closer (the base slows while the EE is held, Eq. 13), the window keeps its duration
   // instead of shrinking with the base's steps. Waypoints Algorithm 2 inserted take only the speed limits:

@@ -47,7 +47,7 @@ class BaseAcceleration final : public Cost {
                   Workspace& workspace) const noexcept override;
 };
 
-// Eq. (10): 1 - cos of the angle between successive EE displacements (normalised, docs/paper_decisions.md,
+// Eq. (10): 1 - cos of the angle between successive EE displacements (normalised, docs/paper_notes.md,
 // item 4).
 class EeCurvature final : public Cost {
  public:
@@ -61,7 +61,7 @@ class EeCurvature final : public Cost {
   double min_segment_;
 };
 
-// Eq. (11): the base yaw against the direction of its last displacement, wrapped (docs/paper_decisions.md,
+// Eq. (11): the base yaw against the direction of its last displacement, wrapped (docs/paper_notes.md,
 // item 5).
 class BaseHeading final : public Cost {
  public:
@@ -93,7 +93,7 @@ class BaseNonholonomic final : public Cost {
 
 // Eq. (12), (14), (15): lambda_i (D_i^2 - eps_ew^2), lambda_i set before each outer iteration to the
 // multiplier where the workspace bound is violated and to 0 elsewhere (an active set,
-// docs/paper_decisions.md, item 6).
+// docs/paper_notes.md, item 6).
 class WorkspaceLimit final : public Cost {
  public:
   explicit WorkspaceLimit(const PluginContext& context);

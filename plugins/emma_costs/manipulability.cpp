@@ -32,7 +32,7 @@ Manipulability::Manipulability(const PluginContext& c)
       floor_(c.parameters().get_double("floor")),
       shoulder_(shoulder_from(c)) {}
 
-// docs/paper_decisions.md, items 1-2: Eq. (6) with the law of cosines' sign (D^2 - l2^2 - l3^2; the printed
+// docs/paper_notes.md, items 1-2: Eq. (6) with the law of cosines' sign (D^2 - l2^2 - l3^2; the printed
 // "- l2^2 + l3^2" does not reproduce Eq. 3 from Eq. 4-5), and its square-root form rather than Eq. (7)'s
 // sine, which turns negative inside the workspace. Below m_p = floor, e_m continues as its first-order
 // expansion in M = m_p^2 = k^2 L^2 (1 - c^2), which stays smooth through full extension (c = 1) and beyond (M

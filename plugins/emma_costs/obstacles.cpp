@@ -27,7 +27,7 @@ void write_point_derivative(double* row, int point, const Eigen::Vector3d& v) {
 }
 
 // Eq. (16)'s barrier on a margin d (the field's distance minus body radius and clearance): 1 / d, continued
-// below `floor` as its tangent line (docs/paper_decisions.md, item 7). Returns the residual and writes d
+// below `floor` as its tangent line (docs/paper_notes.md, item 7). Returns the residual and writes d
 // residual / d d.
 double barrier(double d, double floor, double& de_dd) {
   if (d > floor) {
@@ -55,7 +55,7 @@ ObstacleDistance::ObstacleDistance(const PluginContext& c)
 }
 
 // Eq. (16) for the EE and the base: 1 / SDF, evaluated at the waypoints Algorithm 1 marked
-// (docs/paper_decisions.md, item 7: 1/SDF is singular at contact and meaningless inside). Below `floor` it
+// (docs/paper_notes.md, item 7: 1/SDF is singular at contact and meaningless inside). Below `floor` it
 // continues as its tangent line in the distance, so a point at or inside an obstacle is still pushed out
 // along the field's gradient instead of sitting on a flat top. Distances are margins: the field at the point
 // minus the body's radius and the clearance it must keep (Table I), so the term is a barrier at the
@@ -152,7 +152,7 @@ ObstacleVelocity::ObstacleVelocity(const PluginContext& c)
       hessian_step_(c.parameters().get_double("hessian_step")) {}
 
 // Eq. (17) for the EE and the base: 1 - u . grad SDF(p_i), u the unit displacement to x_{i+1}
-// (docs/paper_decisions.md, item 4: normalised, zero below min_segment). The gradient's own derivative (the
+// (docs/paper_notes.md, item 4: normalised, zero below min_segment). The gradient's own derivative (the
 // field's Hessian) enters the Jacobian with respect to p_i; fields give distance and gradient only, so it is
 // taken by central differences of the gradient over hessian_step (half a voxel suits a sampled field).
 Status ObstacleVelocity::evaluate(const CostInput& in, double* r, double* const* jacobians,

@@ -5,7 +5,7 @@ namespace emma::costs {
 EeAcceleration::EeAcceleration(const PluginContext&) {}
 
 // Eq. (9) as printed, over 2 t^2. Orientation: (Log(R_{i+1} R_i^T) - Log(R_i R_{i-1}^T)) / (2 t^2),
-// world-frame rotation vectors (docs/paper_decisions.md, item 3), with the SO(3) Jacobians of the log.
+// world-frame rotation vectors (docs/paper_notes.md, item 3), with the SO(3) Jacobians of the log.
 Status EeAcceleration::evaluate(const CostInput& in, double* r, double* const* jacobians,
                                 Workspace&) const noexcept {
   if (!(in.dt > 0.0)) return Status::kInvalidInput;

@@ -8,7 +8,7 @@
 //  * qdot = u_fb + u_ff (Eq. 24), scaled down as a whole to the joint speed limits.
 // With `feedforward: false` it is the FB controller of the ablation (Sec. V-C): u_fb alone.
 //
-// Choices where the paper is silent (docs/paper_decisions.md, items 10-11):
+// Choices where the paper is silent (docs/paper_notes.md, items 10-11):
 //  * Sign: v_ind is the EE velocity the base causes; the arm cancels it, so u_ff carries -qdot_ind.
 //  * Eq. (26) names N0 (Table I, "DFF gain") but not its place; two readings are selectable (docs/eq26.md
 //    gives the evidence between them):

@@ -31,7 +31,7 @@ inline Eigen::Isometry3d chassis_pose(const RobotModel& model, const Eigen::Isom
 // pose it was evaluated at. Also returns the chassis-frame EE Jacobian J_b^e's Frobenius norm (Alg. 2,
 // Line 2) since it comes for free.
 //
-// Derivation (docs/paper_decisions.md, item 9). Let J_c = [J_v; J_w] be the arm Jacobian in the chassis
+// Derivation (docs/paper_notes.md, item 9). Let J_c = [J_v; J_w] be the arm Jacobian in the chassis
 // frame, so the EE moves relative to the chassis with twist [v; w] = J_c dq at the EE origin p =
 // chassis_p_ee. With world_T_ee held fixed, world_T_chassis = world_T_ee * (chassis_T_ee)^-1, i.e. R_wc =
 // R_we R_ce^T and p_wc = p_we - R_wc p:
@@ -59,7 +59,7 @@ inline void base_jacobian(const RobotModel& model, const Eigen::Isometry3d& worl
   }
 }
 
-// sJ = J_g^b[z, roll, pitch] (Eq. 18, docs/paper_decisions.md, item 9: the paper's "rows 2 to 5" are the
+// sJ = J_g^b[z, roll, pitch] (Eq. 18, docs/paper_notes.md, item 9: the paper's "rows 2 to 5" are the
 // three rows z, w_x, w_y). For a level chassis, w_x = w_y = 0 is exactly roll-rate = pitch-rate = 0 (they
 // differ by a rotation about z by yaw), so these rows say "no motion out of the XOY plane".
 inline ConstraintJacobian plane_rows(const Jacobian& base_jacobian) {

@@ -135,7 +135,7 @@ TEST(EmmaCosts, JacobiansMatchCentralFiniteDifferences) {
   }
 }
 
-// docs/paper_decisions.md, item 1: with L and D of Eq. (4)-(5) for a planar 2R arm, the law-of-cosines sign
+// docs/paper_notes.md, item 1: with L and D of Eq. (4)-(5) for a planar 2R arm, the law-of-cosines sign
 // in Eq. (6) reproduces Eq. (3), m_p = l2 l3 L |sin q3|; the printed sign does not.
 TEST(EmmaCosts, ManipulabilityEquation6ReproducesEquation3) {
   Fixture f;

@@ -1,4 +1,4 @@
-// Metrics of an executed run (paper Tables II and IV; docs/paper_decisions.md, item 12), the same definitions
+// Metrics of an executed run (paper Tables II and IV; docs/paper_notes.md, item 12), the same definitions
 // for every method. All on the TRUE EE pose the plant produced, resampled to `metrics_rate` by averaging each
 // window of control ticks (positions averaged, rotations by the normalised mean quaternion): the average is
 // the anti-alias filter that keeps the 1 kHz cleat vibration out of the differences. Then, with h = 1/rate:

@@ -22,7 +22,7 @@ struct PlanTask {
   std::vector<Pose2> base_path;     // initial base path, heading along the direction of travel
   double step = 0.1;                // m between initial base waypoints
   std::vector<double> arm_posture;  // rad, the initial joint configuration of every waypoint
-  double v_max = 0.3;         // m/s, base speed limit (docs/paper_decisions.md, item 14: waypoint timing)
+  double v_max = 0.3;         // m/s, base speed limit (docs/paper_notes.md, item 14: waypoint timing)
   double omega_max = 0.5;     // rad/s, base yaw rate limit
   double ee_v_max = 0.5;      // m/s, EE speed limit in the world (waypoint timing)
   double ee_omega_max = 1.0;  // rad/s, EE angular speed limit in the world
