@@ -151,8 +151,9 @@ plugins:
     params: {kp: 3.0, kd: 0.1, feedforward: false, ik: iterative_ik}
   # The ReDyn baseline (paper Sec. V): one whole-body reactive QP for chassis (v, omega) and arm per tick; it
   # drives the chassis itself, so it runs with `base_controller: none`. Gains from Haviland's holistic
-  # controller as published in robotics-toolbox-python's non-holonomic holistic example and Haviland &
-  # Corke's NEO (the distance damper of the toolbox's NEO example); docs/baselines.md has the table. p_servo gain 1.5/s on the position error and 1.5 x 1.3 = 1.95/s on the rotation (the example's
+  # controller as published in robotics-toolbox-python (roboticstoolbox/examples/holistic_mm_non_holonomic.py)
+  # and Haviland & Corke's NEO (the distance damper of the toolbox's examples/neo.py); docs/baselines.md has
+  # the table. p_servo gain 1.5/s on the position error and 1.5 x 1.3 = 1.95/s on the rotation (the example's
   # v[3:] *= 1.3); the slack weighted 1/e and the base's two velocity weights Y/e, e the L1 position error
   # in m (error_scaling, slack_weight 1; e floored at 1 mm); Y = 0.01 on every joint velocity; the
   # manipulability gradient at unit gain (the example's c = -J_m); Haviland's joint dampers rho_i 0.9 rad,
@@ -196,8 +197,9 @@ plugins:
       field: field
   # The GP baseline (paper Sec. V: Go Fetch! with perceptive MPC on OCS2): a whole-body kinematic MPC
   # (unicycle chassis + arm joints, Gauss-Newton SQP); it drives the chassis itself, so it runs with
-  # `base_controller: none`. Settings from OCS2's mobile manipulator example (its mpc and mabi_mobile
-  # configurations; ridgeback_ur5 for the UR5 arm) and perceptive MPC's task settings; docs/baselines.md has
+  # `base_controller: none`. Settings from OCS2's mobile manipulator example
+  # (ocs2_robotic_examples/ocs2_mobile_manipulator/config/{mpc,mabi_mobile,ridgeback_ur5}/task.info) and
+  # perceptive MPC's (leggedrobotics/perceptive_mpc, config/task.info); docs/baselines.md has
   # the table. OCS2's costs are integrals over time,
   # 0.5 mu |e|^2 dt, ours a sum per step of 0.5 w |e|^2: w = mu dt with dt 0.1 s. Horizon 1.0 s (10 x 0.1 s),
   # re-solved at 100 Hz (mpcDesiredFrequency), one SQP iteration per solve (runtimeMaxNumIterations 1);
