@@ -11,6 +11,8 @@ add_library(emma_kernel SHARED
   src/parameters.cpp
   src/path_problem.cpp
   src/planner.cpp
+  src/holistic_avoidance.cpp
+  src/path_timing.cpp
   src/plugin_loader.cpp
   src/reference.cpp
   src/robot.cpp

@@ -14,6 +14,8 @@
 #include "emma/distance_field.hpp"
 #include "emma/ik_solver.hpp"
 #include "emma/kernel/path_problem.hpp"
+#include "holistic_avoidance.hpp"
+#include "path_timing.hpp"
 
 namespace emma {
 
@@ -25,12 +27,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  return Eigen::AngleAxisd(a.transpose() * b).angle();
-}
-
-enum class Safety { kAllSafe, kPartlySafe, kUnsafe, kUnreachable };
-
 }  // namespace
 
 struct Planner::Impl {
@@ -41,9 +37,7 @@ struct Planner::Impl {
   const CollisionEnvelope* envelope = nullptr;
   const DistanceField* field = nullptr;
   const Interpolator* interpolator = nullptr;
-  std::unique_ptr<Workspace> ik_ws, envelope_ws;
-  std::vector<EnvelopePoint> points;
-  IkSolutions solutions;
+  std::unique_ptr<HolisticAvoidance> avoidance;  // Algorithm 1
   std::unique_ptr<CollisionValidator> validator;
   std::vector<CostTerm> terms;
   std::vector<std::pair<std::string, const Constraint*>> inequalities;
@@ -58,9 +52,8 @@ struct Planner::Impl {
     // Without a world there is nothing to avoid: a field built from no world would call everything occupied.
     if (robot.world() != nullptr) field = robot.find<DistanceField>(options.field);
     interpolator = robot.find<Interpolator>(options.interpolator);
-    ik_ws = ik->make_workspace();
-    envelope_ws = envelope->make_workspace();
-    points.resize(envelope->point_capacity());
+    avoidance =
+        std::make_unique<HolisticAvoidance>(model, *ik, *envelope, field, robot.manifest().clearances);
     if (robot.world() != nullptr)
       validator = std::make_unique<CollisionValidator>(model, *robot.world(), robot.manifest().clearances);
     for (const LoadedPlugin& p : robot.plugins()) {
@@ -81,164 +74,6 @@ struct Planner::Impl {
       throw ConfigError(task.where, "task.solver",
                         "the robot's manifest has no enabled solver named '" + task.solver + "'");
     return *s;
-  }
-
-  Eigen::Isometry3d world_T_arm_base(const Pose2& base) const {
-    return to_isometry(base) * model.chassis_T_arm_base();
-  }
-
-  double clearance(BodyPart part) const {
-    const Clearances& c = robot.manifest().clearances;
-    return part == BodyPart::kBase ? c.base : part == BodyPart::kArm ? c.arm : c.end_effector;
-  }
-
-  // Algorithm 1 at one waypoint: every IK branch (Line 2), its envelope points against the field with the
-  // Table I clearances (Lines 3-8). `chosen` gets the branch to use: nearest the reference when all or none
-  // are safe, else the safe branch whose elbow midline n_k is best aligned with the gradient n_o (Fig. 4).
-  // `branch` is the reference's branch label on input (kBranchUnknown: none yet) and the chosen one's on
-  // output.
-  Safety classify(const Waypoint& x, const JointVector& reference, JointVector& chosen,
-                  std::uint32_t& branch) {
-    const IkRequest request{world_T_arm_base(x.base).inverse() * x.ee, &reference};
-    if (ik->solve(request, solutions, *ik_ws) != Status::kOk || solutions.count == 0)
-      return Safety::kUnreachable;
-    // The path stays on its branch where it can (ur_ik sorts by distance to the seed, so the first of a
-    // branch is its representative nearest the reference); the nearest solution of another branch only
-    // when the path's branch has no solution here.
-    int kept = 0;
-    if (branch != kBranchUnknown) {
-      for (int j = 0; j < solutions.count; ++j) {
-        if (solutions.items[j].branch == branch) {
-          kept = j;
-          break;
-        }
-      }
-    }
-    chosen = solutions.items[kept].q;
-    branch = solutions.items[kept].branch;
-    if (field == nullptr) return Safety::kAllSafe;
-    const Eigen::Isometry3d world_T_chassis = to_isometry(x.base);
-    // getBestCfg (Line 14) compares elbow triangles (Fig. 4): it chooses elbow up or down. Among the safe
-    // branches, those keeping the shoulder and wrist of the path's branch are preferred;
-    // another shoulder or wrist is taken only when no such branch is safe, so the path does not swing the
-    // whole arm around (a pi jump in q1 or q5) for a marginally better aligned elbow.
-    constexpr std::uint32_t kKeep = kBranchShoulderLeft | kBranchWristFlip;
-    const std::uint32_t reference_branch = branch & kKeep;
-    // A point at `distance` from the obstacles keeps its clearance (Table I) beyond its radius.
-    const auto keeps_clearance = [&](const EnvelopePoint& p, double distance) {
-      return distance - p.radius > clearance(p.part);
-    };
-    const auto clear = [&](const EnvelopePoint& p) {
-      return keeps_clearance(p, field->distance(p.position));
-    };
-    // A branch's arm and EE points, the first of them (the arm's base) read first. The true distance
-    // changes by at most the distance travelled (1-Lipschitz) and the field is within a cell of it (the
-    // trilinear blend itself is not 1-Lipschitz within a cell), so when that point is clear of obstacles by
-    // more than the reach of every other point (plus their radii and clearances, plus two cells), all of them
-    // are, and the other points are not read. Not where a point leaves the map, whose outside answers
-    // `outside_distance`.
-    const FieldBounds map = field->bounds();
-    const double slack = 2.0 * map.resolution;
-    const auto arm_clear = [&](const EnvelopeSample& sample) {
-      int first = 0;
-      while (first < sample.count && sample.points[first].part == BodyPart::kBase) ++first;
-      if (first == sample.count) return true;
-      const Eigen::Vector3d& origin = sample.points[first].position;
-      double reach = 0.0;
-      bool inside = true;
-      for (int k = first; k < sample.count; ++k) {
-        const EnvelopePoint& p = sample.points[k];
-        if (p.part == BodyPart::kBase) continue;
-        reach = std::max(reach, (p.position - origin).norm() + p.radius + clearance(p.part));
-        inside = inside && (p.position.array() >= map.min.array()).all() &&
-                 (p.position.array() <= map.max.array()).all();
-      }
-      const double origin_distance = field->distance(origin);
-      if (inside && origin_distance > reach + slack) return true;
-      if (!keeps_clearance(sample.points[first], origin_distance)) return false;
-      for (int k = first + 1; k < sample.count; ++k)
-        if (sample.points[k].part != BodyPart::kBase && !clear(sample.points[k])) return false;
-      return true;
-    };
-    // The chassis' points depend on its pose alone, the same for every branch: read once. A chassis too
-    // close to an obstacle leaves no branch safe.
-    int base_clear = -1;  // not read yet
-    // The safe branches' elbow midlines n_k and their origins (Fig. 4): compared only when some branch is
-    // unsafe.
-    int safe = 0;
-    std::array<int, kMaxIkSolutions> safe_branch{};
-    std::array<Eigen::Vector3d, kMaxIkSolutions> midline, midline_origin;
-    for (int j = 0; j < solutions.count; ++j) {
-      EnvelopeSample sample{points.data(), 0, {}, {}};
-      if (envelope->sample(world_T_chassis, solutions.items[j].q, sample, *envelope_ws) != Status::kOk)
-        continue;
-      if (base_clear < 0) {
-        base_clear = 1;
-        for (int k = 0; k < sample.count && base_clear == 1; ++k)
-          if (sample.points[k].part == BodyPart::kBase && !clear(sample.points[k])) base_clear = 0;
-      }
-      if (base_clear == 0) break;
-      if (!arm_clear(sample)) continue;
-      safe_branch[safe] = j;
-      midline[safe] = sample.elbow_midline;
-      midline_origin[safe] = sample.midline_origin;
-      ++safe;
-    }
-    if (safe == 0) return Safety::kUnsafe;
-    if (safe == solutions.count) return Safety::kAllSafe;
-    int best = -1;
-    bool best_keeps = false;
-    double best_alignment = -std::numeric_limits<double>::infinity();
-    for (int s = 0; s < safe; ++s) {
-      const int j = safe_branch[s];
-      Eigen::Vector3d n_o = Eigen::Vector3d::Zero();
-      field->distance_and_gradient(midline_origin[s], n_o);
-      // cos(delta), both unit vectors. Of equals, the first wins: the one nearest the reference (ur_ik sorts
-      // by distance to the seed).
-      const double alignment = midline[s].dot(n_o);
-      const bool keeps = (solutions.items[j].branch & kKeep) == reference_branch;
-      if ((keeps && !best_keeps) || (keeps == best_keeps && alignment > best_alignment + 1e-9)) {
-        best_alignment = alignment;
-        best = j;
-        best_keeps = keeps;
-      }
-    }
-    chosen = solutions.items[best].q;
-    branch = solutions.items[best].branch;
-    return Safety::kPartlySafe;
-  }
-
-  // Algorithm 1 over the path. The reference of waypoint i is the joint configuration chosen at i - 1 (at 0,
-  // its own): a safe waypoint keeps the branch the path is on, so the joint path changes branch only where
-  // obstacles ask for it (docs/paper_notes.md, item 8: each waypoint is handled and the loop goes on).
-  // Unsafe waypoints are marked for the obstacle terms of Eq. (16)-(17) and stay marked.
-  AvoidanceCounts avoid(Path& path) {
-    AvoidanceCounts counts;
-    JointVector reference = path.front().q;
-    std::uint32_t branch = kBranchUnknown;
-    for (Waypoint& x : path) {
-      JointVector chosen = x.q;
-      switch (classify(x, reference, chosen, branch)) {
-        case Safety::kAllSafe:
-          ++counts.all_safe;
-          break;
-        case Safety::kPartlySafe:
-          ++counts.partly_safe;
-          break;
-        case Safety::kUnsafe:
-          ++counts.unsafe;
-          if (!(x.flags & kWaypointMarked)) ++counts.newly_marked;
-          x.flags |= kWaypointMarked;
-          break;
-        case Safety::kUnreachable:
-          if (counts.unreachable++ == 0) counts.first_unreachable = static_cast<int>(&x - path.data());
-          break;
-      }
-      x.q = chosen;
-      reference = chosen;
-      if (x.flags & kWaypointMarked) ++counts.marked;
-    }
-    return counts;
   }
 
   SolverReport optimise(Path& path, const PlanTask& task, double dt, bool first, PlanResult& result) {
@@ -265,95 +100,6 @@ struct Planner::Impl {
       result.terms[t].waypoints = counts[t];
     }
     return report;
-  }
-
-  // Times each segment at the slowest of: the base at v_max, its yaw at omega_max, the EE at ee_v_max and
-  // ee_omega_max, every joint at its URDF speed limit (docs/paper_notes.md, item 14), and, between two of
-  // the task's waypoints, the nominal step / v_max the optimisation assumed (Eq. 9). Where the optimum brings
-  // the base waypoints closer (the base slows while the EE is held, Eq. 13), the window keeps its duration
-  // instead of shrinking with the base's steps. Waypoints Algorithm 2 inserted take only the speed limits:
-  // they subdivide one nominal step. Then limit_accelerations.
-  void time_path(Path& path, const PlanTask& task, double dt_nominal, const RobotState& entry,
-                 bool first_nominal) const {
-    const JointVector& limits = model.velocity_limits();
-    std::vector<double> dt(path.size() - 1);
-    for (std::size_t i = 1; i < path.size(); ++i) {
-      const Waypoint& a = path[i - 1];
-      const Waypoint& b = path[i];
-      const bool nominal =
-          !(a.flags & kWaypointInserted) && !(b.flags & kWaypointInserted) && (i > 1 || first_nominal);
-      double d = nominal ? dt_nominal : 1e-6;
-      d = std::max(d, std::hypot(b.base.x - a.base.x, b.base.y - a.base.y) / task.v_max);
-      d = std::max(d, std::abs(wrap_angle(b.base.yaw - a.base.yaw)) / task.omega_max);
-      d = std::max(d, (b.ee.translation() - a.ee.translation()).norm() / task.ee_v_max);
-      d = std::max(d, rotation_angle(a.ee.linear(), b.ee.linear()) / task.ee_omega_max);
-      for (int j = 0; j < model.dof(); ++j)
-        if (limits[j] > 0.0) d = std::max(d, std::abs(b.q[j] - a.q[j]) / limits[j]);
-      dt[i - 1] = d;
-    }
-    limit_accelerations(path, task, entry, dt);
-    path.front().t = 0.0;
-    for (std::size_t i = 1; i < path.size(); ++i) path[i].t = path[i - 1].t + dt[i - 1];
-  }
-
-  // The speed limits alone leave the velocity free to jump between segments: the EE would reach a fixed-pose
-  // window at full speed and stop there within one waypoint, which no plant follows (the closed loop then
-  // misses the window). Between two segments (and from rest at the start, to rest at the end) the change of
-  // the EE's and of the base's velocity vector must stay within ee_a_max and base_a_max over the time
-  // between the segments' midpoints. A pair that asks for more has both its durations stretched by
-  // sqrt(excess), which brings that pair exactly to its limit (the change shrinks and its allowance grows
-  // by the same factor); sweeps repeat until no pair exceeds. Only ever slowing down, it keeps every speed
-  // limit and every window's duration. Before the path the robot moves at `entry`'s velocities (a replan
-  // of a running robot; zero for a plan), after it it rests. For the entry pair only the first segment
-  // stretches, and only where that shrinks the change (with a moving entry the stretch is no longer exact,
-  // and the pair takes a few sweeps).
-  static void limit_accelerations(const Path& path, const PlanTask& task, const RobotState& entry,
-                                  std::vector<double>& dt) {
-    const int segments = static_cast<int>(dt.size());
-    // Velocities of segment k at duration d; k = -1 is the entry, k = segments the rest after the path.
-    const auto ee_velocity = [&](int k, double d) -> Eigen::Vector3d {
-      if (k < 0) return entry.ee_velocity;
-      if (k >= segments) return Eigen::Vector3d::Zero();
-      return (path[k + 1].ee.translation() - path[k].ee.translation()) * (1.0 / d);
-    };
-    const auto base_velocity = [&](int k, double d) -> Eigen::Vector2d {
-      if (k < 0) return entry.base_velocity;
-      if (k >= segments) return Eigen::Vector2d::Zero();
-      return Eigen::Vector2d(path[k + 1].base.x - path[k].base.x, path[k + 1].base.y - path[k].base.y) *
-             (1.0 / d);
-    };
-    const auto duration = [&](int k) { return k < 0 || k >= segments ? 0.0 : dt[k]; };
-    // The pair's velocity changes, EE and base (m/s).
-    const auto changes = [&](int k, double d0, double d1) {
-      return std::pair((ee_velocity(k + 1, d1) - ee_velocity(k, d0)).norm(),
-                       (base_velocity(k + 1, d1) - base_velocity(k, d0)).norm());
-    };
-    constexpr int kMaxSweeps = 1000;
-    for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
-      bool stretched = false;
-      for (int k = -1; k < segments; ++k) {  // the pair of segments k, k + 1
-        const double d0 = duration(k), d1 = duration(k + 1);
-        const double between = 0.5 * (d0 + d1);
-        const auto [ee_change, base_change] = changes(k, d0, d1);
-        const double excess =
-            std::max(ee_change / (task.ee_a_max * between), base_change / (task.base_a_max * between));
-        if (!(excess > 1.0 + 1e-9)) continue;
-        const double stretch = std::sqrt(excess);
-        // Entering faster than the first segment goes, slowing it would only widen the gap: the pair is
-        // left over its limit, the path starts at the segment's speed and the controllers brake within the
-        // robot's own limits.
-        if (k < 0) {
-          const auto [ee_after, base_after] = changes(k, d0, d1 * stretch);
-          if (!(std::max(ee_after / task.ee_a_max, base_after / task.base_a_max) <
-                std::max(ee_change / task.ee_a_max, base_change / task.base_a_max)))
-            continue;
-        }
-        if (k >= 0) dt[k] *= stretch;
-        if (k + 1 < segments) dt[k + 1] *= stretch;
-        stretched = true;
-      }
-      if (!stretched) return;
-    }
   }
 
   void check(PlanResult& r, const PlanTask& task) const {
@@ -442,7 +188,7 @@ struct Planner::Impl {
     Path& path = r.path;
     for (int round = 0;; ++round) {
       auto t0 = Clock::now();
-      r.avoidance = avoid(path);
+      r.avoidance = avoidance->avoid(path);
       r.times.avoidance += seconds_since(t0);
       // Another round only when Algorithm 1 marked new waypoints: with the same marks the problem is the one
       // just solved, and solving it again from its optimum changes nothing.
@@ -458,7 +204,7 @@ struct Planner::Impl {
     if (interpolator != nullptr) r.interpolation = interpolator->interpolate(path);
     r.times.interpolation = seconds_since(t0);
     t0 = Clock::now();
-    time_path(path, task, r.dt_nominal, entry, first_nominal);
+    time_path(path, task, model.velocity_limits(), r.dt_nominal, entry, first_nominal);
     r.times.timing = seconds_since(t0);
     t0 = Clock::now();
     if (validate && validator != nullptr) {
@@ -554,7 +300,7 @@ struct Planner::Impl {
 Path Planner::task_path(const PlanTask& task) const {
   impl_->check_task(task);
   Path path = impl_->initial_path(task);
-  impl_->time_path(path, task, task.step / task.v_max, RobotState{}, true);
+  time_path(path, task, impl_->model.velocity_limits(), task.step / task.v_max, RobotState{}, true);
   return path;
 }
 
