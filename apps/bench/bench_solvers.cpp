@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "emma/kernel/math/so3.hpp"
 #include "emma/kernel/path_problem.hpp"
 #include "emma/kernel/robot.hpp"
 #include "path_problems.hpp"
@@ -207,10 +208,9 @@ class WaypointManifold final : public ceres::Manifold {
   bool Minus(const double* y, const double* x, double* y_minus_x) const override {
     double full[kWaypointTangentDim];
     for (int c = 0; c < 3; ++c) full[c] = y[c] - x[c];
-    const Eigen::AngleAxisd log(Eigen::Map<const Eigen::Matrix3d>(y + kRotation) *
-                                Eigen::Map<const Eigen::Matrix3d>(x + kRotation).transpose());
     Eigen::Map<Eigen::Vector3d> rotation(full + 3);
-    rotation = log.angle() * log.axis();
+    rotation = emma::so3::log(Eigen::Map<const Eigen::Matrix3d>(y + kRotation) *
+                              Eigen::Map<const Eigen::Matrix3d>(x + kRotation).transpose());
     for (int c = 0; c < 3; ++c) full[6 + c] = y[kBase + c] - x[kBase + c];
     for (std::size_t k = 0; k < free_.size(); ++k) y_minus_x[k] = full[free_[k]];
     return true;

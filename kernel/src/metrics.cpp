@@ -5,13 +5,10 @@
 
 #include <fmt/format.h>
 
+#include "emma/kernel/math/so3.hpp"
+
 namespace emma {
 namespace {
-
-Eigen::Vector3d log_rotation(const Eigen::Matrix3d& r) {
-  const Eigen::AngleAxisd a(r);
-  return a.angle() * a.axis();
-}
 
 // Vector standard deviation: sqrt of the mean squared distance to the mean.
 double vector_std(const std::vector<Eigen::Vector3d>& x) {
@@ -72,7 +69,7 @@ RunMetrics compute_metrics(const RunResult& run, const ExecutionSettings& settin
   double sum = 0.0, sum2 = 0.0, sum_angle = 0.0;
   for (const RunSample& x : s) {
     const double e = (x.ee.translation() - x.ee_reference.translation()).norm();
-    const double angle = Eigen::AngleAxisd(x.ee_reference.linear().transpose() * x.ee.linear()).angle();
+    const double angle = so3::angle(x.ee_reference.linear().transpose() * x.ee.linear());
     sum += e;
     sum2 += e * e;
     sum_angle += angle;
@@ -117,7 +114,7 @@ RunMetrics compute_metrics(const RunResult& run, const ExecutionSettings& settin
     m.signal_t.push_back(s[0].t + (static_cast<double>(k * window) + 0.5 * (window - 1)) * dt);  // its centre
     m.signal_speed.push_back(v.norm());
     m.signal_acceleration.push_back(a.norm());
-    angular_velocity.push_back(log_rotation(r[k + 1] * r[k - 1].transpose()) / (2.0 * h));
+    angular_velocity.push_back(so3::log(r[k + 1] * r[k - 1].transpose()) / (2.0 * h));
     const double speed = v.norm();
     v_sum += speed;
     a_sum += a.norm();

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "emma/kernel/math/so3.hpp"
+
 namespace emma {
 
 namespace {
@@ -109,29 +111,12 @@ void PathProblem::restore_state() {
   }
 }
 
-Eigen::Vector3d so3_left_jacobian_transpose_times(const Eigen::Vector3d& phi, const Eigen::Vector3d& g) {
-  // J_l(phi) = I + (1 - cos a)/a^2 [phi]x + (a - sin a)/a^3 [phi]x^2, a = |phi|; series below 1e-4 rad.
-  const double a2 = phi.squaredNorm();
-  double c1, c2;
-  if (a2 < 1e-8) {
-    c1 = 0.5 - a2 / 24.0;
-    c2 = 1.0 / 6.0 - a2 / 120.0;
-  } else {
-    const double a = std::sqrt(a2);
-    c1 = (1.0 - std::cos(a)) / a2;
-    c2 = (a - std::sin(a)) / (a2 * a);
-  }
-  // [phi]x^T = -[phi]x, ([phi]x^2)^T = [phi]x^2.
-  const Eigen::Vector3d pg = phi.cross(g);
-  return g - c1 * pg + c2 * phi.cross(pg);
-}
-
 void PathProblem::chart_gradient(const double* delta, double* gradient) const {
   // Only the EE rotation (components 3..5) is not additive: R = Exp(delta_r) R0 (emma::retract).
   for (std::size_t i = 0; i < path_.size(); ++i) {
     const Eigen::Map<const Eigen::Vector3d> phi(delta + i * kDim + 3);
     Eigen::Map<Eigen::Vector3d> g(gradient + i * kDim + 3);
-    g = so3_left_jacobian_transpose_times(phi, g);
+    g = so3::left_jacobian_transpose_times(phi, g);
   }
 }
 

@@ -13,6 +13,7 @@
 #include "emma/constraint.hpp"
 #include "emma/distance_field.hpp"
 #include "emma/ik_solver.hpp"
+#include "emma/kernel/math/so3.hpp"
 #include "emma/kernel/path_problem.hpp"
 
 namespace emma {
@@ -26,7 +27,7 @@ double seconds_since(Clock::time_point start) {
 }
 
 double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  return Eigen::AngleAxisd(a.transpose() * b).angle();
+  return so3::angle(a.transpose() * b);
 }
 
 enum class Safety { kAllSafe, kPartlySafe, kUnsafe, kUnreachable };

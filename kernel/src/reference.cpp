@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "emma/kernel/math/so3.hpp"
+
 namespace emma {
 
 void ReferenceCursor::sample(const PathView& path, double t, ReferenceSample& out) noexcept {
@@ -33,11 +35,12 @@ void ReferenceCursor::sample(const PathView& path, double t, ReferenceSample& ou
   const double rate = dt > 0.0 ? 1.0 / dt : 0.0;
 
   const Eigen::Quaterniond qa(a.ee.linear()), qb(b.ee.linear());
-  const Eigen::AngleAxisd relative(b.ee.linear() * a.ee.linear().transpose());  // world-frame rotation a -> b
+  const so3::AngleAxis relative =
+      so3::log_angle_axis(b.ee.linear() * a.ee.linear().transpose());  // world-frame rotation a -> b
   out.ee.linear() = qa.slerp(u, qb).toRotationMatrix();
   out.ee.translation() = a.ee.translation() + u * (b.ee.translation() - a.ee.translation());
   out.ee_twist.head<3>() = rate * (b.ee.translation() - a.ee.translation());
-  out.ee_twist.tail<3>() = rate * relative.angle() * relative.axis();
+  out.ee_twist.tail<3>() = rate * relative.angle * relative.axis;
 
   const double dyaw = wrap_angle(b.base.yaw - a.base.yaw);
   out.base = Pose2{a.base.x + u * (b.base.x - a.base.x), a.base.y + u * (b.base.y - a.base.y),

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "emma/ik_solver.hpp"
+#include "emma/kernel/math/so3.hpp"
 #include "emma/kernel/robot_model.hpp"
 #include "emma/plugin_export.hpp"
 
@@ -28,8 +29,7 @@ using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColM
 Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& target, const Eigen::Isometry3d& fk) {
   Eigen::Matrix<double, 6, 1> e;
   e.head<3>() = target.translation() - fk.translation();
-  const Eigen::AngleAxisd r(target.linear() * fk.linear().transpose());
-  e.tail<3>() = r.angle() * r.axis();
+  e.tail<3>() = so3::log(target.linear() * fk.linear().transpose());
   return e;
 }
 

@@ -1,9 +1,10 @@
-// Shared pieces of the EMMa costs: the arm's shoulder point from the base pose, and SO(3) log and its
-// Jacobian.
+// Shared pieces of the EMMa costs: the arm's shoulder point from the base pose, and the SO(3) functions
+// (emma::so3) the orientation terms use.
 #pragma once
 
 #include <cmath>
 
+#include "emma/kernel/math/so3.hpp"
 #include "emma/kernel/robot_model.hpp"
 #include "emma/path.hpp"
 
@@ -25,29 +26,6 @@ inline Eigen::Vector2d shoulder_xy(const Shoulder& s, const Pose2& base, Eigen::
     *d_yaw = Eigen::Vector2d(-sn * s.offset.x() - c * s.offset.y(), c * s.offset.x() - sn * s.offset.y());
   return Eigen::Vector2d(base.x + c * s.offset.x() - sn * s.offset.y(),
                          base.y + sn * s.offset.x() + c * s.offset.y());
-}
-
-inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-// Rotation vector of r (|result| <= pi).
-inline Eigen::Vector3d so3_log(const Eigen::Matrix3d& r) {
-  const Eigen::AngleAxisd aa(r);
-  return aa.angle() * aa.axis();
-}
-
-// Inverse of the left Jacobian of SO(3) at phi: Log(Exp(d) Exp(phi)) = phi + J_l^-1(phi) d + O(d^2), and
-// Log(Exp(phi) Exp(d)) = phi + J_l^-1(-phi) d (the right Jacobian inverse).
-inline Eigen::Matrix3d so3_left_jacobian_inverse(const Eigen::Vector3d& phi) {
-  const double theta = phi.norm();
-  const Eigen::Matrix3d w = skew(phi);
-  if (theta < 1e-6) return Eigen::Matrix3d::Identity() - 0.5 * w + w * w / 12.0;
-  const double half = 0.5 * theta;
-  const double coefficient = (1.0 - half * std::cos(half) / std::sin(half)) / (theta * theta);
-  return Eigen::Matrix3d::Identity() - 0.5 * w + coefficient * w * w;
 }
 
 }  // namespace emma::costs

@@ -14,8 +14,8 @@ Status EeAcceleration::evaluate(const CostInput& in, double* r, double* const* j
   const Waypoint& c = *in.stencil[2];
   const double scale = 1.0 / (2.0 * in.dt * in.dt);
   const Eigen::Vector3d p = (c.ee.translation() - 2.0 * b.ee.translation() + a.ee.translation()) * scale;
-  const Eigen::Vector3d forward = so3_log(c.ee.linear() * b.ee.linear().transpose());   // phi+
-  const Eigen::Vector3d backward = so3_log(b.ee.linear() * a.ee.linear().transpose());  // phi-
+  const Eigen::Vector3d forward = so3::log(c.ee.linear() * b.ee.linear().transpose());   // phi+
+  const Eigen::Vector3d backward = so3::log(b.ee.linear() * a.ee.linear().transpose());  // phi-
   const Eigen::Vector3d w = (forward - backward) * scale;
   for (int k = 0; k < 3; ++k) {
     r[k] = p[k];
@@ -24,9 +24,9 @@ Status EeAcceleration::evaluate(const CostInput& in, double* r, double* const* j
   if (jacobians == nullptr) return Status::kOk;
   const double position_weight[3] = {scale, -2.0 * scale, scale};
   Eigen::Matrix3d rotation_block[3];
-  rotation_block[0] = so3_left_jacobian_inverse(-backward) * scale;  // x_{i-1}
-  rotation_block[1] = (-so3_left_jacobian_inverse(-forward) - so3_left_jacobian_inverse(backward)) * scale;
-  rotation_block[2] = so3_left_jacobian_inverse(forward) * scale;  // x_{i+1}
+  rotation_block[0] = so3::right_jacobian_inverse(backward) * scale;  // x_{i-1}
+  rotation_block[1] = (-so3::right_jacobian_inverse(forward) - so3::left_jacobian_inverse(backward)) * scale;
+  rotation_block[2] = so3::left_jacobian_inverse(forward) * scale;  // x_{i+1}
   for (int s = 0; s < 3; ++s) {
     double* j = jacobians[s];
     if (j == nullptr) continue;

@@ -41,6 +41,7 @@
 #include "emma/controller.hpp"
 #include "emma/distance_field.hpp"
 #include "emma/kernel/dense_qp.hpp"
+#include "emma/kernel/math/so3.hpp"
 #include "emma/kernel/reference.hpp"
 #include "emma/kernel/robot_model.hpp"
 #include "emma/plugin_export.hpp"
@@ -414,9 +415,10 @@ class Gp final : public Controller {
     const bool last = k == horizon_;
     const double sp = std::sqrt((w_position_ + (last ? w_final_position_ : 0.0)) * factor);
     const double so = std::sqrt((w_orientation_ + (last ? w_final_orientation_ : 0.0)) * factor);
-    const Eigen::AngleAxisd rotation_error(world_T_ee.linear() * r.ee.linear().transpose());
+    const so3::AngleAxis rotation_error =
+        so3::log_angle_axis(world_T_ee.linear() * r.ee.linear().transpose());
     w.residual.head<3>() = sp * (world_T_ee.translation() - r.ee.translation());
-    w.residual.segment<3>(3) = so * rotation_error.angle() * rotation_error.axis();
+    w.residual.segment<3>(3) = so * rotation_error.angle * rotation_error.axis;
     rows.topLeftCorner(3, columns) *= sp;
     rows.block(3, 0, 3, columns) *= so;
     // The chassis towards the reference's base path, the joints towards its joint path.

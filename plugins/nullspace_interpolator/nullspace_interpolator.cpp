@@ -39,6 +39,7 @@
 #include <stdexcept>
 
 #include "emma/interpolator.hpp"
+#include "emma/kernel/math/so3.hpp"
 #include "emma/kernel/robot_model.hpp"
 #include "emma/plugin_export.hpp"
 #include "nullspace_projection.hpp"
@@ -187,7 +188,7 @@ class NullspaceInterpolator final : public Interpolator {
                       std::vector<double>& out_norms, InterpolationReport& report) const {
     const int n = steps_;
     // Line 4, in SE(3): position linear, rotation R_a Exp(s Log(R_a^T R_b)).
-    const Eigen::AngleAxisd relative(a.ee.linear().transpose() * b.ee.linear());
+    const so3::AngleAxis relative = so3::log_angle_axis(a.ee.linear().transpose() * b.ee.linear());
     const std::uint8_t flags = kWaypointInserted | (a.flags & b.flags & kWaypointFixed);
 
     JointVector q = a.q;
@@ -202,8 +203,7 @@ class NullspaceInterpolator final : public Interpolator {
     for (int k = 1; k <= n; ++k) {
       const double s = static_cast<double>(k) / (n + 1);
       Waypoint w;
-      w.ee.linear() =
-          a.ee.linear() * Eigen::AngleAxisd(s * relative.angle(), relative.axis()).toRotationMatrix();
+      w.ee.linear() = a.ee.linear() * so3::exp(so3::AngleAxis{s * relative.angle, relative.axis});
       w.ee.translation() = (1.0 - s) * a.ee.translation() + s * b.ee.translation();
       w.t = (1.0 - s) * a.t + s * b.t;
       w.flags = flags;

@@ -42,6 +42,7 @@
 #include "emma/controller.hpp"
 #include "emma/distance_field.hpp"
 #include "emma/kernel/dense_qp.hpp"
+#include "emma/kernel/math/so3.hpp"
 #include "emma/kernel/reference.hpp"
 #include "emma/kernel/robot_model.hpp"
 #include "emma/plugin_export.hpp"
@@ -230,9 +231,10 @@ class Redyn final : public Controller {
     // The EE servo: nu = twist_ref + K [position error; rotation vector of R_ref R'].
     const Eigen::Vector3d position_error = r.ee.translation() - world_T_ee.translation();
     if (!(position_error.norm() <= max_error_)) return Status::kDiverged;
-    const Eigen::AngleAxisd rotation_error(r.ee.linear() * world_T_ee.linear().transpose());
+    const so3::AngleAxis rotation_error =
+        so3::log_angle_axis(r.ee.linear() * world_T_ee.linear().transpose());
     Twist nu;
-    nu << k_p_ * position_error, k_r_ * rotation_error.angle() * rotation_error.axis();
+    nu << k_p_ * position_error, k_r_ * rotation_error.angle * rotation_error.axis;
     if (feedforward_) nu += r.ee_twist;
 
     // Cost: W + S J'J, c - S J' nu (the slack eliminated); with error_scaling Haviland's S = 1/e and the

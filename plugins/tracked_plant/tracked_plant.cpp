@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "emma/kernel/math/so3.hpp"
 #include "emma/kernel/robot_model.hpp"
 #include "emma/kernel/world.hpp"
 #include "emma/plant.hpp"
@@ -190,20 +191,6 @@ class PlantWorkspace final : public Workspace {
   std::size_t head = 0;
   PlantMeasurement measurement;
 };
-
-// log of a rotation matrix as a rotation vector (rad), accurate for the small per-step rotations.
-Eigen::Vector3d rotation_log(const Eigen::Matrix3d& r) noexcept {
-  const Eigen::Quaterniond quaternion(r);
-  double w = quaternion.w();
-  Eigen::Vector3d v = quaternion.vec();
-  if (w < 0.0) {
-    w = -w;
-    v = -v;
-  }
-  const double n = v.norm();
-  if (n < 1e-12) return 2.0 * v;
-  return (2.0 * std::atan2(n, w) / n) * v;
-}
 
 // A first-order lag step x -> target (alpha = 1 - exp(-dt / tau), exact for a target held over the step),
 // its change clipped to +-max_delta (the acceleration limit times dt).
@@ -370,7 +357,7 @@ class TrackedPlant final : public Plant {
     // World-frame twist of the chassis origin, differenced from the poses so it agrees with them (z, roll
     // and pitch rates included).
     ws.twist.head<3>() = (ws.pose.translation() - previous.translation()) / dt_;
-    ws.twist.tail<3>() = rotation_log(ws.pose.linear() * previous.linear().transpose()) / dt_;
+    ws.twist.tail<3>() = so3::log(ws.pose.linear() * previous.linear().transpose()) / dt_;
 
     // Arm servos, on the command of command_delay_steps ago.
     ws.command_head = (ws.command_head + 1) % ws.commands.size();
@@ -521,8 +508,7 @@ class TrackedPlant final : public Plant {
       const Eigen::Vector3d e =
           mocap_angle_noise_ * Eigen::Vector3d(random.normal(), random.normal(), random.normal());
       const double angle = e.norm();
-      if (angle > 0.0)
-        m.world_T_chassis.linear() = Eigen::AngleAxisd(angle, e / angle).toRotationMatrix() * seen.linear();
+      if (angle > 0.0) m.world_T_chassis.linear() = so3::exp(e) * seen.linear();
     }
     // The IMU/odometry twist: current (no latency), with its own noise.
     m.has_twist = imu_twist_;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "emma/ik_solver.hpp"
+#include "emma/kernel/math/so3.hpp"
 #include "emma/kernel/robot_model.hpp"
 #include "emma/plugin_export.hpp"
 #include "ur_kinematics.hpp"
@@ -143,8 +144,7 @@ class UrIk final : public IkSolver {
       ur::forward_jacobian(dh_, q, fk, jacobian);
       Eigen::Matrix<double, 6, 1> error;
       error.head<3>() = target.translation() - fk.translation();
-      const Eigen::AngleAxisd rotation(target.linear() * fk.linear().transpose());
-      error.tail<3>() = rotation.angle() * rotation.axis();
+      error.tail<3>() = so3::log(target.linear() * fk.linear().transpose());
       const Eigen::Matrix<double, 6, 1> step = jacobian.fullPivLu().solve(error);
       if (!step.allFinite()) return false;
       for (int i = 0; i < 6; ++i) q[i] += step[i];

@@ -73,8 +73,4 @@ class EMMA_API PathProblem final : public LeastSquaresProblem {
   std::vector<double> jacobian_scratch_;  // stencil blocks as the Cost contract lays them out
 };
 
-// J_l(phi)^T g for the SO(3) left Jacobian: Exp(phi + d) = Exp(J_l(phi) d) Exp(phi) to first order.
-EMMA_API Eigen::Vector3d so3_left_jacobian_transpose_times(const Eigen::Vector3d& phi,
-                                                           const Eigen::Vector3d& g);
-
 }  // namespace emma
