@@ -4,10 +4,12 @@
 #include <cmath>
 #include <utility>
 
+#include "emma/kernel/math/so3.hpp"
+
 namespace emma {
 
 double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  return Eigen::AngleAxisd(a.transpose() * b).angle();
+  return so3::angle(a.transpose() * b);
 }
 
 namespace {
