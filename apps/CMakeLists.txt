@@ -7,7 +7,7 @@ add_library(emma_plot STATIC emma/plot.cpp emma/png.cpp)
 target_include_directories(emma_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/emma)
 target_link_libraries(emma_plot PUBLIC emma_kernel PRIVATE emma_warnings ZLIB::ZLIB)
 
-add_executable(emma emma/main.cpp emma/cmd_info.cpp emma/cmd_fk.cpp emma/cmd_ik.cpp emma/cmd_world.cpp emma/cmd_plan.cpp emma/cmd_run.cpp emma/cmd_eval.cpp emma/eval_tables.cpp emma/reproduction.cpp emma/set_option.cpp emma/run_outputs.cpp emma/figures.cpp emma/json_output.cpp)
+add_executable(emma emma/main.cpp emma/cmd_info.cpp emma/cmd_fk.cpp emma/cmd_ik.cpp emma/cmd_world.cpp emma/cmd_plan.cpp emma/cmd_run.cpp emma/cmd_eval.cpp emma/eval_tables.cpp emma/reproduction.cpp emma/set_option.cpp emma/cli_checks.cpp emma/run_outputs.cpp emma/figures.cpp emma/json_output.cpp)
 target_link_libraries(emma PRIVATE emma_kernel emma_plot emma_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 # `emma eval --suite NAME` finds the shipped suites here when NAME is not a file.
 target_compile_definitions(emma PRIVATE EMMA_SUITES_DIR="${PROJECT_SOURCE_DIR}/scenarios/suites")

@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "emma/kernel/errors.hpp"
 #include "emma/kernel/files.hpp"
@@ -258,7 +259,7 @@ void run_eval(const EvalOptions& o) {
   // Read before the runs, so a bad file stops the suite before minutes of work.
   std::optional<PaperValues> paper;
   if (!suite.paper_values.empty()) paper = load_paper_values(suite.paper_values);
-  std::filesystem::create_directories(o.output);
+  create_output_folder("-o", o.output);
   Progress progress(run_count(prepared));
   std::vector<Outcome> runs;
   for (const Prepared& p : prepared) run_prepared(p, o.output, progress, runs);

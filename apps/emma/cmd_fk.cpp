@@ -1,6 +1,5 @@
 // emma fk MANIFEST --q q1..qn [--base x y yaw] [--link NAME]: a link's pose (default the EE) as JSON.
-#include <cmath>
-
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "emma/kernel/errors.hpp"
 #include "emma/kernel/robot.hpp"
@@ -25,9 +24,6 @@ void run_fk(const FkOptions& o) {
   }
   JointVector q(m.dof());
   for (int i = 0; i < m.dof(); ++i) q[i] = o.q[i];
-  for (int i = 0; i < m.dof(); ++i) {
-    if (!std::isfinite(q[i])) throw Error("--q value " + std::to_string(i + 1) + " is not finite");
-  }
   if (const int bad = m.first_limit_violation(q); bad >= 0) {
     const JointInfo& j = m.chain_joints()[bad];
     throw Error("joint " + std::to_string(bad + 1) + " '" + j.name + "' = " + std::to_string(q[bad]) +
@@ -57,8 +53,13 @@ void add_fk_command(CLI::App& app) {
       app.add_subcommand("fk", "Forward kinematics: print a link's world pose (default the EE) as JSON");
   auto o = std::make_shared<FkOptions>();
   cmd->add_option("MANIFEST", o->manifest, "robot manifest (YAML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--q", o->q, "arm joint angles q1..qn, rad")->required()->expected(1, kMaxDof);
-  cmd->add_option("--base", o->base, "planar chassis pose x y yaw (m, m, rad); default 0 0 0")->expected(3);
+  cmd->add_option("--q", o->q, "arm joint angles q1..qn, rad")
+      ->required()
+      ->expected(1, kMaxDof)
+      ->check(finite_number());
+  cmd->add_option("--base", o->base, "planar chassis pose x y yaw (m, m, rad); default 0 0 0")
+      ->expected(3)
+      ->check(finite_number());
   cmd->add_option("--link", o->link, "any link of the URDF (default: the manifest's ee_link)");
   cmd->callback([o] { run_fk(*o); });
 }

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "emma/ik_solver.hpp"
 #include "emma/kernel/errors.hpp"
@@ -142,6 +143,7 @@ std::vector<std::array<double, 9>> read_poses(const std::string& path) {
 
 int run_batch(const Robot& robot, const IkOptions& o) {
   if (o.output.empty()) throw Error("--poses needs -o OUT.csv");
+  create_output_folder("-o", folder_of(o.output));
   const auto rows = read_poses(o.poses_file);
   Solver solver(robot, o);
   int solved = 0;
@@ -185,7 +187,8 @@ void add_ik_command(CLI::App& app) {
   cmd->add_option("MANIFEST", o->manifest, "robot manifest (YAML)")->required()->check(CLI::ExistingFile);
   auto* pose =
       cmd->add_option("--pose", o->pose, "EE pose in the world: x y z (m) roll pitch yaw (rad, URDF rpy)")
-          ->expected(6);
+          ->expected(6)
+          ->check(finite_number());
   auto* poses =
       cmd->add_option("--poses", o->poses_file,
                       "CSV of poses: x,y,z,roll,pitch,yaw[,base_x,base_y,base_yaw], one per row, header "
@@ -193,9 +196,11 @@ void add_ik_command(CLI::App& app) {
           ->check(CLI::ExistingFile);
   pose->excludes(poses);
   cmd->add_option("--base", o->base, "planar chassis pose x y yaw (m, m, rad) for --pose; default 0 0 0")
-      ->expected(3);
+      ->expected(3)
+      ->check(finite_number());
   cmd->add_option("--seed", o->seed, "joint values (rad) to sort solutions by / start iterative solvers from")
-      ->expected(1, kMaxDof);
+      ->expected(1, kMaxDof)
+      ->check(finite_number());
   cmd->add_option("--solver", o->solver, "ik_solver instance of the manifest (default: the first one)");
   cmd->add_option("-o,--output", o->output, "CSV written for --poses (complete or not at all)");
   cmd->callback([o, pose, poses] {

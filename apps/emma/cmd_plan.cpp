@@ -2,11 +2,11 @@
 // path), DIR/initial_path.csv (the task's initial path, for comparison) and DIR/plan.json (parameters,
 // stage timings, solver report, per-term costs, constraint checks, FCL clearances). Exit code 0 when the
 // plan is feasible, 5 when it is not (the best path found is still written, and what is violated is said).
-#include <filesystem>
 #include <iostream>
 
 #include <fmt/format.h>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "emma/kernel/errors.hpp"
 #include "emma/kernel/files.hpp"
@@ -149,10 +149,10 @@ void run_plan(const PlanOptions& o) {
   PlanTask task = *scenario.task;
   if (!o.solver.empty()) task.solver = o.solver;
   const std::unique_ptr<Robot> robot = load_robot(scenario);
+  create_output_folder("-o", o.output);  // before the plan, not after it
   Planner planner(*robot);
   std::cerr << fmt::format("emma plan: {} waypoints on {}...\n", task.base_path.size(), scenario.name);
   const PlanResult r = planner.plan(task);
-  std::filesystem::create_directories(o.output);
   write_path_csv(o.output + "/initial_path.csv", r.initial_path);
   write_path_csv(o.output + "/optimised_path.csv", r.optimised_path);
   write_path_csv(o.output + "/path.csv", r.path);

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "emma/kernel/errors.hpp"
 #include "emma/kernel/files.hpp"
@@ -61,7 +62,7 @@ void run_run(const RunOptions& o) {
   }
   std::unique_ptr<Robot> robot = load_robot(scenario);
   check_execution(settings, *robot);  // before any planning or running
-  std::filesystem::create_directories(o.output);
+  create_output_folder("-o", o.output);
 
   Path reference;
   std::optional<Planner> planner;  // plans the task, and replans during the runs
@@ -171,6 +172,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--replan-drift", o->replan_drift,
                   "m: replan when the chassis is this far from its reference (0: never); in place of the "
                   "scenario's execution.replan_drift_m")
+      ->check(finite_number())
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--reference", o->reference,
                   "what the controllers track: plan (EMMa's planned path) or task (the task alone: initial "

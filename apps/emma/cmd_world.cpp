@@ -2,9 +2,11 @@
 // OctoMap, and slices through its signed distance field.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include <fmt/format.h>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "emma/distance_field.hpp"
 #include "emma/kernel/errors.hpp"
@@ -24,8 +26,8 @@ struct WorldOptions {
   std::string field;
 };
 
-// "z=0.5" -> axis 2, value 0.5.
-void parse_slice(const std::string& text, int& axis, double& value) {
+// "z=0.5" -> axis 2, value 0.5; false for anything else (a non-finite VALUE too).
+bool parse_slice(const std::string& text, int& axis, double& value) {
   const std::size_t eq = text.find('=');
   const std::string name = text.substr(0, eq);
   axis = name == "x" ? 0 : name == "y" ? 1 : name == "z" ? 2 : -1;
@@ -35,9 +37,8 @@ void parse_slice(const std::string& text, int& axis, double& value) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (eq == std::string::npos || axis < 0 || used == 0 || used != text.size() - eq - 1) {
-    throw Error("--slice '" + text + "': expected x=VALUE, y=VALUE or z=VALUE (m)");
-  }
+  return eq != std::string::npos && axis >= 0 && used > 0 && used == text.size() - eq - 1 &&
+         std::isfinite(value);
 }
 
 void write_slice(const World& world, const DistanceField& field, int axis, double value,
@@ -94,6 +95,10 @@ void write_slice(const World& world, const DistanceField& field, int axis, doubl
 void run_world(const WorldOptions& o) {
   const Scenario scenario = load_scenario(o.scenario);
   if (!scenario.world) throw Error(o.scenario + " has no world section");
+  if (!o.slice.empty() && o.output.empty()) throw Error("--slice needs -o FILE.png or FILE.csv");
+  // Before the distance field is built: a bad path fails at once.
+  if (!o.save.empty()) create_output_folder("--save", folder_of(o.save));
+  if (!o.output.empty()) create_output_folder("-o", folder_of(o.output));
   const World& world = *scenario.world;
   const auto start = std::chrono::steady_clock::now();
   const std::unique_ptr<Robot> robot = load_robot(scenario);  // builds the distance field
@@ -118,10 +123,9 @@ void run_world(const WorldOptions& o) {
     fmt::print("saved      {}\n", o.save);
   }
   if (!o.slice.empty()) {
-    if (o.output.empty()) throw Error("--slice needs -o FILE.png or FILE.csv");
     int axis = 2;
     double value = 0.0;
-    parse_slice(o.slice, axis, value);
+    parse_slice(o.slice, axis, value);  // checked by the option
     write_slice(world, pick_instance<DistanceField>(*robot, o.field, "--field"), axis, value, o.output);
     fmt::print("slice      {} written to {}\n", o.slice, o.output);
   }
@@ -136,10 +140,20 @@ void add_world_command(CLI::App& app) {
   cmd->add_option("SCENARIO", o->scenario, "scenario (YAML) with a world section")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--save", o->save, "write the occupancy as an OctoMap (.bt binary or .ot)");
-  cmd->add_option("--slice", o->slice, "plane through the distance field: x=VALUE, y=VALUE or z=VALUE (m)");
-  cmd->add_option("-o,--output", o->output,
-                  "slice file: .png (colour map) or .csv (coordinates, distance m)");
+  cmd->add_option("--save", o->save, "write the occupancy as an OctoMap (.bt binary or .ot)")
+      ->check(file_extension({".bt", ".ot"}));
+  cmd->add_option("--slice", o->slice, "plane through the distance field: x=VALUE, y=VALUE or z=VALUE (m)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            int axis = 0;
+            double value = 0.0;
+            return parse_slice(text, axis, value)
+                       ? std::string()
+                       : "'" + text + "': expected x=VALUE, y=VALUE or z=VALUE (m, a finite number)";
+          },
+          "x|y|z=VALUE"));
+  cmd->add_option("-o,--output", o->output, "slice file: .png (colour map) or .csv (coordinates, distance m)")
+      ->check(file_extension({".png", ".csv"}));
   cmd->add_option("--field", o->field,
                   "distance_field instance of the robot's manifest (default: the first)");
   cmd->callback([o] { run_world(*o); });

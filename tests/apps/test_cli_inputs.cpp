@@ -1,0 +1,84 @@
+// Hostile inputs on the `emma` command line: each is refused before any work, with a message naming the
+// option or the file, line and field, and the documented exit code (never 3, an internal error).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_helpers.hpp"
+
+namespace {
+
+using cli_test::Result;
+using cli_test::run;
+using cli_test::ScratchDir;
+
+const std::string& kSource = cli_test::kSource;
+const std::string kUr5e = kSource + "/robots/raigor_ur5e/manifest.yaml";
+const std::string kWorld = kSource + "/tests/data/worlds/primitives.yaml";
+const std::string kPose = " --pose 0.9 0.1 0.9 3.0 0.1 0.2";
+
+void expect_error(const Result& r, int code, const std::string& text, const std::string& args) {
+  EXPECT_EQ(r.exit_code, code) << args << "\n" << r.out << r.err;
+  EXPECT_NE(r.err.find(text), std::string::npos) << args << "\n" << r.err;
+}
+
+TEST(CliInputs, NonFiniteNumbersAreUsageErrorsNamingTheOption) {
+  const ScratchDir scratch("emma_cli_nonfinite");
+  const std::string q = " --q 0 -1.57 1.57 0 1.57 0";
+  const std::pair<std::string, std::string> cases[] = {
+      {"fk " + kUr5e + q + " --base inf 0 0", "--base: 'inf' is not a finite number"},
+      {"fk " + kUr5e + " --q 0 -1.57 nan 0 1.57 0", "--q: 'nan' is not a finite number"},
+      {"ik " + kUr5e + " --pose 0.9 0.1 0.9 3.0 0.1 +inf", "--pose: '+inf' is not a finite number"},
+      {"ik " + kUr5e + " --pose 0.9 NaN 0.9 3.0 0.1 0.2", "--pose: 'NaN' is not a finite number"},
+      {"ik " + kUr5e + kPose + " --base 0 1e999 0", "--base: '1e999' is not a finite number"},
+      {"ik " + kUr5e + kPose + " --seed 0 0 0 0 0 infinity", "--seed: 'infinity' is not a finite number"},
+      {"run " + kUr5e + " " + kSource + "/tests/data/good/short_inspection.yaml -o " + scratch.path +
+           " --replan-drift inf",
+       "--replan-drift: 'inf' is not a finite number"},
+      {"world " + kWorld + " --slice z=nan -o " + scratch.path + "/s.csv", "--slice: 'z=nan': expected"},
+  };
+  for (const auto& [args, message] : cases) expect_error(run(args), 2, message, args);
+}
+
+TEST(CliInputs, OutputFilesOfAnUnknownKindAreRefusedUpFront) {
+  const ScratchDir scratch("emma_cli_extension");
+  const std::string map = scratch.path + "/map.txt";
+  expect_error(run("world " + kWorld + " --save " + map), 2, "--save: '" + map + "' is not a .bt or .ot file",
+               "--save");
+  EXPECT_FALSE(std::filesystem::exists(map));
+  const std::string slice = scratch.path + "/slice.jpg";
+  expect_error(run("world " + kWorld + " --slice z=0.8 -o " + slice), 2,
+               "--output: '" + slice + "' is not a .png or .csv file", "-o");
+}
+
+// A regular file where the output folder has to be: refused before the plan, the run or the field is built.
+TEST(CliInputs, AnOutputFolderUnderAFileFailsAtOnceWithExitOne) {
+  const ScratchDir scratch("emma_cli_outfile");
+  std::filesystem::create_directories(scratch.path);
+  const std::string file = scratch.path + "/a_file";
+  std::ofstream(file) << "not a folder\n";
+  const std::string out = file + "/out";
+  const std::string why = "cannot create the output folder: '" + file + "' is a file, not a folder";
+  const std::string plan_scenario = kSource + "/tests/data/good/plan_no_world.yaml";
+  const std::string poses = scratch.path + "/poses.csv";
+  std::ofstream(poses) << "x,y,z,roll,pitch,yaw\n0.9,0.1,0.9,3.0,0.1,0.2\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"plan " + kUr5e + " " + plan_scenario + " -o " + out, "-o '" + out + "': " + why},
+      {"plan " + kUr5e + " " + plan_scenario + " -o " + file, "-o '" + file + "': " + why},
+      {"run " + kUr5e + " " + kSource + "/tests/data/good/short_inspection.yaml -o " + out,
+       "-o '" + out + "': " + why},
+      {"eval --suite " + kSource + "/tests/data/good/suite_short.yaml -o " + out, "-o '" + out + "': " + why},
+      {"ik " + kUr5e + " --poses " + poses + " -o " + out + "/ik.csv", "-o '" + out + "': " + why},
+      {"world " + kWorld + " --save " + out + "/map.bt", "--save '" + out + "': " + why},
+      {"world " + kWorld + " --slice z=0.8 -o " + out + "/s.png", "-o '" + out + "': " + why},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = run(args);
+    expect_error(r, 1, message, args);
+    EXPECT_EQ(r.err.find("planning"), std::string::npos) << args << ": planned before the check\n" << r.err;
+    EXPECT_EQ(r.out.find("field      robot and distance field"), std::string::npos) << args;
+  }
+}
+
+}  // namespace
