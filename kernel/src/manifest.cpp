@@ -7,6 +7,8 @@
 namespace emma {
 namespace {
 
+constexpr double kMaxCostWeight = 1e12;
+
 constexpr PluginKind kAllKinds[] = {PluginKind::kCost,          PluginKind::kConstraint,
                                     PluginKind::kIkSolver,      PluginKind::kCollisionEnvelope,
                                     PluginKind::kDistanceField, PluginKind::kController,
@@ -51,7 +53,11 @@ PluginEntry parse_entry(const yaml::Field& f) {
     const yaml::Field w = f.child("weight");
     if (e.kind != PluginKind::kCost) w.fail("only cost plugins take a weight (Omega of Eq. 1)");
     e.weight = w.as_double();
-    if (*e.weight < 0.0) w.fail("a weight must be >= 0");
+    // Eq. 1 weighs residuals by sqrt(weight) in doubles: beyond 1e12 the other terms fall to round-off and
+    // the solver diverges; 0 or less is no cost at all (enabled: false switches a term off).
+    if (!(*e.weight > 0.0 && *e.weight <= kMaxCostWeight))
+      w.fail("a weight must be > 0 and <= 1e12, found " + w.node.Scalar() +
+             " (enabled: false switches a cost off)");
   }
   if (f.has("params")) {
     const yaml::Field params = f.child("params");

@@ -209,6 +209,10 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
         j.velocity = pj->limits->velocity;
         j.effort = pj->limits->effort;
       }
+      // urdfdom takes any pair; inverted limits leave no value a moving joint may take.
+      if (j.type != JointType::kFixed && !(j.lower <= j.upper))
+        throw ModelError("urdf", "joint '" + j.name + "' has its lower limit " + std::to_string(j.lower) +
+                                     " above its upper limit " + std::to_string(j.upper));
       info.parent_joint = static_cast<int>(m.tree_joints_.size());
       info.parent_link = index.at(j.parent_link);
       m.tree_joints_.push_back(j);

@@ -88,6 +88,13 @@ std::shared_ptr<const PlanTask> parse_task(const yaml::Field& f) {
         w.child("first").fail("waypoint index out of the initial path (0.." + std::to_string(n - 1) + ")");
       if (window.last < window.first || window.last >= n)
         w.child("last").fail("must be in first.." + std::to_string(n - 1));
+      // A waypoint holds one pose: of two windows sharing one, the planner would silently keep the later.
+      for (const FixedPoseWindow& other : task->fixed_poses)
+        if (window.first <= other.last && other.first <= window.last)
+          w.fail("waypoints " + std::to_string(window.first) + ".." + std::to_string(window.last) +
+                 " overlap the window at line " + std::to_string(other.where.line) + " (waypoints " +
+                 std::to_string(other.first) + ".." + std::to_string(other.last) +
+                 "); windows must not share a waypoint (one pose over both: write one window)");
       task->fixed_poses.push_back(window);
     }
   }

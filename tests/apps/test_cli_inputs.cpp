@@ -15,6 +15,7 @@ using cli_test::ScratchDir;
 
 const std::string& kSource = cli_test::kSource;
 const std::string kUr5e = kSource + "/robots/raigor_ur5e/manifest.yaml";
+const std::string kBad = kSource + "/tests/data/bad/";
 const std::string kWorld = kSource + "/tests/data/worlds/primitives.yaml";
 const std::string kPose = " --pose 0.9 0.1 0.9 3.0 0.1 0.2";
 
@@ -79,6 +80,24 @@ TEST(CliInputs, AnOutputFolderUnderAFileFailsAtOnceWithExitOne) {
     EXPECT_EQ(r.err.find("planning"), std::string::npos) << args << ": planned before the check\n" << r.err;
     EXPECT_EQ(r.out.find("field      robot and distance field"), std::string::npos) << args;
   }
+}
+
+TEST(CliInputs, ValuesThatCannotBeRightNameTheirFileLineAndField) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"info " + kBad + "manifest_urdf_inverted_limits.yaml",
+       "manifest_urdf_inverted_limits.yaml:4:9: field 'robot.urdf': joint 'elbow' has its lower limit "
+       "1.500000 above its upper limit -1.500000 (URDF: "},
+      {"info " + kBad + "manifest_weight_too_large.yaml",
+       "manifest_weight_too_large.yaml:12:13: field 'plugins[0].weight': a weight must be > 0 and <= 1e12, "
+       "found 1e308"},
+      {"plan " + kUr5e + " " + kBad + "scenario_task_windows_overlap.yaml -o " + ::testing::TempDir() +
+           "emma_cli_never_written",
+       "scenario_task_windows_overlap.yaml:13:7: field 'task.fixed_poses[1]': waypoints 8..12 overlap the "
+       "window at line 9 (waypoints 5..10)"},
+  };
+  for (const auto& [args, message] : cases) expect_error(run(args), 1, message, args);
+  EXPECT_NE(run("info " + kBad + "manifest_urdf_inverted_limits.yaml").err.find("inverted_limits.urdf)"),
+            std::string::npos);
 }
 
 }  // namespace
