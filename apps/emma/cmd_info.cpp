@@ -76,6 +76,7 @@ Json info_json(const Robot& robot) {
     plugins.push_back(entry);
   }
   return {{"robot", robot.manifest().robot_name},
+          {"description", robot.manifest().description},
           {"manifest", robot.manifest().file},
           {"urdf", robot.manifest().urdf},
           {"urdf_name", m.name()},
@@ -99,6 +100,7 @@ void print_text(const Robot& robot) {
   const RobotModel& m = robot.model();
   const Manifest& man = robot.manifest();
   fmt::print("robot      {}  ({} links, {:.1f} kg)\n", man.robot_name, m.link_count(), m.total_mass());
+  if (!man.description.empty()) fmt::print("about      {}\n", man.description);
   fmt::print("manifest   {}\nurdf       {}\n", man.file, man.urdf);
   std::string links;
   for (const LinkInfo& l : m.links()) links += (links.empty() ? "" : ", ") + l.name;

@@ -82,6 +82,7 @@ Manifest load_manifest(const std::string& path) {
 
   Manifest m;
   m.file = path;
+  if (root.has("description")) m.description = root.child("description").as_string();
   m.directory = std::filesystem::path(path).parent_path().string();
   if (m.directory.empty()) m.directory = ".";
 

@@ -90,6 +90,8 @@ TEST(CliInputs, ValuesThatCannotBeRightNameTheirFileLineAndField) {
       {"info " + kBad + "manifest_weight_too_large.yaml",
        "manifest_weight_too_large.yaml:12:13: field 'plugins[0].weight': a weight must be > 0 and <= 1e12, "
        "found 1e308"},
+      {"info " + kBad + "manifest_description_not_a_string.yaml",
+       "manifest_description_not_a_string.yaml:2:14: field 'description': expected a string, found a list"},
       {"plan " + kUr5e + " " + kBad + "scenario_task_windows_overlap.yaml -o " + ::testing::TempDir() +
            "emma_cli_never_written",
        "scenario_task_windows_overlap.yaml:13:7: field 'task.fixed_poses[1]': waypoints 8..12 overlap the "
@@ -98,6 +100,16 @@ TEST(CliInputs, ValuesThatCannotBeRightNameTheirFileLineAndField) {
   for (const auto& [args, message] : cases) expect_error(run(args), 1, message, args);
   EXPECT_NE(run("info " + kBad + "manifest_urdf_inverted_limits.yaml").err.find("inverted_limits.urdf)"),
             std::string::npos);
+}
+
+TEST(CliInputs, InfoShowsTheManifestsDescription) {
+  const std::string description = "Raigor-class 150 kg tracked rescue robot with a UR5e";
+  const Result text = run("info " + kUr5e);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("about      " + description), std::string::npos) << text.out;
+  const Result json = run("info --json " + kUr5e);
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  EXPECT_EQ(nlohmann::json::parse(json.out)["description"].get<std::string>().rfind(description, 0), 0u);
 }
 
 }  // namespace

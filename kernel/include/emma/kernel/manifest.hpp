@@ -45,6 +45,7 @@ struct Clearances {
 struct Manifest {
   std::string file;       // as given
   std::string directory;  // folder of the file, for relative paths
+  std::string description;  // optional one line about the robot, shown by `emma info`
   std::string robot_name;
   std::string urdf;  // resolved path
   std::string chassis_link;
