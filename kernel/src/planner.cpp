@@ -412,7 +412,22 @@ struct Planner::Impl {
       }
     }
     std::vector<std::string>& v = r.violations;
-    if (r.validation.first_violation >= 0) v.push_back(r.validation.first_violation_reason);
+    // Contact first, then each part's worst shortfall, the largest first: the path's first shortfall is
+    // often a near miss before the collision that matters.
+    const PathValidation& fcl = r.validation;
+    if (r.validated && fcl.first_collision >= 0)
+      v.push_back(fcl.first_collision_reason + " (first at waypoint " + std::to_string(fcl.first_collision) +
+                  ")");
+    const Clearances& need = robot.manifest().clearances;
+    const std::array<double, 3> required{need.base, need.arm, need.end_effector};  // BodyPart order
+    std::array<int, 3> parts{0, 1, 2};
+    const auto shortfall = [&](int p) { return required[p] - fcl.min_clearance[p]; };
+    std::stable_sort(parts.begin(), parts.end(), [&](int a, int b) { return shortfall(a) > shortfall(b); });
+    for (int p : parts)
+      if (r.validated && shortfall(p) > 0.0)
+        v.push_back(fmt::format("{} clearance {:.3f} m below {} m (worst at waypoint {})",
+                                body_part_name(static_cast<BodyPart>(p)), fcl.min_clearance[p], required[p],
+                                fcl.min_clearance_at[p]));
     if (r.avoidance.unreachable > 0)
       v.push_back(std::to_string(r.avoidance.unreachable) + " waypoints have no IK solution (the first: " +
                   std::to_string(r.avoidance.first_unreachable) + "; their joints are left as they were)");
