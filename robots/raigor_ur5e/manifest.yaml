@@ -1,6 +1,6 @@
 # Raigor tracked chassis + UR5e: the default robot.
 # Format: see docs/manifests.md. Paths are relative to this file.
-description: Raigor-class 150 kg tracked rescue robot with a UR5e (paper Sec. V), Table I parameters.
+description: "Raigor-class 150 kg tracked rescue robot with a UR5e (paper Sec. V): Table I's parameters, F3B's N0 at the platform's delay (docs/eq26.md)."
 
 robot:
   name: raigor_ur5e
