@@ -169,8 +169,8 @@ Outcome run_one(const Prepared& p, const Robot& robot, const Path& reference,
   for (const std::string& f : o.metrics.failures) o.failures.push_back(f);
   std::filesystem::create_directories(dir);
   write_file_atomically(dir + "/metrics.json", [&](std::ostream& out) {
-    Json j = metrics_json(p.scenario, o.seed, settings, variant, arm, run, o.metrics);
-    if (!settings.swing) j["settings"]["reference"] = to_string(p.method->reference);
+    Json j = metrics_json(p.scenario, o.seed, settings, variant, arm, run, o.metrics,
+                          to_string(p.method->reference));
     j["suite"] = {{"entry", p.label}, {"method", p.method->name},         {"v_max_m_per_s", v_max},
                   {"trial", trial},   {"plan_feasible", o.plan_feasible}, {"plan_violations", plan_problems}};
     out << j.dump(2) << '\n';

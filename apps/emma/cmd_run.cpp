@@ -124,10 +124,9 @@ void run_run(const RunOptions& o) {
     std::filesystem::create_directories(dir);
     write_trajectory_csv(dir + "/trajectory.csv", run);
     write_file_atomically(dir + "/metrics.json", [&](std::ostream& out) {
-      Json j =
-          metrics_json(scenario, scenario.seed, run_settings, variant.name, variant.arm_controller, run, m);
+      Json j = metrics_json(scenario, scenario.seed, run_settings, variant.name, variant.arm_controller, run,
+                            m, o.reference);
       j["plan"] = plan_json;
-      if (!settings.swing) j["settings"]["reference"] = o.reference;
       out << j.dump(2) << '\n';
     });
     const bool replanned = write_replans_csv(dir, run);

@@ -82,7 +82,7 @@ void write_trajectory_csv(const std::string& file, const RunResult& run, int str
 
 Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionSettings& e,
                   const std::string& variant, const std::string& arm, const RunResult& run,
-                  const RunMetrics& m) {
+                  const RunMetrics& m, const std::string& reference) {
   Json j;
   j["scenario"] = {{"name", scenario.name}, {"file", scenario.file}, {"seed", seed}};
   j["variant"] = variant;
@@ -95,7 +95,7 @@ Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionS
                    {"collision_check_rate_hz", e.collision_check_rate},
                    {"position_tolerance_m", e.position_tolerance},
                    {"orientation_tolerance_rad", e.orientation_tolerance},
-                   {"reference", e.swing ? "swing" : "plan"},
+                   {"reference", e.swing ? "swing" : reference},
                    {"replan_drift_m", e.replan_drift},
                    {"replan_interval_s", e.replan_interval}};
   j["success"] = m.success;

@@ -25,10 +25,11 @@ bool write_replans_csv(const std::string& dir, const RunResult& run);
 // Every `stride`-th control tick (1: all), written complete or not at all.
 void write_trajectory_csv(const std::string& file, const RunResult& run, int stride = 1);
 
-// `seed` is the plant's (trials of a suite differ in it); `variant` may be empty.
+// `seed` is the plant's (trials of a suite differ in it); `variant` may be empty. `reference` is what the
+// controllers tracked when it was not the swing: "plan" (EMMa's planned path) or "task" (the task alone).
 Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionSettings& settings,
                   const std::string& variant, const std::string& arm_controller, const RunResult& run,
-                  const RunMetrics& metrics);
+                  const RunMetrics& metrics, const std::string& reference);
 
 struct VariantRow {
   std::string name;
