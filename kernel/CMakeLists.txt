@@ -1,4 +1,5 @@
 find_package(Threads REQUIRED)
+find_package(TBB REQUIRED CONFIG)
 add_library(emma_kernel SHARED
   src/collision_validator.cpp
   src/errors.cpp
@@ -6,6 +7,7 @@ add_library(emma_kernel SHARED
   src/files.cpp
   src/log.cpp
   src/manifest.cpp
+  src/math/parallel.cpp
   src/metrics.cpp
   src/paper_values.cpp
   src/parameters.cpp
@@ -27,7 +29,7 @@ target_include_directories(emma_kernel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(emma_kernel
   PUBLIC emma_interfaces spdlog::spdlog
-  PRIVATE emma_warnings yaml-cpp urdfdom::urdfdom_model octomap fcl Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE emma_warnings yaml-cpp urdfdom::urdfdom_model octomap fcl TBB::tbb Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(emma_kernel PROPERTIES OUTPUT_NAME emma_kernel EXPORT_NAME kernel
                                              VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 install(TARGETS emma_kernel EXPORT emmaTargets

@@ -35,6 +35,7 @@ void report(benchmark::State& state, const emma::PlanResult& r) {
   const emma::StageTimes& t = r.times;
   state.counters["waypoints"] = static_cast<double>(r.path.size());
   state.counters["iterations"] = r.solver_iterations;
+  state.counters["hit_cap"] = r.solver_hit_cap;
   state.counters["rounds"] = r.optimisation_rounds;
   state.counters["initial_ms"] = 1e3 * t.initial;
   state.counters["avoidance_ms"] = 1e3 * t.avoidance;
@@ -55,22 +56,48 @@ void BM_Plan(benchmark::State& state, const std::string& name) {
   report(state, r);
 }
 
-// Largest and mean distance (m) from the EE waypoints of `path` to the EE polyline of `previous`: how far a
-// replan moves the path the robot was following.
-std::pair<double, double> ee_deviation(const emma::Path& path, const emma::Path& previous) {
-  double largest = 0.0, sum = 0.0;
+struct Deviation {
+  double largest = 0.0, mean = 0.0;  // m, over the whole new path
+  double largest_beyond = 0.0;       // m, over its waypoints beyond the re-join stretch
+};
+
+// Distance (m) from the EE waypoints of `path` to the EE polyline of `previous`: how far a replan moves the
+// path the robot was following. A waypoint is beyond the re-join stretch when its nearest point on
+// `previous` lies later than `rejoin_end` (s, the previous path's time).
+Deviation ee_deviation(const emma::Path& path, const emma::Path& previous, double rejoin_end) {
+  Deviation out;
+  double sum = 0.0;
   for (const emma::Waypoint& w : path) {
     const Eigen::Vector3d p = w.ee.translation();
-    double nearest = HUGE_VAL;
+    double nearest = HUGE_VAL, at = 0.0;
     for (std::size_t i = 0; i + 1 < previous.size(); ++i) {
       const Eigen::Vector3d a = previous[i].ee.translation(), d = previous[i + 1].ee.translation() - a;
       const double f = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-      nearest = std::min(nearest, (a + f * d - p).norm());
+      const double distance = (a + f * d - p).norm();
+      if (distance < nearest) {
+        nearest = distance;
+        at = previous[i].t + f * (previous[i + 1].t - previous[i].t);
+      }
     }
-    largest = std::max(largest, nearest);
+    out.largest = std::max(out.largest, nearest);
+    if (at > rejoin_end) out.largest_beyond = std::max(out.largest_beyond, nearest);
     sum += nearest;
   }
-  return {largest, path.empty() ? 0.0 : sum / static_cast<double>(path.size())};
+  out.mean = path.empty() ? 0.0 : sum / static_cast<double>(path.size());
+  return out;
+}
+
+// Largest distance (m) of a fixed-pose waypoint's EE from its window's pose (Eq. 13: 0).
+double fixed_pose_error(const emma::Path& path, const emma::PlanTask& task) {
+  double largest = 0.0;
+  for (const emma::Waypoint& w : path) {
+    if (!(w.flags & emma::kWaypointFixed)) continue;
+    double nearest = HUGE_VAL;
+    for (const emma::FixedPoseWindow& f : task.fixed_poses)
+      nearest = std::min(nearest, (f.pose.translation() - w.ee.translation()).norm());
+    largest = std::max(largest, nearest);
+  }
+  return largest;
 }
 
 void BM_Replan(benchmark::State& state, const std::string& name) {
@@ -85,9 +112,11 @@ void BM_Replan(benchmark::State& state, const std::string& name) {
     benchmark::DoNotOptimize(r.path.data());
   }
   report(state, r);
-  const auto [largest, mean] = ee_deviation(r.path, first.path);
-  state.counters["ee_moved_max_mm"] = 1e3 * largest;
-  state.counters["ee_moved_mean_mm"] = 1e3 * mean;
+  const Deviation moved = ee_deviation(r.path, first.path, now.t + emma::PlannerOptions{}.replan_rejoin_s);
+  state.counters["ee_moved_max_mm"] = 1e3 * moved.largest;
+  state.counters["ee_moved_mean_mm"] = 1e3 * moved.mean;
+  state.counters["ee_moved_beyond_rejoin_max_mm"] = 1e3 * moved.largest_beyond;
+  state.counters["fixed_pose_error_mm"] = 1e3 * fixed_pose_error(r.path, *l.scenario.task);
 }
 
 const char* const kScenarios[] = {"obstacle_aware_grasping", "grasping_during_locomotion",

@@ -92,7 +92,7 @@ double lm_reference(int n) {
   Instance instance(n);
   const auto* lm = robot().find<emma::Solver>("solver");
   auto ws = lm->make_workspace(instance.problem);
-  const emma::SolverReport report = lm->solve(instance.problem, *ws);
+  const emma::SolverReport report = lm->solve(instance.problem, *ws, nullptr);
   return lm_costs()[n] = report.final_cost;
 }
 
@@ -114,7 +114,7 @@ void solve_with(benchmark::State& state, const char* instance_name) {
     state.PauseTiming();
     instance.reset();
     state.ResumeTiming();
-    report = solver->solve(instance.problem, *ws);
+    report = solver->solve(instance.problem, *ws, nullptr);
     // Not DoNotOptimize(report.final_cost): with GCC, benchmark 1.7's DoNotOptimize on a double lvalue can
     // write garbage back into it (google/benchmark#903), which it did here.
     benchmark::ClobberMemory();
@@ -248,7 +248,8 @@ class ResidualBlockCost final : public ceres::CostFunction {
       from_ambient(parameters[k], path_[shape_.first_block + k]);
       any = any || (jacobians != nullptr && jacobians[k] != nullptr);
     }
-    if (problem_.evaluate(block_, residuals, any ? tangent_jacobian_.data() : nullptr) != emma::Status::kOk)
+    if (problem_.evaluate(block_, residuals, any ? tangent_jacobian_.data() : nullptr, nullptr) !=
+        emma::Status::kOk)
       return false;
     if (!any) return true;
     const int rows = shape_.rows, cols = span * kWaypointTangentDim;

@@ -14,6 +14,7 @@
 #include "emma/kernel/scenario.hpp"
 #include "json_output.hpp"
 #include "run_outputs.hpp"
+#include "set_option.hpp"
 
 namespace emma::cli {
 namespace {
@@ -23,6 +24,7 @@ struct PlanOptions {
   std::string scenario;
   std::string output;
   std::string solver;
+  std::vector<std::string> sets;  // --set INSTANCE.PARAM=VALUE
 };
 
 Json parameter_json(const ParamValue& v) {
@@ -93,8 +95,11 @@ Json plan_json(const Scenario& scenario, const Robot& robot, const PlanTask& tas
                  {"stop_reason", r.solver.stop_reason},
                  {"rounds", r.optimisation_rounds},
                  {"iterations_all_rounds", r.solver_iterations},
+                 {"hit_iteration_cap_any_round", r.solver_hit_cap},
                  {"last_round",
                   {{"iterations", r.solver.iterations},
+                   {"hit_iteration_cap", r.solver.hit_cap},
+                   {"gradient_max_norm", r.solver.gradient_norm},
                    {"initial_cost", r.solver.initial_cost},
                    {"final_cost", r.solver.final_cost},
                    {"seconds", r.solver.seconds}}}};
@@ -146,6 +151,7 @@ void run_plan(const PlanOptions& o) {
   Scenario scenario = load_scenario(o.scenario);
   if (!scenario.task) throw Error(o.scenario + " has no task section: nothing to plan");
   scenario.robot_manifest = o.manifest;  // the command line's manifest runs the scenario
+  apply_set_options(o.sets, scenario.robot_options);
   PlanTask task = *scenario.task;
   if (!o.solver.empty()) task.solver = o.solver;
   const std::unique_ptr<Robot> robot = load_robot(scenario);
@@ -223,6 +229,7 @@ void add_plan_command(CLI::App& app) {
       ->required();
   cmd->add_option("--solver", o->solver,
                   "solver instance of the manifest (default: the task's, else 'solver')");
+  add_set_option(*cmd, o->sets);
   cmd->callback([o] { run_plan(*o); });
 }
 

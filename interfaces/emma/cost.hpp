@@ -15,6 +15,10 @@ struct CostShape {
   int residual_size = 0;
   int stencil_first = 0;  // e.g. -1 for a term reading x_{i-1}
   int stencil_last = 0;   // e.g. +1 for a term reading x_{i+1}
+  // A one-waypoint term whose residuals stay large at the optimum (Eq. 8's 1/m_p): Gauss-Newton's J^T J
+  // misses its own curvature sum_k r_k Hess(r_k), so the kernel adds that term's positive-semidefinite part
+  // to the solver's model, from central differences of the analytic Jacobian.
+  bool second_order = false;
   int stencil_size() const { return stencil_last - stencil_first + 1; }
 };
 

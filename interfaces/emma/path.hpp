@@ -18,6 +18,7 @@ enum WaypointFlags : std::uint8_t {
   kWaypointFixed = 1u << 0,     // EE vertex held fixed, Eq. (13)
   kWaypointMarked = 1u << 1,    // marked by Algorithm 1 for obstacle terms
   kWaypointInserted = 1u << 2,  // inserted by Algorithm 2
+  kWaypointHeld = 1u << 3,      // EE and base held: a replan's waypoints beyond its re-join stretch
 };
 
 struct Waypoint {

@@ -33,7 +33,7 @@ class PluginContext;
 // changes layout or meaning.
 // 2: PlantMeasurement carries a twist. 3: InterpolationReport counts segments_sliding.
 // 4: Controller::switch_reference.
-inline constexpr std::uint32_t kPluginAbiVersion = 4;
+inline constexpr std::uint32_t kPluginAbiVersion = 5;
 
 // Encodes the C++ standard library ABI the library was built against (libstdc++ dual ABI switch).
 #if defined(_GLIBCXX_USE_CXX11_ABI)

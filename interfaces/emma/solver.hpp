@@ -11,8 +11,9 @@ namespace emma {
 
 struct ResidualBlockShape {
   int rows = 0;
-  int first_block = 0;  // first waypoint the residual reads
-  int block_span = 1;   // consecutive waypoints it reads: the problem is block-banded
+  int first_block = 0;     // first waypoint the residual reads
+  int block_span = 1;      // consecutive waypoints it reads: the problem is block-banded
+  bool curvature = false;  // evaluate() gives the block's second-order term (see there)
 };
 
 class EMMA_INTERFACE LeastSquaresProblem {
@@ -27,8 +28,10 @@ class EMMA_INTERFACE LeastSquaresProblem {
   // Outer-iteration hook (Eq. 15 multiplier update) at the current state.
   virtual void prepare_iteration() = 0;
   // Residuals of block r, already weighted by sqrt(Omega); jacobian: nullptr or row-major rows x (span *
-  // dim).
-  virtual Status evaluate(int r, double* residuals, double* jacobian) = 0;
+  // dim); curvature: nullptr, or for a block whose shape has `curvature`, a row-major (span * dim)^2 buffer
+  // that receives the positive-semidefinite part of sum_k r_k Hess(r_k), the term Gauss-Newton drops (the
+  // exact Hessian of |r|^2 / 2 is J^T J plus it).
+  virtual Status evaluate(int r, double* residuals, double* jacobian, double* curvature) = 0;
   // x <- x (+) delta over all blocks (components that are not free are ignored).
   virtual void retract(const double* delta) = 0;
   virtual void save_state() = 0;
@@ -48,6 +51,9 @@ struct SolverReport {
   double final_cost = 0.0;
   double seconds = 0.0;
   const char* stop_reason = "";  // static text: "gradient tolerance", "max iterations", ...
+  bool hit_cap = false;          // stopped by its iteration cap, not by a tolerance
+  double gradient_norm = 0.0;    // max |J^T r| over free components at the last linearisation
+  double damping = 0.0;          // LM: mu at the end (relative to diag(J^T J)); 0 for backends without one
 };
 
 class EMMA_INTERFACE Solver : public Plugin {
@@ -56,7 +62,10 @@ class EMMA_INTERFACE Solver : public Plugin {
   PluginKind kind() const noexcept final { return kKind; }
   // Buffers sized for this problem's structure, reused across solves of the same structure (replanning).
   virtual std::unique_ptr<Workspace> make_workspace(const LeastSquaresProblem& problem) const = 0;
-  virtual SolverReport solve(LeastSquaresProblem& problem, Workspace& workspace) const noexcept = 0;
+  // warm_start: nullptr, or the report of a solve of a neighbouring problem (a replan) this one continues; a
+  // backend may start from its state (LM: its damping).
+  virtual SolverReport solve(LeastSquaresProblem& problem, Workspace& workspace,
+                             const SolverReport* warm_start) const noexcept = 0;
 };
 
 }  // namespace emma

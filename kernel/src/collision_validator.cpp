@@ -9,7 +9,7 @@
 #include <limits>
 #include <thread>
 
-#include "emma/kernel/two_threads.hpp"
+#include "emma/kernel/math/parallel.hpp"
 
 namespace emma {
 // Members of CollisionValidator::Impl, in a named namespace: a field of a type from an anonymous namespace
@@ -325,34 +325,36 @@ PathValidation CollisionValidator::validate(const Path& path) const {
 
 PathValidation CollisionValidator::validate_states(const std::vector<Eigen::Isometry3d>& chassis,
                                                    const std::vector<JointVector>& q) const {
-  // The two halves of the path on the two cores, each validated exactly (below), then merged in path order:
-  // the same result as one pass. Short paths stay on this thread (a thread start costs ~50 us).
+  // Stretches of the path on the cores, each validated exactly (below), then merged in path order: the same
+  // result as one pass, whatever the number of threads.
   const int count = static_cast<int>(chassis.size());
-  if (count < 64 || std::thread::hardware_concurrency() < 2)
-    return impl_->validate_range(chassis, q, 0, count);
-  PathValidation half[2];
-  for_two_halves(count, [&](int begin, int end) {
-    half[begin == 0 ? 0 : 1] = impl_->validate_range(chassis, q, begin, end);
+  constexpr int kStretch = 32;  // waypoints per task: a task costs a few microseconds to start
+  std::vector<PathValidation> parts(static_cast<std::size_t>(std::max(1, chunk_count(count, kStretch))));
+  parallel_chunks(count, kStretch, [&](int begin, int end) {
+    parts[static_cast<std::size_t>(begin / kStretch)] = impl_->validate_range(chassis, q, begin, end);
   });
-  PathValidation& v = half[0];
-  const PathValidation& later = half[1];
-  v.collision_free = v.collision_free && later.collision_free;
-  v.clearances_respected = v.clearances_respected && later.clearances_respected;
-  if (v.first_violation < 0) {
-    v.first_violation = later.first_violation;
-    v.first_violation_reason = later.first_violation_reason;
-  }
-  if (v.first_collision < 0) {
-    v.first_collision = later.first_collision;
-    v.first_collision_reason = later.first_collision_reason;
-  }
-  for (int part = 0; part < 3; ++part) {
-    if (later.min_clearance[part] < v.min_clearance[part]) {  // a tie keeps the earlier waypoint
-      v.min_clearance[part] = later.min_clearance[part];
-      v.min_clearance_at[part] = later.min_clearance_at[part];
+  if (count == 0) parts[0] = impl_->validate_range(chassis, q, 0, 0);
+  PathValidation& v = parts[0];
+  for (std::size_t k = 1; k < parts.size(); ++k) {
+    const PathValidation& later = parts[k];
+    v.collision_free = v.collision_free && later.collision_free;
+    v.clearances_respected = v.clearances_respected && later.clearances_respected;
+    if (v.first_violation < 0) {
+      v.first_violation = later.first_violation;
+      v.first_violation_reason = later.first_violation_reason;
+    }
+    if (v.first_collision < 0) {
+      v.first_collision = later.first_collision;
+      v.first_collision_reason = later.first_collision_reason;
+    }
+    for (int part = 0; part < 3; ++part) {
+      if (later.min_clearance[part] < v.min_clearance[part]) {  // a tie keeps the earlier waypoint
+        v.min_clearance[part] = later.min_clearance[part];
+        v.min_clearance_at[part] = later.min_clearance_at[part];
+      }
     }
   }
-  return v;
+  return std::move(v);
 }
 
 PathValidation CollisionValidator::Impl::validate_range(const std::vector<Eigen::Isometry3d>& chassis,

@@ -76,7 +76,10 @@ struct Planner::Impl {
     return *s;
   }
 
-  SolverReport optimise(Path& path, const PlanTask& task, double dt, bool first, PlanResult& result) {
+  SolverReport last_solve;  // the previous solve's report: a replan continues from its damping
+
+  SolverReport optimise(Path& path, const PlanTask& task, double dt, bool first, bool warm,
+                        PlanResult& result) {
     PathProblemOptions o;
     o.dt = dt;
     o.field = field;
@@ -93,7 +96,8 @@ struct Planner::Impl {
         result.terms.push_back(TermCost{terms[t].name, terms[t].weight, counts[t], before[t], before[t]});
     }
     const std::unique_ptr<Workspace> ws = s.make_workspace(problem);
-    const SolverReport report = s.solve(problem, *ws);
+    const SolverReport report = s.solve(problem, *ws, warm ? &last_solve : nullptr);
+    last_solve = report;
     const std::vector<double> after = problem.term_costs();
     for (std::size_t t = 0; t < terms.size(); ++t) {
       result.terms[t].final = after[t];
@@ -127,6 +131,7 @@ struct Planner::Impl {
             h > c.max_inequality) {
           c.max_inequality = h;
           c.max_inequality_name = name;
+          c.max_inequality_at = static_cast<int>(i);
         }
       }
       if (i == 0) continue;
@@ -178,7 +183,10 @@ struct Planner::Impl {
       v.push_back(std::to_string(r.avoidance.unreachable) + " waypoints have no IK solution (the first: " +
                   std::to_string(r.avoidance.first_unreachable) + "; their joints are left as they were)");
     if (c.max_inequality > 1e-9)
-      v.push_back(c.max_inequality_name + " is violated: max h = " + std::to_string(c.max_inequality));
+      v.push_back(fmt::format(
+          "{} is violated: max h = {:.6f} at waypoint {}{}", c.max_inequality_name, c.max_inequality,
+          c.max_inequality_at,
+          path[c.max_inequality_at].flags & kWaypointInserted ? " (inserted by Algorithm 2)" : ""));
     if (c.max_fixed_position_error > 1e-9 || c.max_fixed_rotation_error > 1e-9)
       v.push_back("a fixed-pose waypoint left its pose (Eq. 13)");
     if (c.max_ee_consistency_error > 1e-6) v.push_back("the joint path does not reproduce the EE path");
@@ -197,7 +205,7 @@ struct Planner::Impl {
 
   // Stages 2-5 on a prepared path; `entry` and `first_nominal` as time_path takes them.
   void run(PlanResult& r, const PlanTask& task, bool validate, Clock::time_point start,
-           const RobotState& entry, bool first_nominal) {
+           const RobotState& entry, bool first_nominal, bool warm) {
     r.solver_name = task.solver;
     r.dt_nominal = task.step / task.v_max;
     Path& path = r.path;
@@ -209,9 +217,10 @@ struct Planner::Impl {
       // just solved, and solving it again from its optimum changes nothing.
       if (round == options.avoidance_rounds || (round > 0 && r.avoidance.newly_marked == 0)) break;
       t0 = Clock::now();
-      r.solver = optimise(path, task, r.dt_nominal, round == 0, r);
+      r.solver = optimise(path, task, r.dt_nominal, round == 0, warm, r);
       r.times.optimisation += seconds_since(t0);
       r.solver_iterations += r.solver.iterations;
+      r.solver_hit_cap |= r.solver.hit_cap;
       ++r.optimisation_rounds;
     }
     r.optimised_path = path;
@@ -337,7 +346,7 @@ PlanResult Planner::plan(const PlanTask& task, bool validate) {
   if (validate && impl_->validator != nullptr)
     r.initial_validation = impl_->validator->validate(r.initial_path);
   r.times.initial = seconds_since(start);
-  impl_->run(r, task, validate, start, RobotState{}, true);
+  impl_->run(r, task, validate, start, RobotState{}, true, false);
   return r;
 }
 
@@ -379,11 +388,17 @@ PlanResult Planner::replan(const PlanTask& task, const Path& previous, const Rob
   now.base = state.base;
   now.q = state.q;
   now.ee = impl_->model.ee_pose_world(to_isometry(state.base), state.q);
-  for (std::size_t k = next; k < kept.size(); ++k) r.path.push_back(*kept[k]);
+  // Only the re-join stretch moves: the waypoints beyond it are held where the robot expects them.
+  const double rejoin_end = kept[next]->t + impl_->options.replan_rejoin_s;
+  for (std::size_t k = next; k < kept.size(); ++k) {
+    Waypoint& w = r.path.emplace_back(*kept[k]);
+    if (w.t > rejoin_end) w.flags |= kWaypointHeld;
+  }
   r.path.back().flags &= static_cast<std::uint8_t>(~kWaypointInserted);
   r.initial_path = r.path;
   r.times.initial = seconds_since(start);
-  impl_->run(r, task, validate, start, state, false);
+  impl_->run(r, task, validate, start, state, false, true);
+  for (Waypoint& w : r.path) w.flags &= static_cast<std::uint8_t>(~kWaypointHeld);
   return r;
 }
 

@@ -14,7 +14,8 @@ namespace emma::costs {
 class Manipulability final : public Cost {
  public:
   explicit Manipulability(const PluginContext& context);
-  CostShape shape() const noexcept override { return {1, 0, 0}; }
+  // 1/m_p stays large at the optimum: the solver models its own curvature (docs/planning.md).
+  CostShape shape() const noexcept override { return {1, 0, 0, true}; }
   std::unique_ptr<Workspace> make_workspace(int) const override { return std::make_unique<Workspace>(); }
   Status evaluate(const CostInput& input, double* residuals, double* const* jacobians,
                   Workspace& workspace) const noexcept override;

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "emma/kernel/two_threads.hpp"
+#include "emma/kernel/math/parallel.hpp"
 
 namespace emma::edt {
 namespace {
 
 constexpr int kBlockBytes = 64 * 1024;  // rows copied out together in the strided passes
+constexpr int kRowsPerTask = 512;       // x rows per parallel task in the contiguous pass
 
 // One line of samples f[q * stride], q in [0, n), with optional labels alongside, and the scratch of its
 // transform: the envelope's parabola sites v, their heights h = f + v^2 and left intersections z.
@@ -134,7 +135,7 @@ void squared_distance(const std::uint8_t* mask, std::uint8_t non_site, int nx, i
                       const std::uint16_t* site_label, std::uint16_t* nearest_label) {
   const bool labelled = site_label != nullptr && nearest_label != nullptr;
   // Along x (contiguous): exact squared distance to the nearest site on the row, two sweeps.
-  for_two_halves(ny * nz, [&](int begin, int end) {
+  parallel_chunks(ny * nz, kRowsPerTask, [&](int begin, int end) {
     for (std::size_t row = begin; row < static_cast<std::size_t>(end); ++row) {
       const std::uint8_t* s = &mask[row * nx];
       float* o = &out[row * nx];
@@ -162,8 +163,10 @@ void squared_distance(const std::uint8_t* mask, std::uint8_t non_site, int nx, i
   // thread: obstacles crowd the lower slices, so halves would not balance.
   const std::size_t slice = static_cast<std::size_t>(nx) * ny;
   std::uint16_t* labels = labelled ? nearest_label : nullptr;
-  on_two_threads([&](int first) { transform_axis(out, labels, ny, nx, nx, first, nz, 2, slice); });
-  on_two_threads([&](int first) { transform_axis(out, labels, nz, slice, nx, first, ny, 2, nx); });
+  parallel_chunks(
+      nz, 1, [&](int first, int last) { transform_axis(out, labels, ny, nx, nx, first, last, 1, slice); });
+  parallel_chunks(
+      ny, 1, [&](int first, int last) { transform_axis(out, labels, nz, slice, nx, first, last, 1, nx); });
 }
 
 }  // namespace emma::edt

@@ -31,7 +31,7 @@
 #include "emma/distance_field.hpp"
 #include "emma/kernel/huge_pages.hpp"
 #include "emma/kernel/log.hpp"
-#include "emma/kernel/two_threads.hpp"
+#include "emma/kernel/math/parallel.hpp"
 #include "emma/kernel/world.hpp"
 #include "emma/plugin_export.hpp"
 
@@ -185,7 +185,7 @@ class Esdf final : public DistanceField {
     cells_ = HugeBuffer<Cell>(n + 1);  // + 1: the pair load at the last cell of a one-cell-wide map
     cells_[n] = Cell{};
     edt::squared_distance(solid.data(), kSolid, nx_, ny_, nz_, squared.data());  // sites: free cells
-    for_two_halves(nz_, [&](int z0, int z1) {
+    parallel_chunks(nz_, 1, [&](int z0, int z1) {
       for (std::size_t i = slab_begin(z0); i < slab_begin(z1); ++i)
         cells_[i].d = solid[i] == kSolid ? to_steps(-(std::sqrt(squared[i]) - 0.5) * res) : 0;
     });
@@ -203,7 +203,7 @@ class Esdf final : public DistanceField {
     // belongs to a primitive that is not the nearest obstacle.
     const double tolerance = 1.5 * resolution_;
     const auto is_primitive = [](std::uint16_t l) { return l != kNoShape && l != kSeveralShapes; };
-    for_two_halves(nz_, [&](int z0, int z1) {
+    parallel_chunks(nz_, 1, [&](int z0, int z1) {
       // Locals, not the closure's references: the mask's byte stores may alias anything, and made the
       // compiler reload every captured reference once per cell.
       Cell* const cells = cells_.data();
@@ -335,7 +335,7 @@ class Esdf final : public DistanceField {
   // `scratch` (a float per cell, free by now) holds the lowered distances until every cell has been read.
   void finish_cells(const std::uint8_t* exact, HugeBuffer<float>& scratch) {
     const std::size_t sy = static_cast<std::size_t>(nx_), sz = static_cast<std::size_t>(nx_) * ny_;
-    for_two_halves(nz_, [&](int z0, int z1) {
+    parallel_chunks(nz_, 1, [&](int z0, int z1) {
       for (int iz = z0; iz < z1; ++iz)
         for (int iy = 0; iy < ny_; ++iy)
           for (int ix = 0; ix < nx_; ++ix) {
@@ -358,7 +358,7 @@ class Esdf final : public DistanceField {
             set_direction(cells_[i], Eigen::Vector3d(g[0] * inverse, g[1] * inverse, g[2] * inverse));
           }
     });
-    for_two_halves(nz_, [&](int z0, int z1) {
+    parallel_chunks(nz_, 1, [&](int z0, int z1) {
       for (std::size_t i = slab_begin(z0); i < slab_begin(z1); ++i)
         cells_[i].d = static_cast<std::int16_t>(scratch[i]);
     });

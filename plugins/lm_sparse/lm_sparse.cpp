@@ -3,12 +3,16 @@
 // consecutive waypoints, so J^T J is banded with half-bandwidth dim * (max span) - 1; the damped normal
 // equations are solved by a banded Cholesky factorisation, O(N) per iteration.
 //
-// Minimises f = sum |r|^2 (emma/solver.hpp). Damping: Marquardt's diagonal scaling D = diag(J^T J), clamped,
-// with Nielsen's update of mu from the gain ratio rho. Before every iteration the problem's
-// prepare_iteration() runs at the accepted state (the Eq. 15 multiplier update).
+// Minimises f = sum |r|^2 (emma/solver.hpp). The model's Hessian is Gauss-Newton's J^T J plus, for blocks
+// that give it, their own curvature (LeastSquaresProblem::evaluate): that of large-residual terms such as
+// Eq. (8)'s 1/m_p, which J^T J misses. Damping: Marquardt's diagonal scaling
+// D = diag(H), clamped, with Nielsen's update of mu from the gain ratio rho; a warm start takes the previous
+// solve's mu. Before every iteration the problem's prepare_iteration() runs at the accepted state (the
+// Eq. 15 multiplier update).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include "emma/plugin_export.hpp"
@@ -29,6 +33,8 @@ const ParamSpec kParams[] = {
      "mu at the start, relative to diag(J^T J)"},
     {"max_damping", ParamType::kDouble, "1e16", 1.0, 1e32, 0, nullptr, "",
      "give up when mu grows beyond this (no descent found)"},
+    {"second_order", ParamType::kBool, "false", 0, 0, 0, nullptr, "",
+     "add the curvature of the terms that give it to J^T J (false: plain Gauss-Newton)"},
 };
 
 // Scaling floor/ceiling of D = diag(J^T J), as Ceres clamps its LM diagonal.
@@ -44,6 +50,7 @@ struct LmWorkspace final : Workspace {
   std::vector<double> gradient, delta, diagonal, inverse_diagonal;
   std::vector<double> column_scratch;       // one column of the factor below the diagonal
   std::vector<double> residuals, jacobian;  // one residual block
+  std::vector<double> curvature;            // its own curvature, (span * dim)^2
   std::vector<double> columns;              // its non-zero Jacobian columns, transposed
   std::vector<int> column_index;
 };
@@ -58,6 +65,7 @@ class LmSparse final : public Solver {
     step_tolerance_ = p.get_double("step_tolerance");
     initial_damping_ = p.get_double("initial_damping");
     max_damping_ = p.get_double("max_damping");
+    second_order_ = p.get_bool("second_order");
   }
 
   std::unique_ptr<Workspace> make_workspace(const LeastSquaresProblem& problem) const override {
@@ -80,19 +88,25 @@ class LmSparse final : public Solver {
     ws->inverse_diagonal.assign(ws->n, 0.0);
     ws->column_scratch.assign(ws->band + 1, 0.0);
     ws->residuals.assign(max_rows, 0.0);
+    ws->curvature.assign(static_cast<std::size_t>(max_span) * dim * max_span * dim, 0.0);
     ws->jacobian.assign(static_cast<std::size_t>(max_rows) * max_span * dim, 0.0);
     ws->columns.assign(ws->jacobian.size(), 0.0);
     ws->column_index.assign(static_cast<std::size_t>(max_span) * dim, 0);
     return ws;
   }
 
-  SolverReport solve(LeastSquaresProblem& problem, Workspace& workspace) const noexcept override {
+  SolverReport solve(LeastSquaresProblem& problem, Workspace& workspace,
+                     const SolverReport* warm_start) const noexcept override {
     const auto start = std::chrono::steady_clock::now();
     SolverReport report;
     auto& ws = static_cast<LmWorkspace&>(workspace);
+    // A warm start continues where the previous solve ended: its damping fits the same problem's curvature.
+    double mu = warm_start != nullptr && warm_start->damping > 0.0 ? warm_start->damping : initial_damping_;
+    double nu = 2.0;
     const auto finish = [&](const char* reason, Status status) {
       report.stop_reason = reason;
       report.status = status;
+      report.damping = mu;
       report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return report;
     };
@@ -103,7 +117,6 @@ class LmSparse final : public Solver {
     double cost = 0.0;
     if (!evaluate_cost(problem, ws, cost)) return finish("evaluation failed", Status::kDiverged);
     report.initial_cost = report.final_cost = cost;
-    double mu = initial_damping_, nu = 2.0;
     bool linearised = false;
     for (int iteration = 0; iteration < max_iterations_; ++iteration) {
       report.iterations = iteration + 1;
@@ -117,6 +130,7 @@ class LmSparse final : public Solver {
         linearised = true;
         double g_max = 0.0;
         for (double g : ws.gradient) g_max = std::max(g_max, std::abs(g));
+        report.gradient_norm = g_max;
         if (g_max <= gradient_tolerance_) {
           report.final_cost = cost;
           return finish("gradient tolerance", Status::kOk);
@@ -146,9 +160,12 @@ class LmSparse final : public Solver {
         mu *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
         nu = 2.0;
         linearised = false;
-        if (reduction <= function_tolerance_ * std::max(cost + reduction, 1e-300))
-          return finish("function tolerance", Status::kOk);
-        if (step_max <= step_tolerance_) return finish("step tolerance", Status::kOk);
+        const bool converged = reduction <= function_tolerance_ * std::max(cost + reduction, 1e-300) ||
+                               step_max <= step_tolerance_;
+        // Converged only where Eq. (15)'s multipliers agree with the state: a step that took a waypoint
+        // past a bound activates its penalty, and the solve goes on under it.
+        if (converged && multipliers_settled(problem, ws, cost))
+          return finish(step_max <= step_tolerance_ ? "step tolerance" : "function tolerance", Status::kOk);
       } else {
         problem.restore_state();
         if (step_max <= step_tolerance_) return finish("step tolerance", Status::kOk);
@@ -157,29 +174,42 @@ class LmSparse final : public Solver {
         if (mu > max_damping_) return finish("damping diverged", Status::kNotConverged);
       }
     }
+    report.hit_cap = true;
     return finish("max iterations", Status::kOk);
   }
 
  private:
+  // Re-reads the cost under the multipliers of the current state: unchanged (to the function tolerance) when
+  // no penalty was switched on or off.
+  bool multipliers_settled(LeastSquaresProblem& problem, LmWorkspace& ws, double cost) const {
+    problem.prepare_iteration();
+    double under_new = 0.0;
+    if (!evaluate_cost(problem, ws, under_new)) return true;  // the next linearisation reports the failure
+    return std::abs(under_new - cost) <= function_tolerance_ * std::max(cost, 1e-300);
+  }
+
   static bool evaluate_cost(LeastSquaresProblem& problem, LmWorkspace& ws, double& cost) {
     cost = 0.0;
     for (int r = 0; r < problem.residual_block_count(); ++r) {
       const ResidualBlockShape s = problem.residual_block(r);
-      if (problem.evaluate(r, ws.residuals.data(), nullptr) != Status::kOk) return false;
+      if (problem.evaluate(r, ws.residuals.data(), nullptr, nullptr) != Status::kOk) return false;
       for (int k = 0; k < s.rows; ++k) cost += ws.residuals[k] * ws.residuals[k];
     }
     return std::isfinite(cost);
   }
 
   // H = J^T J (lower band) and g = J^T r, with held components decoupled (H row/column 0, H_ii 1, g_i 0).
-  static bool linearise(LeastSquaresProblem& problem, LmWorkspace& ws) {
+  bool linearise(LeastSquaresProblem& problem, LmWorkspace& ws) const {
     const int b = ws.band, stride = b + 1, dim = problem.block_dim();
     std::fill(ws.hessian.begin(), ws.hessian.end(), 0.0);
     std::fill(ws.gradient.begin(), ws.gradient.end(), 0.0);
     ws.used_band = 0;
     for (int r = 0; r < problem.residual_block_count(); ++r) {
       const ResidualBlockShape s = problem.residual_block(r);
-      if (problem.evaluate(r, ws.residuals.data(), ws.jacobian.data()) != Status::kOk) return false;
+      const bool curved = second_order_ && s.curvature;
+      if (problem.evaluate(r, ws.residuals.data(), ws.jacobian.data(),
+                           curved ? ws.curvature.data() : nullptr) != Status::kOk)
+        return false;
       const int cols = s.block_span * dim, offset = s.first_block * dim;
       // Most terms read only the EE or only the base of their waypoints: accumulate over the columns that
       // are not identically zero, each column contiguous (transposed), so J^T J costs what the term uses.
@@ -207,6 +237,13 @@ class LmSparse final : public Solver {
           double h = 0.0;
           for (int k = 0; k < s.rows; ++k) h += ja[k] * jc[k];
           row[ws.column_index[v]] += h;  // H(offset + a, offset + c), c <= a
+        }
+      }
+      if (curved) {  // the block's own curvature: non-zero only where its Jacobian is (lower triangle)
+        for (int u = 0; u < used; ++u) {
+          const int a = ws.column_index[u];
+          double* row = ws.hessian.data() + static_cast<std::size_t>(offset + a) * stride + b - a;
+          for (int v = 0; v <= u; ++v) row[ws.column_index[v]] += ws.curvature[a * cols + ws.column_index[v]];
         }
       }
     }
@@ -273,6 +310,7 @@ class LmSparse final : public Solver {
   }
 
   int max_iterations_;
+  bool second_order_;
   double function_tolerance_, gradient_tolerance_, step_tolerance_, initial_damping_, max_damping_;
 };
 

@@ -85,7 +85,7 @@ Status evaluate_cost(NloptWorkspace& ws, const double* delta, double* gradient, 
   for (std::size_t r = 0; r < ws.shapes.size(); ++r) {
     const ResidualBlockShape& s = ws.shapes[r];
     const Status status = p.evaluate(static_cast<int>(r), ws.residuals.data(),
-                                     gradient != nullptr ? ws.jacobian.data() : nullptr);
+                                     gradient != nullptr ? ws.jacobian.data() : nullptr, nullptr);
     if (status != Status::kOk) return status;
     const Eigen::Map<const Eigen::VectorXd> res(ws.residuals.data(), s.rows);
     cost += res.squaredNorm();
@@ -153,7 +153,7 @@ Status start_round(NloptWorkspace& ws, double& cost) {
   cost = 0.0;
   for (std::size_t r = 0; r < ws.shapes.size(); ++r) {
     const ResidualBlockShape& s = ws.shapes[r];
-    const Status status = p.evaluate(static_cast<int>(r), ws.residuals.data(), ws.jacobian.data());
+    const Status status = p.evaluate(static_cast<int>(r), ws.residuals.data(), ws.jacobian.data(), nullptr);
     if (status != Status::kOk) return status;
     cost += Eigen::Map<const Eigen::VectorXd>(ws.residuals.data(), s.rows).squaredNorm();
     const int cols = s.block_span * dim;
@@ -282,7 +282,8 @@ class NloptSolver final : public Solver {
     return ws;
   }
 
-  SolverReport solve(LeastSquaresProblem& problem, Workspace& workspace) const noexcept override {
+  SolverReport solve(LeastSquaresProblem& problem, Workspace& workspace,
+                     const SolverReport* /*warm_start*/) const noexcept override {
     const auto start = std::chrono::steady_clock::now();
     SolverReport report;
     report.initial_cost = report.final_cost = std::numeric_limits<double>::quiet_NaN();

@@ -54,18 +54,18 @@ TEST(PathProblem, ResidualBlockJacobiansMatchCentralDifferences) {
   const double h = 1e-6;
   for (int b = 0; b < problem.residual_block_count(); ++b) {
     const ResidualBlockShape s = problem.residual_block(b);
-    ASSERT_EQ(problem.evaluate(b, r.data(), jac.data()), Status::kOk);
+    ASSERT_EQ(problem.evaluate(b, r.data(), jac.data(), nullptr), Status::kOk);
     const int cols = s.block_span * kWaypointTangentDim;
     for (int c = 0; c < cols; ++c) {
       std::vector<double> delta(path.size() * kWaypointTangentDim, 0.0);
       delta[s.first_block * kWaypointTangentDim + c] = h;
       problem.save_state();
       problem.retract(delta.data());
-      problem.evaluate(b, rp.data(), nullptr);
+      problem.evaluate(b, rp.data(), nullptr, nullptr);
       problem.restore_state();
       for (double& d : delta) d = -d;
       problem.retract(delta.data());
-      problem.evaluate(b, rm.data(), nullptr);
+      problem.evaluate(b, rm.data(), nullptr, nullptr);
       problem.restore_state();
       const bool held = problem.free_mask()[s.first_block * kWaypointTangentDim + c] == 0;
       for (int k = 0; k < s.rows; ++k) {
@@ -89,7 +89,7 @@ TEST(Solvers, LmSparseAndNloptReachTheSameFinalCost) {
     const Solver* solver = backends->find<Solver>(name);
     ASSERT_NE(solver, nullptr);
     auto ws = solver->make_workspace(problem);
-    const SolverReport report = solver->solve(problem, *ws);
+    const SolverReport report = solver->solve(problem, *ws, nullptr);
     // NLopt's L-BFGS ends with "line search failed" once it sits at the optimum to roundoff; what is
     // compared is where each backend ends.
     if (std::string(name) == "lm") {

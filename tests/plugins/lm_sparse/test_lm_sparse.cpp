@@ -37,7 +37,7 @@ class VectorProblem : public LeastSquaresProblem {
     double f = 0.0;
     std::vector<double> r(64);
     for (int b = 0; b < residual_block_count(); ++b) {
-      EXPECT_EQ(evaluate(b, r.data(), nullptr), Status::kOk);
+      EXPECT_EQ(evaluate(b, r.data(), nullptr, nullptr), Status::kOk);
       for (int k = 0; k < residual_block(b).rows; ++k) f += r[k] * r[k];
     }
     return f;
@@ -63,7 +63,7 @@ class LinearProblem final : public VectorProblem {
   ResidualBlockShape residual_block(int r) const override {
     return {static_cast<int>(a_[r].rows()), r, span_};
   }
-  Status evaluate(int r, double* residuals, double* jacobian) override {
+  Status evaluate(int r, double* residuals, double* jacobian, double*) override {
     const Eigen::Map<const Eigen::VectorXd> x(x_.data() + r * dim_, span_ * dim_);
     Eigen::Map<Eigen::VectorXd>(residuals, a_[r].rows()) = a_[r] * x - c_[r];
     if (jacobian != nullptr)
@@ -108,7 +108,7 @@ class ChainProblem final : public VectorProblem {
     }
   }
   ResidualBlockShape residual_block(int r) const override { return {3, r, 2}; }
-  Status evaluate(int r, double* res, double* jac) override {
+  Status evaluate(int r, double* res, double* jac, double*) override {
     const double* x = x_.data() + 2 * r;  // x[0], x[1] of block r; x[2], x[3] of block r + 1
     res[0] = 10.0 * (x[2] - x[0] * x[0]);
     res[1] = 1.0 - x[0];
@@ -133,7 +133,7 @@ TEST(LmSparse, SolvesALinearBandedProblemAsTheDenseNormalEquationsDo) {
     p.free_[3] = p.free_[100] = 0;                 // held unknowns are part of the contract
     const Eigen::VectorXd expected = p.dense_solution();
     auto ws = l.solver.make_workspace(p);
-    const SolverReport report = l.solver.solve(p, *ws);
+    const SolverReport report = l.solver.solve(p, *ws, nullptr);
     EXPECT_EQ(report.status, Status::kOk) << report.stop_reason;
     const Eigen::Map<const Eigen::VectorXd> x(p.x_.data(), p.x_.size());
     EXPECT_LE((x - expected).lpNorm<Eigen::Infinity>(), 1e-8) << "span " << span;
@@ -148,7 +148,7 @@ TEST(LmSparse, ReachesTheMinimumOfANonlinearChainAndReportsIt) {
   ChainProblem p(200);
   const double initial = p.cost();
   auto ws = l.solver.make_workspace(p);
-  const SolverReport report = l.solver.solve(p, *ws);
+  const SolverReport report = l.solver.solve(p, *ws, nullptr);
   EXPECT_EQ(report.status, Status::kOk) << report.stop_reason;
   EXPECT_DOUBLE_EQ(report.initial_cost, initial);
   EXPECT_LT(report.final_cost, 1e-16);
@@ -163,14 +163,14 @@ TEST(LmSparse, ReportsAFailingEvaluation) {
   struct Failing final : VectorProblem {
     Failing() : VectorProblem(3, 1, 1) {}
     ResidualBlockShape residual_block(int r) const override { return {1, r, 1}; }
-    Status evaluate(int, double* r, double*) override {
+    Status evaluate(int, double* r, double*, double*) override {
       r[0] = 1.0;
       return Status::kInvalidInput;
     }
   } p;
   Loaded l;
   auto ws = l.solver.make_workspace(p);
-  const SolverReport report = l.solver.solve(p, *ws);
+  const SolverReport report = l.solver.solve(p, *ws, nullptr);
   EXPECT_NE(report.status, Status::kOk);
   EXPECT_STREQ(report.stop_reason, "evaluation failed");
 }

@@ -78,7 +78,7 @@ class RosenbrockChain final : public TestProblem {
     }
   }
 
-  Status evaluate(int r, double* res, double* jac) override {
+  Status evaluate(int r, double* res, double* jac, double*) override {
     if (fail_after >= 0 && evaluations >= fail_after) return Status::kSingular;
     ++evaluations;
     const ResidualBlockShape& s = shapes[static_cast<std::size_t>(r)];
@@ -165,7 +165,7 @@ class Rotations final : public TestProblem {
       : TestProblem(static_cast<int>(start.size()), 3), r(std::move(start)), target_(std::move(target)) {
     for (int k = 0; k < block_count(); ++k) shapes.push_back({9, k, 1});
   }
-  Status evaluate(int k, double* res, double* jac) override {
+  Status evaluate(int k, double* res, double* jac, double*) override {
     const Eigen::Matrix3d& rk = r[static_cast<std::size_t>(k)];
     for (int j = 0; j < 3; ++j) {
       const Eigen::Vector3d p = rk * kPoints[j];
@@ -218,7 +218,7 @@ class ActiveSetPenalty final : public TestProblem {
     TestProblem::prepare_iteration();
     active = x > 1.0;
   }
-  Status evaluate(int r, double* res, double* jac) override {
+  Status evaluate(int r, double* res, double* jac, double*) override {
     const double w = r == 0 ? 1.0 : (active ? std::sqrt(kLambda) : 0.0);
     res[0] = w * (r == 0 ? x - 3.0 : x - 1.0);
     if (jac != nullptr) jac[0] = w;
@@ -251,7 +251,7 @@ TEST(NloptSolver, ChainedRosenbrockOverFiftyBlocksReachesTheMinimum) {
   RosenbrockChain problem(rosenbrock_start(150));
   const double start_cost = problem.cost();
   auto ws = l.solver().make_workspace(problem);
-  const SolverReport report = l.solver().solve(problem, *ws);
+  const SolverReport report = l.solver().solve(problem, *ws, nullptr);
   EXPECT_EQ(report.status, Status::kOk) << report.stop_reason;
   expect_costs(report, start_cost, problem);
   EXPECT_LT(report.final_cost, 1e-10) << report.stop_reason;
@@ -260,7 +260,7 @@ TEST(NloptSolver, ChainedRosenbrockOverFiftyBlocksReachesTheMinimum) {
   EXPECT_LE(problem.prepare_calls, 20);  // max_rounds default
 
   // Replanning reuses the workspace; from the minimum there is nothing left to gain.
-  const SolverReport again = l.solver().solve(problem, *ws);
+  const SolverReport again = l.solver().solve(problem, *ws, nullptr);
   EXPECT_EQ(again.status, Status::kOk) << again.stop_reason;
   EXPECT_LT(again.final_cost, 1e-10);
 }
@@ -274,7 +274,7 @@ TEST(NloptSolver, FixedComponentsDoNotMoveAndTheFreeOnesAreStationary) {
   const std::vector<double> start = problem.x;
   const double start_cost = problem.cost();
   auto ws = l.solver().make_workspace(problem);
-  const SolverReport report = l.solver().solve(problem, *ws);
+  const SolverReport report = l.solver().solve(problem, *ws, nullptr);
   EXPECT_EQ(report.status, Status::kOk) << report.stop_reason;
   expect_costs(report, start_cost, problem);
   for (std::size_t i = 0; i < start.size(); ++i) {
@@ -297,7 +297,7 @@ TEST(NloptSolver, RotationsWithANonAdditiveChart) {
   Rotations problem(start, target);
   const double start_cost = problem.cost();
   auto ws = l.solver().make_workspace(problem);
-  const SolverReport report = l.solver().solve(problem, *ws);
+  const SolverReport report = l.solver().solve(problem, *ws, nullptr);
   EXPECT_EQ(report.status, Status::kOk) << report.stop_reason;
   expect_costs(report, start_cost, problem);
   EXPECT_LT(report.final_cost, 1e-10);
@@ -308,7 +308,7 @@ TEST(NloptSolver, RoundsUpdateTheMultipliersAtTheCurrentState) {
   Loaded l;
   ActiveSetPenalty problem;
   auto ws = l.solver().make_workspace(problem);
-  const SolverReport report = l.solver().solve(problem, *ws);
+  const SolverReport report = l.solver().solve(problem, *ws, nullptr);
   EXPECT_EQ(report.status, Status::kOk) << report.stop_reason;
   EXPECT_TRUE(problem.active);
   EXPECT_GE(problem.prepare_calls, 3);
@@ -323,7 +323,7 @@ TEST(NloptSolver, AFailedEvaluationStopsAtTheLastGoodState) {
   problem.fail_after = 50 * 40;  // evaluate() calls: about forty passes over the 50 residual blocks
   const double start_cost = problem.cost();
   auto ws = l.solver().make_workspace(problem);
-  const SolverReport report = l.solver().solve(problem, *ws);
+  const SolverReport report = l.solver().solve(problem, *ws, nullptr);
   EXPECT_EQ(report.status, Status::kSingular);
   EXPECT_STREQ(report.stop_reason, "evaluation failed");
   expect_costs(report, start_cost, problem);
@@ -331,7 +331,7 @@ TEST(NloptSolver, AFailedEvaluationStopsAtTheLastGoodState) {
 
   // The workspace carries nothing of the failure (NLopt's forced stop) into the next solve.
   problem.fail_after = -1;
-  const SolverReport again = l.solver().solve(problem, *ws);
+  const SolverReport again = l.solver().solve(problem, *ws, nullptr);
   EXPECT_EQ(again.status, Status::kOk) << again.stop_reason;
   EXPECT_LT(again.final_cost, 1e-10);
 }
@@ -341,7 +341,7 @@ TEST(NloptSolver, TheEvaluationBudgetIsReported) {
   RosenbrockChain problem(rosenbrock_start(150));
   const double start_cost = problem.cost();
   auto ws = l.solver().make_workspace(problem);
-  const SolverReport report = l.solver().solve(problem, *ws);
+  const SolverReport report = l.solver().solve(problem, *ws, nullptr);
   EXPECT_EQ(report.status, Status::kNotConverged);
   EXPECT_STREQ(report.stop_reason, "max evaluations");
   EXPECT_LE(report.iterations, 25);
@@ -353,7 +353,7 @@ TEST(NloptSolver, AWorkspaceOfAnotherStructureIsRejected) {
   Loaded l;
   RosenbrockChain big(rosenbrock_start(150)), small(rosenbrock_start(30));
   auto ws = l.solver().make_workspace(big);
-  const SolverReport report = l.solver().solve(small, *ws);
+  const SolverReport report = l.solver().solve(small, *ws, nullptr);
   EXPECT_EQ(report.status, Status::kInvalidInput);
   EXPECT_STRNE(report.stop_reason, "");
   EXPECT_EQ(small.x, rosenbrock_start(30));

@@ -43,7 +43,7 @@ class EMMA_API PathProblem final : public LeastSquaresProblem {
   int residual_block_count() const override { return static_cast<int>(blocks_.size()); }
   ResidualBlockShape residual_block(int r) const override { return blocks_[r].shape; }
   void prepare_iteration() override;
-  Status evaluate(int r, double* residuals, double* jacobian) override;
+  Status evaluate(int r, double* residuals, double* jacobian, double* curvature) override;
   void retract(const double* delta) override;
   void save_state() override;
   void restore_state() override;
@@ -61,6 +61,7 @@ class EMMA_API PathProblem final : public LeastSquaresProblem {
     int term = 0;
     int index = 0;  // waypoint i of the term
   };
+  Status own_curvature(const Block& b, const double* residuals, const double* jacobian, double* curvature);
   Path& path_;
   std::vector<CostTerm> terms_;
   std::vector<std::unique_ptr<Workspace>> workspaces_;  // one per term
@@ -70,7 +71,8 @@ class EMMA_API PathProblem final : public LeastSquaresProblem {
   std::vector<double> weight_roots_;  // sqrt(Omega) per term
   std::vector<Eigen::Isometry3d> saved_ee_;
   std::vector<Pose2> saved_base_;
-  std::vector<double> jacobian_scratch_;  // stencil blocks as the Cost contract lays them out
+  std::vector<double> jacobian_scratch_;     // stencil blocks as the Cost contract lays them out
+  std::vector<double> perturbed_jacobians_;  // two of them (and residuals) for a term's own curvature
 };
 
 }  // namespace emma

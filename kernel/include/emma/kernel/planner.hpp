@@ -31,6 +31,10 @@ struct PlannerOptions {
   std::string field = "field";                // DistanceField (optional: without it, no obstacle avoidance)
   std::string interpolator = "interpolator";  // Interpolator (optional)
   int avoidance_rounds = 3;                   // Algorithm 1 + optimisation rounds at most
+  // A replan moves only its re-join stretch: the waypoints of the previous path less than this far ahead of
+  // the robot (s, along the previous path's timing). Beyond it the path is held where it was (a trust
+  // region of radius 0); HUGE_VAL frees the whole path (a world that changed ahead).
+  double replan_rejoin_s = 2.0;
 };
 
 struct StageTimes {  // seconds
@@ -59,6 +63,7 @@ struct ConstraintReport {
   // Max over waypoints and the manifest's inequality constraints of h (<= 0 holds; Eq. 12: D^2 - eps_ew^2).
   double max_inequality = -HUGE_VAL;
   std::string max_inequality_name;
+  int max_inequality_at = -1;           // its waypoint
   double max_fixed_position_error = 0;  // m, over fixed-pose waypoints (Eq. 13)
   double max_fixed_rotation_error = 0;  // rad
   double max_ee_consistency_error = 0;  // |EE - FK(base, q)| over the path, m (joint path consistency)
@@ -85,7 +90,8 @@ struct PlanResult {
   SolverReport solver;                  // the last optimisation round
   std::string solver_name;
   int optimisation_rounds = 0;
-  int solver_iterations = 0;  // over all rounds
+  int solver_iterations = 0;    // over all rounds
+  bool solver_hit_cap = false;  // some round stopped at the solver's iteration cap, not converged
   std::vector<TermCost> terms;
   AvoidanceCounts avoidance;
   InterpolationReport interpolation;
