@@ -7,7 +7,19 @@ add_library(emma_plot STATIC emma/plot.cpp emma/png.cpp)
 target_include_directories(emma_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/emma)
 target_link_libraries(emma_plot PUBLIC emma_kernel PRIVATE emma_warnings ZLIB::ZLIB)
 
-add_executable(emma emma/main.cpp emma/cmd_info.cpp emma/cmd_fk.cpp emma/cmd_ik.cpp emma/cmd_world.cpp emma/cmd_plan.cpp emma/cmd_run.cpp emma/cmd_eval.cpp emma/eval_tables.cpp emma/reproduction.cpp emma/set_option.cpp emma/cli_checks.cpp emma/run_outputs.cpp emma/figures.cpp emma/json_output.cpp)
+# The commit the binary is built from (emma eval's records carry it), refreshed at every build.
+set(EMMA_BUILD_REVISION_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/build_revision.cpp)
+add_custom_target(emma_build_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${EMMA_BUILD_REVISION_SOURCE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_revision.cmake
+  BYPRODUCTS ${EMMA_BUILD_REVISION_SOURCE} VERBATIM)
+# Out of the unity batches: a new commit recompiles this one small file, not a batch of twelve.
+set_source_files_properties(${EMMA_BUILD_REVISION_SOURCE} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
+add_executable(emma emma/main.cpp emma/cmd_info.cpp emma/cmd_fk.cpp emma/cmd_ik.cpp emma/cmd_world.cpp emma/cmd_plan.cpp emma/cmd_run.cpp emma/cmd_eval.cpp emma/eval_tables.cpp emma/reproduction.cpp emma/set_option.cpp emma/cli_checks.cpp emma/run_outputs.cpp emma/figures.cpp emma/json_output.cpp
+               emma/eval_suite.cpp emma/eval_execution.cpp emma/eval_progress.cpp emma/eval_provenance.cpp emma/eval_records.cpp emma/eval_merge.cpp emma/shard.cpp ${EMMA_BUILD_REVISION_SOURCE})
+add_dependencies(emma emma_build_revision)
+target_include_directories(emma PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/emma)
 target_link_libraries(emma PRIVATE emma_kernel emma_plot emma_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 # `emma eval --suite NAME` finds the shipped suites here when NAME is not a file.
 target_compile_definitions(emma PRIVATE EMMA_SUITES_DIR="${PROJECT_SOURCE_DIR}/scenarios/suites")

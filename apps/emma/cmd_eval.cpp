@@ -1,34 +1,32 @@
 // emma eval [--suite paper] -o DIR: runs every scenario, speed and seeded trial of a suite with every method
 // (a manifest and its controllers), then writes DIR/tables.md (shaped like the paper's Tables II, III, IV and
 // the Sec. IV-D sigma_la figure), DIR/runs.csv (a row per run), DIR/sigma_la.png, DIR/reproduction.md (the
-// paper's values beside ours, when the suite names them in `paper_values`), and per run
-// DIR/runs/ENTRY/METHOD[/v_V][/trial_K]/metrics.json, with trajectory.csv and the figures (top.png, 3d.png,
-// motion.png) for the first trial. Every scenario, robot, controller and task is checked before the first
-// run (a bad one stops the suite with every problem listed). Runs that fail are in the tables with why; the
-// exit code is 0 once the suite ran (docs/evaluation.md).
+// paper's values beside ours, when the suite names them in `paper_values`), and per run DIR/runs/ID/
+// (eval_execution.hpp). Every scenario, robot, controller and task is checked before the first run (a bad
+// one stops the suite with every problem listed). Runs that fail are in the tables with why; the exit code is
+// 0 once the suite ran (docs/evaluation.md).
 // --robot MANIFEST runs every method on that manifest in place of the suite's: the same suite, another robot.
-#include <unistd.h>
-
-#include <cmath>
+// --jobs J runs J plans' runs at a time; --shard K/N runs shard K's runs only and writes their records
+// (eval_records.hpp) instead of the tables, which --merge makes from the shards' records.
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <optional>
 
 #include <fmt/format.h>
 
+#include "build_revision.hpp"
 #include "cli_checks.hpp"
 #include "commands.hpp"
-#include "emma/kernel/errors.hpp"
 #include "emma/kernel/files.hpp"
-#include "emma/kernel/planner.hpp"
-#include "emma/kernel/scenario.hpp"
 #include "emma/kernel/suite.hpp"
-#include "eval_outcome.hpp"
+#include "eval_execution.hpp"
+#include "eval_merge.hpp"
+#include "eval_provenance.hpp"
+#include "eval_records.hpp"
 #include "eval_tables.hpp"
-#include "figures.hpp"
-#include "run_outputs.hpp"
 #include "set_option.hpp"
+#include "shard.hpp"
+#include "worker_pool.hpp"
 
 namespace emma::cli {
 namespace {
@@ -38,217 +36,30 @@ struct EvalOptions {
   std::string robot;  // a manifest in place of every method's; empty: the suite's
   std::string output;
   std::vector<std::string> sets;  // --set INSTANCE.PARAM=VALUE, for every method's robot
+  std::string shard;              // "K/N" (the option's check rewrites "env"); empty: every run
+  int jobs = available_cores();
+  std::vector<std::string> merge;  // shard files or folders of them
 };
 
-// A (suite entry, method) pair, loaded and checked before anything runs.
-struct Prepared {
-  const SuiteEntry* entry = nullptr;
-  const SuiteMethod* method = nullptr;
-  std::size_t method_index = 0;
-  Scenario scenario;
-  std::unique_ptr<Robot> robot;
-  ExecutionSettings settings;
-  std::string label;  // the entry's row name
-};
-
-std::string slug(const std::string& s) {
-  std::string out;
-  for (char c : s)
-    out += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '_';
-  return out;
-}
-
-std::string find_suite(const std::string& name) {
-  for (const std::string& candidate :
-       {name, "scenarios/suites/" + name + ".yaml", std::string(EMMA_SUITES_DIR) + "/" + name + ".yaml"})
-    if (std::filesystem::is_regular_file(candidate)) return candidate;
-  throw Error("--suite '" + name + "': no such file, nor scenarios/suites/" + name + ".yaml here or in " +
-              EMMA_SUITES_DIR);
-}
-
-// Loads every (entry, method) and checks it: scenario, robot, controllers, task. Collects every problem.
-std::vector<Prepared> prepare(const Suite& suite, const std::vector<std::string>& sets) {
-  std::vector<Prepared> out;
-  std::vector<std::string> problems;
-  std::map<std::string, int> labels;
-  for (const SuiteEntry& entry : suite.entries) {
-    const std::size_t methods = entry.table == SuiteTable::kAblation ? 1 : suite.methods.size();
-    for (std::size_t k = 0; k < methods; ++k) {
-      const SuiteMethod& method = suite.methods[k];
-      try {
-        Prepared p;
-        p.entry = &entry;
-        p.method = &method;
-        p.method_index = k;
-        p.scenario = load_scenario(entry.scenario);
-        p.scenario.robot_manifest = method.manifest;
-        apply_set_options(sets, p.scenario.robot_options);
-        p.label = entry.label.empty() ? p.scenario.name : entry.label;
-        if (k == 0 && labels[p.label]++ > 0)
-          throw ConfigError(entry.where, "entries", "the label '" + p.label + "' is used twice in the suite");
-        p.settings = p.scenario.execution ? *p.scenario.execution : ExecutionSettings{};
-        if (!method.base_controller.empty()) p.settings.base_controller = method.base_controller;
-        if (!method.arm_controller.empty()) p.settings.arm_controller = method.arm_controller;
-        if (entry.table == SuiteTable::kAblation && p.settings.variants.empty())
-          throw ConfigError(entry.where, "table", p.scenario.file + " has no execution.variants to ablate");
-        if (!p.settings.swing && !p.scenario.task)
-          throw Error(p.scenario.file + " has neither a task to plan nor a swing reference: nothing to run");
-        p.robot = load_robot(p.scenario);
-        check_execution(p.settings, *p.robot);
-        if (p.scenario.task && !p.settings.swing) Planner(*p.robot).check(*p.scenario.task);
-        out.push_back(std::move(p));
-      } catch (const Error& e) {
-        problems.push_back(fmt::format("{} with method '{}': {}", entry.scenario, method.name, e.what()));
-      }
-    }
-  }
-  if (!problems.empty()) {
-    std::string message =
-        fmt::format("the suite {} has {} problem(s); nothing was run:", suite.file, problems.size());
-    for (const std::string& p : problems) message += "\n  - " + p;
-    throw Error(message);
-  }
-  return out;
-}
-
-int run_count(const std::vector<Prepared>& prepared) {
-  int n = 0;
-  for (const Prepared& p : prepared)
-    n += p.entry->table == SuiteTable::kAblation
-             ? static_cast<int>(p.settings.variants.size())
-             : static_cast<int>(std::max<std::size_t>(1, p.entry->v_max.size())) * p.entry->trials;
-  return n;
-}
-
-class Progress {
- public:
-  explicit Progress(int total) : total_(total), tty_(isatty(STDERR_FILENO) != 0) {}
-  void start(const std::string& what) {
-    ++done_;
-    what_ = what;
-    if (!tty_) std::cerr << fmt::format("emma eval: [{}/{}] {}\n", done_, total_, what);
-  }
-  void tick(double t, double duration) const {
-    if (!tty_) return;
-    const int width = 30;
-    const int filled = static_cast<int>(width * (done_ - 1 + (duration > 0.0 ? t / duration : 0.0)) / total_);
-    std::cerr << fmt::format("\r[{}{}] {:3d}/{} {:<60.60}", std::string(filled, '#'),
-                             std::string(width - filled, '.'), done_, total_, what_)
-              << std::flush;
-  }
-  void finish() const {
-    if (tty_) std::cerr << '\n';
-  }
-
- private:
-  int total_, done_ = 0;
-  bool tty_;
-  std::string what_;
-};
-
-// Runs one reference closed loop and writes its files; `figures` also writes the trajectory and plots.
-Outcome run_one(const Prepared& p, const Robot& robot, const Path& reference,
-                const ExecutionSettings& settings, const std::string& arm, const std::string& variant,
-                double v_max, int trial, const CollisionValidator* validator,
-                const std::vector<std::string>& plan_problems, const std::string& dir, bool figures,
-                Progress& progress, const Replanning* replanning) {
-  Outcome o;
-  o.entry = p.label;
-  o.method = p.method->name;
-  o.variant = variant;
-  o.table = p.entry->table;
-  o.v_max = v_max;
-  o.trial = trial;
-  o.seed = p.scenario.seed + static_cast<std::uint64_t>(trial);
-  o.plan_feasible = plan_problems.empty();
-  const RunResult run = run_closed_loop(
-      robot, reference, settings, arm, o.seed, [&progress](double t, double d) { progress.tick(t, d); },
-      replanning);
-  o.metrics = compute_metrics(run, settings, validator);
-  for (const std::string& v : plan_problems) o.failures.push_back("plan infeasible: " + v);
-  for (const std::string& f : o.metrics.failures) o.failures.push_back(f);
-  std::filesystem::create_directories(dir);
-  write_file_atomically(dir + "/metrics.json", [&](std::ostream& out) {
-    Json j = metrics_json(p.scenario, o.seed, settings, variant, arm, run, o.metrics,
-                          to_string(p.method->reference));
-    j["suite"] = {{"entry", p.label}, {"method", p.method->name},         {"v_max_m_per_s", v_max},
-                  {"trial", trial},   {"plan_feasible", o.plan_feasible}, {"plan_violations", plan_problems}};
-    out << j.dump(2) << '\n';
-  });
-  if (figures) {
-    // At the metrics' rate: the control rate's log of every first trial would be gigabytes.
-    write_trajectory_csv(
-        dir + "/trajectory.csv", run,
-        std::max(1, static_cast<int>(std::lround(settings.control_rate / settings.metrics_rate))));
-    write_replans_csv(dir, run);
-    write_run_figures(dir, p.label + " (" + p.method->name + (variant.empty() ? "" : ", " + variant) + ")",
-                      robot.world(), reference, run, o.metrics);
-  }
-  return o;
-}
-
-void run_prepared(const Prepared& p, const std::string& output, Progress& progress,
-                  std::vector<Outcome>& out) {
-  const std::string base_dir = output + "/runs/" + slug(p.label) + "/" + slug(p.method->name);
-  std::unique_ptr<CollisionValidator> validator;
-  if (p.robot->world() != nullptr)
-    validator = std::make_unique<CollisionValidator>(p.robot->model(), *p.robot->world(),
-                                                     p.robot->manifest().clearances);
-  std::optional<Planner> planner;  // a fresh one per plan; the run replans with it
-  const auto plan = [&](const PlanTask& task, std::vector<std::string>& problems) {
-    if (p.settings.swing) return swing_reference_path(*p.robot, p.settings.swing_reference);
-    // A method from the task never sees EMMa's plan, and never replans with EMMa's planner.
-    if (p.method->reference == ReferenceSource::kTask) return Planner(*p.robot).task_path(task);
-    PlanResult r = planner.emplace(*p.robot).plan(task);
-    problems = r.violations;  // infeasible plans still run: the table says so
-    return std::move(r.path);
-  };
-  if (p.entry->table == SuiteTable::kAblation) {
-    std::vector<std::string> problems;
-    const PlanTask task = p.scenario.task ? *p.scenario.task : PlanTask{};
-    const Path reference = plan(task, problems);
-    std::optional<Replanning> replanning;  // the swing has no task to replan
-    if (planner) replanning.emplace(Replanning{*planner, task});
-    for (const ExecutionVariant& variant : p.settings.variants) {
-      progress.start(fmt::format("{} / {}", p.label, variant.name));
-      Scenario s = p.scenario;
-      for (const RawParameter& override : variant.overrides)
-        s.robot_options.overrides.emplace_back(variant.arm_controller, override);
-      const std::unique_ptr<Robot> robot = load_robot(s);
-      ExecutionSettings settings = p.settings;
-      settings.base_controller = variant.base_controller;
-      out.push_back(run_one(p, *robot, reference, settings, variant.arm_controller, variant.name,
-                            p.scenario.task ? p.scenario.task->v_max : 0.0, 0, validator.get(), problems,
-                            base_dir + "/" + slug(variant.name), true, progress,
-                            replanning ? &*replanning : nullptr));
-    }
-    return;
-  }
-  const PlanTask default_task = p.scenario.task ? *p.scenario.task : PlanTask{};
-  const std::vector<double> speeds =
-      p.entry->v_max.empty() ? std::vector<double>{default_task.v_max} : p.entry->v_max;
-  for (double v : speeds) {
-    PlanTask task = default_task;
-    task.v_max = v;
-    std::vector<std::string> problems;
-    const std::string at = p.entry->v_max.empty() ? "" : fmt::format(" at {} m/s", v);
-    progress.start(fmt::format("{} / {}{}: plan and trial 0", p.label, p.method->name, at));
-    const Path reference = plan(task, problems);
-    std::optional<Replanning> replanning;
-    if (planner) replanning.emplace(Replanning{*planner, task});
-    for (int trial = 0; trial < p.entry->trials; ++trial) {
-      std::string dir = base_dir;
-      if (!p.entry->v_max.empty()) dir += fmt::format("/v_{}", v);
-      if (p.entry->trials > 1) dir += fmt::format("/trial_{}", trial);
-      if (trial > 0) progress.start(fmt::format("{} / {}{}: trial {}", p.label, p.method->name, at, trial));
-      out.push_back(run_one(p, *p.robot, reference, p.settings, p.settings.arm_controller, "", v, trial,
-                            validator.get(), problems, dir, trial == 0, progress,
-                            replanning ? &*replanning : nullptr));
-    }
-  }
+ShardHeader shard_header(const Shard& shard, const Suite& suite, const std::vector<Prepared>& prepared,
+                         const std::vector<SuiteRun>& runs, const std::string& made_by) {
+  ShardHeader h;
+  h.shard = shard;
+  h.git_revision = build_revision();
+  h.config_hash = config_hash(suite, prepared, made_by);
+  h.suite_name = suite.name;
+  h.suite_description = suite.description;
+  h.made_by = made_by;
+  // Absolute: the merge may run in another folder.
+  if (!suite.paper_values.empty())
+    h.paper_values = std::filesystem::absolute(suite.paper_values).lexically_normal().string();
+  for (const SuiteMethod& m : suite.methods) h.methods.push_back(m.name);
+  for (const SuiteRun& r : runs) h.run_ids.push_back(r.id);
+  return h;
 }
 
 void run_eval(const EvalOptions& o) {
+  if (!o.merge.empty()) return merge_shards(o.merge, o.output);
   Suite suite = load_suite(find_suite(o.suite));
   // Each method's controllers then name instances of this manifest; prepare() reports any it lacks.
   if (!o.robot.empty())
@@ -256,24 +67,35 @@ void run_eval(const EvalOptions& o) {
   std::cerr << fmt::format("emma eval: checking the {} entries of suite '{}'...\n", suite.entries.size(),
                            suite.name);
   const std::vector<Prepared> prepared = prepare(suite, o.sets);
+  const std::vector<SuiteRun> runs = suite_runs(prepared);
   // Read before the runs, so a bad file stops the suite before minutes of work.
   std::optional<PaperValues> paper;
   if (!suite.paper_values.empty()) paper = load_paper_values(suite.paper_values);
   create_output_folder("-o", o.output);
-  Progress progress(run_count(prepared));
-  std::vector<Outcome> runs;
-  for (const Prepared& p : prepared) run_prepared(p, o.output, progress, runs);
-  progress.finish();
-
   std::string made_by = o.suite;  // the command's arguments that shape the results
   if (!o.robot.empty()) made_by += " --robot " + o.robot;
   for (const std::string& set : o.sets) made_by += " --set " + set;
-  const std::string tables = write_eval_reports(o.output, made_by, suite, runs, paper ? &*paper : nullptr);
-  int succeeded = 0;
-  for (const Outcome& r : runs) succeeded += r.success() ? 1 : 0;
-  fmt::print("{}\n{} runs, {} succeeded. Written: {}/tables.md, {}/runs.csv, {}/sigma_la.png, {}{}/runs/\n",
-             tables, runs.size(), succeeded, o.output, o.output, o.output,
-             paper ? o.output + "/reproduction.md, " : "", o.output);
+
+  if (o.shard.empty()) {
+    const std::vector<Outcome> outcomes = execute_runs(prepared, runs, o.output, o.jobs);
+    const std::string tables =
+        write_eval_reports(o.output, made_by, suite, outcomes, paper ? &*paper : nullptr);
+    print_eval_summary(tables, outcomes, o.output, paper.has_value());
+    return;
+  }
+  const Shard shard = parse_shard(o.shard, [](const char*) { return nullptr; });
+  std::vector<SuiteRun> mine;
+  for (const SuiteRun& r : runs)
+    if (shard_of(r.id, shard.count) == shard.index) mine.push_back(r);
+  std::cerr << fmt::format("emma eval: shard {}: {} of the suite's {} runs\n", to_string(shard), mine.size(),
+                           runs.size());
+  const std::vector<Outcome> outcomes = execute_runs(prepared, mine, o.output, o.jobs);
+  const std::string file = o.output + "/" + shard_file_name(shard);
+  write_shard_file(file, shard_header(shard, suite, prepared, runs, made_by), outcomes);
+  const auto succeeded =
+      std::count_if(outcomes.begin(), outcomes.end(), [](const Outcome& r) { return r.success(); });
+  fmt::print("shard {}: {} runs, {} succeeded. Written: {}, {}/runs/ (emma eval --merge makes the tables)\n",
+             to_string(shard), outcomes.size(), succeeded, file, o.output);
 }
 
 }  // namespace
@@ -282,14 +104,33 @@ void add_eval_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "eval", "Run an evaluation suite (the paper's experiments) and write tables.md, runs.csv and figures");
   auto o = std::make_shared<EvalOptions>();
-  cmd->add_option("--suite", o->suite, "suite name (scenarios/suites/NAME.yaml) or file")
-      ->capture_default_str();
-  cmd->add_option("--robot", o->robot,
-                  "robot manifest run by every method in place of the suite's (each method's controllers "
-                  "must be instances of it)")
-      ->check(CLI::ExistingFile);
+  CLI::Option* suite = cmd->add_option("--suite", o->suite, "suite name (scenarios/suites/NAME.yaml) or file")
+                           ->capture_default_str();
+  CLI::Option* robot = cmd->add_option("--robot", o->robot,
+                                       "robot manifest run by every method in place of the suite's (each "
+                                       "method's controllers must be instances of it)")
+                           ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "output folder (created)")->required();
-  add_set_option(*cmd, o->sets);
+  CLI::Option* set = add_set_option(*cmd, o->sets);
+  CLI::Option* shard =
+      cmd->add_option(
+             "--shard", o->shard,
+             "run shard K of N only (K = 1..N) and write DIR/shard-K-of-N.jsonl; 'env': K and N from "
+             "SLURM_ARRAY_TASK_ID/_COUNT, 'env/N': K from SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX + 1")
+          ->transform(shard_option());
+  CLI::Option* jobs =
+      cmd->add_option("-j,--jobs", o->jobs, "runs at a time (default: the cores this process may use)")
+          ->check(CLI::Range(1, 4096))
+          ->capture_default_str();
+  cmd->add_option("--merge", o->merge,
+                  "merge shard files (or folders of them) into -o's tables.md, runs.csv, reproduction.md and "
+                  "figures; exit 7 if runs are missing or repeated")
+      ->check(CLI::ExistingPath)
+      ->excludes(suite)
+      ->excludes(robot)
+      ->excludes(set)
+      ->excludes(shard)
+      ->excludes(jobs);
   cmd->callback([o] { run_eval(*o); });
 }
 

@@ -11,6 +11,8 @@ inline constexpr int kExitInfeasible =
     5;  // plan, run: the plan is infeasible (the best path is still written)
 inline constexpr int kExitRunFailed =
     6;  // run: a run missed its success criteria (its files are still written)
+inline constexpr int kExitShardsIncomplete =
+    7;  // eval --merge: the shard files miss runs of the suite, or hold some twice
 
 void add_info_command(CLI::App& app);
 void add_fk_command(CLI::App& app);

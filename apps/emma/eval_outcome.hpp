@@ -12,6 +12,7 @@ namespace emma::cli {
 
 // One closed-loop run's outcome, for the tables.
 struct Outcome {
+  std::string id;  // the run's stable id (eval_suite.hpp)
   std::string entry, method, variant;
   SuiteTable table = SuiteTable::kSimulation;
   double v_max = 0.0;

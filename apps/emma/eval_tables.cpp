@@ -186,4 +186,13 @@ std::string write_eval_reports(const std::string& output, const std::string& sui
   return tables;
 }
 
+void print_eval_summary(const std::string& tables, const std::vector<Outcome>& runs,
+                        const std::string& output, bool reproduction) {
+  const auto succeeded =
+      std::count_if(runs.begin(), runs.end(), [](const Outcome& r) { return r.success(); });
+  fmt::print("{}\n{} runs, {} succeeded. Written: {}/tables.md, {}/runs.csv, {}/sigma_la.png, {}{}/runs/\n",
+             tables, runs.size(), succeeded, output, output, output,
+             reproduction ? output + "/reproduction.md, " : "", output);
+}
+
 }  // namespace emma::cli

@@ -21,4 +21,9 @@ std::string write_eval_reports(const std::string& output, const std::string& sui
                                const Suite& suite, const std::vector<Outcome>& runs,
                                const PaperValues* paper);
 
+// Prints tables.md's text, how many runs succeeded and the files written (reproduction.md if
+// `reproduction`) on stdout.
+void print_eval_summary(const std::string& tables, const std::vector<Outcome>& runs,
+                        const std::string& output, bool reproduction);
+
 }  // namespace emma::cli

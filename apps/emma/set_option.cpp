@@ -4,10 +4,11 @@
 
 namespace emma::cli {
 
-void add_set_option(CLI::App& cmd, std::vector<std::string>& sets) {
-  cmd.add_option("--set", sets,
-                 "override a plugin parameter of the manifest: INSTANCE.PARAM=VALUE (YAML value, e.g. "
-                 "f3b.n0=-0.1 or plant.joint_command_delay=0.014); repeatable, the last one wins")
+CLI::Option* add_set_option(CLI::App& cmd, std::vector<std::string>& sets) {
+  return cmd
+      .add_option("--set", sets,
+                  "override a plugin parameter of the manifest: INSTANCE.PARAM=VALUE (YAML value, e.g. "
+                  "f3b.n0=-0.1 or plant.joint_command_delay=0.014); repeatable, the last one wins")
       ->take_all();
 }
 

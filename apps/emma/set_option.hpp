@@ -14,7 +14,7 @@
 namespace emma::cli {
 
 // Adds the repeatable option to `cmd`, storing its raw values in `sets`.
-void add_set_option(CLI::App& cmd, std::vector<std::string>& sets);
+CLI::Option* add_set_option(CLI::App& cmd, std::vector<std::string>& sets);
 
 // Appends the overrides to `options` (after the scenario's, so they win). Throws Error naming the option
 // for a value that is not INSTANCE.PARAM=VALUE.

@@ -29,3 +29,10 @@ if(NOT EMMA_SANITIZE)
   add_dependencies(test_robots test_cli)  # the plugins test_cli waits for
   gtest_discover_tests(test_robots DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
+
+# `emma eval --shard`, `--merge` and `--jobs`: the same reports as one unsharded, single-threaded run.
+add_executable(test_cli_shards test_cli_shards.cpp)
+target_link_libraries(test_cli_shards PRIVATE emma_warnings GTest::gtest_main)
+target_compile_definitions(test_cli_shards PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMMA_BINARY="$<TARGET_FILE:emma>")
+add_dependencies(test_cli_shards test_cli)  # the plugins test_cli waits for
+gtest_discover_tests(test_cli_shards DISCOVERY_TIMEOUT 60)
