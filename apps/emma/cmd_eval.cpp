@@ -8,6 +8,7 @@
 // --robot MANIFEST runs every method on that manifest in place of the suite's: the same suite, another robot.
 // --jobs J runs J plans' runs at a time; --shard K/N runs shard K's runs only and writes their records
 // (eval_records.hpp) instead of the tables, which --merge makes from the shards' records.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -89,9 +90,11 @@ void run_eval(const EvalOptions& o) {
     if (shard_of(r.id, shard.count) == shard.index) mine.push_back(r);
   std::cerr << fmt::format("emma eval: shard {}: {} of the suite's {} runs\n", to_string(shard), mine.size(),
                            runs.size());
+  // Hashed before the runs: the inputs as they were read, not as they may be edited meanwhile.
+  const ShardHeader header = shard_header(shard, suite, prepared, runs, made_by);
   const std::vector<Outcome> outcomes = execute_runs(prepared, mine, o.output, o.jobs);
   const std::string file = o.output + "/" + shard_file_name(shard);
-  write_shard_file(file, shard_header(shard, suite, prepared, runs, made_by), outcomes);
+  write_shard_file(file, header, outcomes);
   const auto succeeded =
       std::count_if(outcomes.begin(), outcomes.end(), [](const Outcome& r) { return r.success(); });
   fmt::print("shard {}: {} runs, {} succeeded. Written: {}, {}/runs/ (emma eval --merge makes the tables)\n",

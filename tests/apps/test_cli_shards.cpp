@@ -70,13 +70,9 @@ TEST(CliShards, FourShardsMergedWriteTheUnshardedReports) {
   ASSERT_EQ(m.exit_code, 0) << m.out << m.err;
   expect_same_reports(full, merged);
   EXPECT_EQ(run_files(merged), run_files(full));
-  EXPECT_EQ(read_file(merged + "/runs/stall_replan/emma/replans.csv"),
-            read_file(full + "/runs/stall_replan/emma/replans.csv"));
-
-  // A rerun of a shard rewrites the same bytes.
-  const std::string first = read_file(shards + "/shard-3-of-4.jsonl");
-  ASSERT_EQ(run("eval --jobs 1 --suite " + kShardsSuite + " --shard 3/4 -o " + shards).exit_code, 0);
-  EXPECT_TRUE(read_file(shards + "/shard-3-of-4.jsonl") == first);
+  const std::string replans = read_file(full + "/runs/stall_replan/emma/replans.csv");
+  EXPECT_FALSE(replans.empty());  // the run that replans did
+  EXPECT_EQ(read_file(merged + "/runs/stall_replan/emma/replans.csv"), replans);
 }
 
 TEST(CliShards, TwoJobsWriteWhatOneJobWrites) {
@@ -96,8 +92,9 @@ TEST(CliShards, TwoJobsWriteWhatOneJobWrites) {
   }
 }
 
-// The environment gives the shard (SLURM's array task, Kubernetes' completion index); a merge short of a
-// shard, or given one twice, says which and exits 7; shards of another build are refused (exit 1).
+// The environment gives the shard (SLURM's array task, Kubernetes' completion index) and a rerun writes the
+// same bytes; a merge short of a shard, or given one twice, says which and exits 7; shards of another build
+// are refused (exit 1).
 TEST(CliShards, MergeNamesMissingAndDuplicatedShards) {
   const ScratchDir scratch("emma_cli_merge");
   const std::string one = scratch.path + "/one", two = scratch.path + "/two";
@@ -113,6 +110,10 @@ TEST(CliShards, MergeNamesMissingAndDuplicatedShards) {
   ASSERT_EQ(kubernetes.exit_code, 0) << kubernetes.out << kubernetes.err;
   const std::string shard1 = one + "/shard-1-of-2.jsonl", shard2 = two + "/shard-2-of-2.jsonl";
   ASSERT_TRUE(std::filesystem::exists(shard1) && std::filesystem::exists(shard2));
+  // A rerun of a shard, given as K/N this time, rewrites the same bytes.
+  const std::string first = read_file(shard1);
+  ASSERT_EQ(run("eval --suite " + kShortSuite + " --shard 1/2 -o " + one).exit_code, 0);
+  EXPECT_TRUE(read_file(shard1) == first);
 
   expect_refused(
       "eval --merge " + one + " -o " + scratch.path + "/m", 7,
