@@ -33,6 +33,18 @@ CLI::Validator file_extension(const std::vector<std::string>& extensions) {
       names);
 }
 
+void add_figure_format_option(CLI::App& cmd, FigureFormat& format) {
+  cmd.add_option_function<std::string>(
+         "--format", [&format](const std::string& name) { format = *figure_format_named(name); },
+         "figures: png (raster, the default), svg or pdf (vector); the extension follows")
+      ->check(CLI::Validator(
+          [](std::string& name) {
+            return figure_format_named(name) ? std::string()
+                                             : "'" + name + "' is not a figure format: png, svg or pdf";
+          },
+          "png|svg|pdf"));
+}
+
 void create_output_folder(const std::string& option, const std::string& dir) {
   namespace fs = std::filesystem;
   if (dir.empty()) throw Error(option + " is empty: name an output folder");

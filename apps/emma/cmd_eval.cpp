@@ -3,9 +3,9 @@
 // the Sec. IV-D sigma_la figure), DIR/runs.csv (a row per run), DIR/sigma_la.png, DIR/reproduction.md (the
 // paper's values beside ours, when the suite names them in `paper_values`), and per run
 // DIR/runs/ENTRY/METHOD[/v_V][/trial_K]/metrics.json, with trajectory.csv and the figures (top.png, 3d.png,
-// motion.png) for the first trial. Every scenario, robot, controller and task is checked before the first
-// run (a bad one stops the suite with every problem listed). Runs that fail are in the tables with why; the
-// exit code is 0 once the suite ran (docs/evaluation.md).
+// motion.png; --format svg|pdf for vectors) for the first trial. Every scenario, robot, controller and task
+// is checked before the first run (a bad one stops the suite with every problem listed). Runs that fail are
+// in the tables with why; the exit code is 0 once the suite ran (docs/evaluation.md).
 // --robot MANIFEST runs every method on that manifest in place of the suite's: the same suite, another robot.
 #include <unistd.h>
 
@@ -38,6 +38,7 @@ struct EvalOptions {
   std::string robot;  // a manifest in place of every method's; empty: the suite's
   std::string output;
   std::vector<std::string> sets;  // --set INSTANCE.PARAM=VALUE, for every method's robot
+  FigureFormat format = FigureFormat::kPng;
 };
 
 // A (suite entry, method) pair, loaded and checked before anything runs.
@@ -146,12 +147,13 @@ class Progress {
   std::string what_;
 };
 
-// Runs one reference closed loop and writes its files; `figures` also writes the trajectory and plots.
+// Runs one reference closed loop and writes its files; with `figures` also the trajectory and the plots in
+// that format.
 Outcome run_one(const Prepared& p, const Robot& robot, const Path& reference,
                 const ExecutionSettings& settings, const std::string& arm, const std::string& variant,
                 double v_max, int trial, const CollisionValidator* validator,
-                const std::vector<std::string>& plan_problems, const std::string& dir, bool figures,
-                Progress& progress, const Replanning* replanning) {
+                const std::vector<std::string>& plan_problems, const std::string& dir,
+                std::optional<FigureFormat> figures, Progress& progress, const Replanning* replanning) {
   Outcome o;
   o.entry = p.label;
   o.method = p.method->name;
@@ -181,13 +183,14 @@ Outcome run_one(const Prepared& p, const Robot& robot, const Path& reference,
         dir + "/trajectory.csv", run,
         std::max(1, static_cast<int>(std::lround(settings.control_rate / settings.metrics_rate))));
     write_replans_csv(dir, run);
-    write_run_figures(dir, p.label + " (" + p.method->name + (variant.empty() ? "" : ", " + variant) + ")",
+    write_run_figures(dir, *figures,
+                      p.label + " (" + p.method->name + (variant.empty() ? "" : ", " + variant) + ")",
                       robot.world(), reference, run, o.metrics);
   }
   return o;
 }
 
-void run_prepared(const Prepared& p, const std::string& output, Progress& progress,
+void run_prepared(const Prepared& p, const std::string& output, FigureFormat format, Progress& progress,
                   std::vector<Outcome>& out) {
   const std::string base_dir = output + "/runs/" + slug(p.label) + "/" + slug(p.method->name);
   std::unique_ptr<CollisionValidator> validator;
@@ -219,7 +222,7 @@ void run_prepared(const Prepared& p, const std::string& output, Progress& progre
       settings.base_controller = variant.base_controller;
       out.push_back(run_one(p, *robot, reference, settings, variant.arm_controller, variant.name,
                             p.scenario.task ? p.scenario.task->v_max : 0.0, 0, validator.get(), problems,
-                            base_dir + "/" + slug(variant.name), true, progress,
+                            base_dir + "/" + slug(variant.name), format, progress,
                             replanning ? &*replanning : nullptr));
     }
     return;
@@ -242,8 +245,8 @@ void run_prepared(const Prepared& p, const std::string& output, Progress& progre
       if (p.entry->trials > 1) dir += fmt::format("/trial_{}", trial);
       if (trial > 0) progress.start(fmt::format("{} / {}{}: trial {}", p.label, p.method->name, at, trial));
       out.push_back(run_one(p, *p.robot, reference, p.settings, p.settings.arm_controller, "", v, trial,
-                            validator.get(), problems, dir, trial == 0, progress,
-                            replanning ? &*replanning : nullptr));
+                            validator.get(), problems, dir, trial == 0 ? std::optional(format) : std::nullopt,
+                            progress, replanning ? &*replanning : nullptr));
     }
   }
 }
@@ -262,17 +265,18 @@ void run_eval(const EvalOptions& o) {
   create_output_folder("-o", o.output);
   Progress progress(run_count(prepared));
   std::vector<Outcome> runs;
-  for (const Prepared& p : prepared) run_prepared(p, o.output, progress, runs);
+  for (const Prepared& p : prepared) run_prepared(p, o.output, o.format, progress, runs);
   progress.finish();
 
   std::string made_by = o.suite;  // the command's arguments that shape the results
   if (!o.robot.empty()) made_by += " --robot " + o.robot;
   for (const std::string& set : o.sets) made_by += " --set " + set;
-  const std::string tables = write_eval_reports(o.output, made_by, suite, runs, paper ? &*paper : nullptr);
+  const std::string tables =
+      write_eval_reports(o.output, made_by, suite, runs, paper ? &*paper : nullptr, o.format);
   int succeeded = 0;
   for (const Outcome& r : runs) succeeded += r.success() ? 1 : 0;
-  fmt::print("{}\n{} runs, {} succeeded. Written: {}/tables.md, {}/runs.csv, {}/sigma_la.png, {}{}/runs/\n",
-             tables, runs.size(), succeeded, o.output, o.output, o.output,
+  fmt::print("{}\n{} runs, {} succeeded. Written: {}/tables.md, {}/runs.csv, {}/sigma_la{}, {}{}/runs/\n",
+             tables, runs.size(), succeeded, o.output, o.output, o.output, extension_of(o.format),
              paper ? o.output + "/reproduction.md, " : "", o.output);
 }
 
@@ -290,6 +294,7 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "output folder (created)")->required();
   add_set_option(*cmd, o->sets);
+  add_figure_format_option(*cmd, o->format);
   cmd->callback([o] { run_eval(*o); });
 }
 

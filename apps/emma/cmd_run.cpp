@@ -1,9 +1,9 @@
 // emma run MANIFEST SCENARIO -o DIR: plans the scenario's task (or builds its swing reference), then runs it
 // closed loop (plant <-> base MPC + arm F3B, paper Sec. III-D) and writes per run
 // DIR[/VARIANT]/trajectory.csv (every control tick), metrics.json (docs/closed_loop.md for the
-// definitions) and the figures top.png, 3d.png, motion.png; with variants also DIR/table.md (shaped like the
-// paper's Table IV). Exit 0 when every run met its success criteria, 5 when the plan is infeasible (nothing
-// is run unless --run-infeasible), 6 when a run failed (files still written).
+// definitions) and the figures top, 3d, motion (.png, or --format svg|pdf); with variants also DIR/table.md
+// (shaped like the paper's Table IV). Exit 0 when every run met its success criteria, 5 when the plan is
+// infeasible (nothing is run unless --run-infeasible), 6 when a run failed (files still written).
 #include <unistd.h>
 
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
@@ -36,6 +37,7 @@ struct RunOptions {
   std::optional<double> replan_drift;  // m, in place of the scenario's execution.replan_drift_m
   std::string reference = "plan";      // plan: EMMa's planned path; task: the task alone (a baseline's input)
   std::vector<std::string> sets;       // --set INSTANCE.PARAM=VALUE
+  FigureFormat format = FigureFormat::kPng;
 };
 
 void run_run(const RunOptions& o) {
@@ -130,11 +132,11 @@ void run_run(const RunOptions& o) {
       out << j.dump(2) << '\n';
     });
     const bool replanned = write_replans_csv(dir, run);
-    write_run_figures(dir, label, runner->world(), reference, run, m);
+    const std::vector<std::string> figures =
+        write_run_figures(dir, o.format, label, runner->world(), reference, run, m);
     print_run_summary(label, run, m);
-    fmt::print(
-        "  written      {0}/trajectory.csv, {0}/metrics.json, {1}{0}/top.png, {0}/3d.png, {0}/motion.png\n",
-        dir, replanned ? dir + "/replans.csv, " : "");
+    fmt::print("  written      {0}/trajectory.csv, {0}/metrics.json, {1}{2}\n", dir,
+               replanned ? dir + "/replans.csv, " : "", fmt::join(figures, ", "));
     all_succeeded = all_succeeded && m.success;
     rows.push_back({label, m});
   }
@@ -180,6 +182,7 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"plan", "task"}))
       ->capture_default_str();
   add_set_option(*cmd, o->sets);
+  add_figure_format_option(*cmd, o->format);
   cmd->callback([o] { run_run(*o); });
 }
 

@@ -13,7 +13,7 @@
 #include "emma/kernel/files.hpp"
 #include "emma/kernel/scenario.hpp"
 #include "instances.hpp"
-#include "png.hpp"
+#include "surface.hpp"
 
 namespace emma::cli {
 namespace {
@@ -89,7 +89,7 @@ void write_slice(const World& world, const DistanceField& field, int axis, doubl
         px[2] = static_cast<std::uint8_t>(120 + 135 * t);
       }
     }
-  write_png(path, nu, nv, rgb);
+  Raster(nu, nv, std::move(rgb)).save_png(path);
 }
 
 void run_world(const WorldOptions& o) {

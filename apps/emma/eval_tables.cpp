@@ -156,12 +156,12 @@ void write_runs_csv(const std::string& file, const std::vector<Outcome>& runs) {
 }  // namespace
 
 std::string write_eval_reports(const std::string& output, const std::string& suite_argument,
-                               const Suite& suite, const std::vector<Outcome>& runs,
-                               const PaperValues* paper) {
+                               const Suite& suite, const std::vector<Outcome>& runs, const PaperValues* paper,
+                               FigureFormat format) {
   const std::string sim = simulation_table(runs), exp = experiment_table(runs, suite),
                     abl = ablation_tables(runs);
   const bool has_sim = sim.find("\n|", sim.find("|---")) != std::string::npos;
-  if (has_sim) sigma_figure(output + "/sigma_la.png", runs, suite);
+  if (has_sim) sigma_figure(figure_file(output, "sigma_la", format), runs, suite);
   std::string tables = fmt::format(
       "# Evaluation: suite '{}'\n\n{}\n\nMade by `emma eval --suite {} -o DIR`. Metrics on the true EE pose "
       "at 100 Hz (docs/closed_loop.md); success = ran to the end, no collision (FCL), fixed-pose "
@@ -169,9 +169,11 @@ std::string write_eval_reports(const std::string& output, const std::string& sui
       "as failed.\n\n",
       suite.name, suite.description, suite_argument);
   if (has_sim)
-    tables +=
-        "## Table II: EE stability in simulation (paper Sec. IV), first trial\n\n" + sim +
-        "\nSec. IV-D figure: `sigma_la.png`. Per run: `runs/<scenario>/<method>/{top,3d,motion}.png`.\n\n";
+    tables += "## Table II: EE stability in simulation (paper Sec. IV), first trial\n\n" + sim +
+              fmt::format(
+                  "\nSec. IV-D figure: `sigma_la{0}`. Per run: "
+                  "`runs/<scenario>/<method>/{{top,3d,motion}}{0}`.\n\n",
+                  extension_of(format));
   if (exp.find("\n|", exp.find("|---")) != std::string::npos)
     tables += "## Table III: success rate over seeded trials (paper Sec. V)\n\n" + exp + "\n";
   if (!abl.empty()) tables += "## Table IV: control ablation (paper Sec. V-C)\n\n" + abl;

@@ -242,11 +242,18 @@ void motion(const std::string& file, const std::string& title, const RunResult& 
 
 }  // namespace
 
-void write_run_figures(const std::string& dir, const std::string& title, const World* world,
-                       const Path& reference, const RunResult& run, const RunMetrics& metrics) {
-  top_view(dir + "/top.png", title, world, reference, run);
-  view_3d(dir + "/3d.png", title, world, reference, run);
-  if (!metrics.signal_t.empty()) motion(dir + "/motion.png", title, run, metrics);
+std::vector<std::string> write_run_figures(const std::string& dir, FigureFormat format,
+                                           const std::string& title, const World* world,
+                                           const Path& reference, const RunResult& run,
+                                           const RunMetrics& metrics) {
+  std::vector<std::string> files = {figure_file(dir, "top", format), figure_file(dir, "3d", format)};
+  top_view(files[0], title, world, reference, run);
+  view_3d(files[1], title, world, reference, run);
+  if (!metrics.signal_t.empty()) {
+    files.push_back(figure_file(dir, "motion", format));
+    motion(files.back(), title, run, metrics);
+  }
+  return files;
 }
 
 }  // namespace emma::cli

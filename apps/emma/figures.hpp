@@ -4,17 +4,21 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "emma/kernel/execution.hpp"
 #include "emma/kernel/metrics.hpp"
 #include "emma/kernel/world.hpp"
 #include "emma/path.hpp"
+#include "figure_format.hpp"
 
 namespace emma::cli {
 
-// Writes DIR/top.png, DIR/3d.png and DIR/motion.png (each complete or not at all). `world` may be null;
-// `reference` is the timed path the run tracked.
-void write_run_figures(const std::string& dir, const std::string& title, const World* world,
-                       const Path& reference, const RunResult& run, const RunMetrics& metrics);
+// Writes DIR/top, DIR/3d and DIR/motion (no motion without the metrics' signals) in `format`, each complete
+// or not at all, and returns their paths. `world` may be null; `reference` is the timed path the run tracked.
+std::vector<std::string> write_run_figures(const std::string& dir, FigureFormat format,
+                                           const std::string& title, const World* world,
+                                           const Path& reference, const RunResult& run,
+                                           const RunMetrics& metrics);
 
 }  // namespace emma::cli

@@ -1,76 +1,20 @@
-// Raster figures for the evaluation suite (top views, 3D views, time series, bar charts) written as PNG, with
-// no plotting library: a pixel canvas with a built-in bitmap font, and four figure kinds on top of it. Every
-// function throws emma::Error on bad input; non-finite data points are skipped (a gap in a line), never
-// drawn; files appear complete or not at all.
+// The figures of runs and evaluations (top views, 3D views, time series, bar charts), drawn on a Cairo
+// surface (surface.hpp) and written as PNG, SVG or PDF. The layout, ranges, ticks and legends are ours; no
+// plotting library. Every function throws emma::Error on bad input; non-finite data points are skipped (a
+// gap in a line), never drawn; files appear complete or not at all.
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
 
-namespace emma::cli {
+#include "surface.hpp"
 
-struct Rgb {
-  std::uint8_t r = 0, g = 0, b = 0;
-};
-inline bool operator==(Rgb a, Rgb b) {
-  return a.r == b.r && a.g == b.g && a.b == b.b;
-}
-inline bool operator!=(Rgb a, Rgb b) {
-  return !(a == b);
-}
+namespace emma::cli {
 
 // A qualitative palette (matplotlib's "tab10"), cycled: distinct series colours without choosing them.
 Rgb palette(std::size_t i);
-
-struct Point {
-  double x = 0, y = 0;  // pixels; (0, 0) is the top-left corner of the top-left pixel
-};
-
-enum class Align { kStart, kCenter, kEnd };  // left/top, centre, right/bottom of the text box
-
-// An RGB image. Drawing outside it is clipped; geometry is in pixels (double, so transforms stay exact).
-class Canvas {
- public:
-  Canvas(int width, int height, Rgb background = {255, 255, 255});
-  int width() const { return width_; }
-  int height() const { return height_; }
-  Rgb pixel(int x, int y) const;                                 // throws emma::Error outside the image
-  const std::vector<std::uint8_t>& rgb() const { return rgb_; }  // rows top to bottom, 3 bytes a pixel
-  void save_png(const std::string& path) const;
-
-  // Drawing is limited to [a, b) (pixels) until unclip(): keeps data inside its axes.
-  void clip(Point a, Point b);
-  void unclip();
-
-  void set(int x, int y, Rgb c, double opacity = 1.0);
-  // dash_px > 0: dashes and gaps of that length, the pattern continuing across the polyline's vertices.
-  void line(Point a, Point b, Rgb c, double width_px = 1, double dash_px = 0);
-  void polyline(const std::vector<Point>& points, Rgb c, double width_px = 1, double dash_px = 0);
-  void fill_polygon(const std::vector<Point>& points, Rgb c, double opacity = 1.0);  // even-odd rule
-  void polygon(const std::vector<Point>& points, Rgb c, double width_px = 1);        // closed outline
-  void fill_rect(Point a, Point b, Rgb c, double opacity = 1.0);
-  void rect(Point a, Point b, Rgb c, double width_px = 1);
-  void fill_circle(Point centre, double radius, Rgb c);
-  void circle(Point centre, double radius, Rgb c, double width_px = 1);
-  // ASCII 32..126 in a 5x7 font, descenders one row lower (others drawn as '?'), each font pixel `scale` x
-  // `scale` image pixels; `vertical` turns it 90 degrees counter-clockwise (y-axis labels). h and v say where
-  // `at` is on the text's box: (kEnd, kCenter) is right-aligned and vertically centred on it.
-  void text(Point at, const std::string& s, Rgb c, int scale = 1, Align h = Align::kStart,
-            Align v = Align::kStart, bool vertical = false);
-  static int text_width(const std::string& s, int scale) {
-    return s.empty() ? 0 : (6 * int(s.size()) - 1) * scale;
-  }
-  static int text_height(int scale) { return 7 * scale; }
-
- private:
-  void stroke(const std::vector<Point>& points, Rgb c, double width_px);  // solid polyline
-  int width_, height_;
-  int clip_x0_ = 0, clip_y0_ = 0, clip_x1_, clip_y1_;
-  std::vector<std::uint8_t> rgb_;
-};
 
 // ---- data ----
 
@@ -101,7 +45,7 @@ struct Marker {  // a labelled point (viewpoint, grasp pose); z for plot_3d only
   std::string label;  // written beside the point
 };
 
-// Maps data coordinates onto a pixel rectangle of a canvas (y up in data, down in pixels).
+// Maps data coordinates onto a pixel rectangle of a figure (y up in data, down in pixels).
 struct Frame {
   double x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;    // data
   double left = 0, top = 0, right = 1, bottom = 1;  // pixels
@@ -113,7 +57,7 @@ struct Frame {
 };
 
 struct Rendered {
-  Canvas canvas;
+  Surface surface;
   std::vector<Frame> frames;  // one per axes panel, top to bottom (none for plot_3d)
 };
 
@@ -198,9 +142,10 @@ Rendered render_time_series(const TimeSeriesSpec& spec);
 Rendered render_3d(const Plot3dSpec& spec);
 Rendered render_bars(const BarSpec& spec);
 
-void plot_xy(const std::string& png_path, const PlotSpec& spec);
-void plot_time_series(const std::string& png_path, const TimeSeriesSpec& spec);
-void plot_3d(const std::string& png_path, const Plot3dSpec& spec);
-void plot_bars(const std::string& png_path, const BarSpec& spec);
+// Rendered and written to `path`, in the format its extension names (.png, .svg or .pdf).
+void plot_xy(const std::string& path, const PlotSpec& spec);
+void plot_time_series(const std::string& path, const TimeSeriesSpec& spec);
+void plot_3d(const std::string& path, const Plot3dSpec& spec);
+void plot_bars(const std::string& path, const BarSpec& spec);
 
 }  // namespace emma::cli
