@@ -18,7 +18,8 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   liburdfdom-dev liburdfdom-headers-dev libconsole-bridge-dev
   liboctomap-dev libfcl-dev libccd-dev libdynamicedt3d-dev
-  libcli11-dev nlohmann-json3-dev zlib1g-dev
+  libcli11-dev nlohmann-json3-dev
+  libcairo2-dev fonts-dejavu-core libexpat1-dev
   libgtest-dev googletest libbenchmark-dev
   libnlopt-cxx-dev
   liborocos-kdl-dev libceres-dev

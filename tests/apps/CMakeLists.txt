@@ -1,4 +1,6 @@
 find_package(nlohmann_json 3 REQUIRED CONFIG)
+# The figure tests parse the SVGs with expat (figure_files.hpp).
+pkg_check_modules(EXPAT REQUIRED IMPORTED_TARGET expat)
 add_executable(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE emma_kernel emma_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMMA_BINARY="$<TARGET_FILE:emma>")
@@ -13,10 +15,16 @@ target_compile_definitions(test_cli_inputs PRIVATE EMMA_SOURCE_DIR="${PROJECT_SO
 add_dependencies(test_cli_inputs test_cli)  # the plugins test_cli waits for
 gtest_discover_tests(test_cli_inputs DISCOVERY_TIMEOUT 60)
 
-# The PNG figure module, without the CLI; the test decodes what it writes with zlib.
-find_package(ZLIB REQUIRED)
-add_executable(test_plot test_plot.cpp)
-target_link_libraries(test_plot PRIVATE emma_plot emma_warnings GTest::gtest_main ZLIB::ZLIB)
+# The figures `emma run` and `emma eval` write, in each --format.
+add_executable(test_cli_figures test_cli_figures.cpp)
+target_link_libraries(test_cli_figures PRIVATE emma_warnings GTest::gtest_main PkgConfig::EXPAT)
+target_compile_definitions(test_cli_figures PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMMA_BINARY="$<TARGET_FILE:emma>")
+add_dependencies(test_cli_figures test_cli)  # the plugins test_cli waits for
+gtest_discover_tests(test_cli_figures DISCOVERY_TIMEOUT 60)
+
+# The figures and their drawing surface, without the CLI.
+add_executable(test_plot test_plot.cpp test_surface.cpp)
+target_link_libraries(test_plot PRIVATE emma_plot emma_warnings GTest::gtest_main PkgConfig::EXPAT)
 gtest_discover_tests(test_plot DISCOVERY_TIMEOUT 60)
 
 # Every shipped robot x every shipped scenario through `emma run`, one ctest test per pair (listed when ctest

@@ -54,6 +54,24 @@ TEST(CliInputs, OutputFilesOfAnUnknownKindAreRefusedUpFront) {
                "--output: '" + slice + "' is not a .png or .csv file", "-o");
 }
 
+// A figure format is one of three names: anything else is refused before the output folder is made.
+TEST(CliInputs, AnUnknownFigureFormatIsAUsageErrorNamingTheChoices) {
+  const ScratchDir scratch("emma_cli_format");
+  const std::string out = scratch.path + "/out";
+  for (const std::string& args :
+       {"run " + kUr5e + " " + kSource + "/tests/data/good/short_inspection.yaml -o " + out + " --format jpg",
+        "eval --suite " + kSource + "/tests/data/good/suite_short.yaml -o " + out + " --format SVG",
+        "run " + kUr5e + " " + kSource + "/tests/data/good/short_inspection.yaml -o " + out + " --format"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out << r.err;
+    EXPECT_NE(r.err.find("--format"), std::string::npos) << args << "\n" << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+  }
+  expect_error(run("run " + kUr5e + " " + kSource + "/tests/data/good/short_inspection.yaml -o " + out +
+                   " --format jpg"),
+               2, "--format: 'jpg' is not a figure format: png, svg or pdf", "--format jpg");
+}
+
 // A regular file where the output folder has to be: refused before the plan, the run or the field is built.
 TEST(CliInputs, AnOutputFolderUnderAFileFailsAtOnceWithExitOne) {
   const ScratchDir scratch("emma_cli_outfile");

@@ -1,72 +1,27 @@
-// The PNG figure module (apps/emma/plot.hpp): files decode to what was drawn, data lands on the right
-// pixels, ticks are nice, bad input is refused with a message.
-#include <zlib.h>
-
+// The figures (apps/emma/plot.hpp): the layout puts the frame, ticks and data where its Frame says, data
+// stays inside its axes, ticks are nice, bad input is refused with a message, and each kind of figure is
+// written in the format its file names. Structure, not font pixels: the text's shapes are Cairo's.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
+#include <filesystem>
 #include <limits>
 
 #include <gtest/gtest.h>
 
 #include "emma/kernel/errors.hpp"
+#include "figure_files.hpp"
 #include "plot.hpp"
+#include "plot_test_helpers.hpp"
 
 namespace {
 
-using emma::cli::Canvas;
+using namespace plot_test;
+
 using emma::cli::Frame;
+using emma::cli::Raster;
 using emma::cli::Rgb;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-const Rgb kRed = {214, 39, 40}, kWhite = {255, 255, 255};
-
-std::uint32_t be32(const std::uint8_t* p) {
-  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
-}
-
-struct Decoded {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgb;
-};
-
-// A decoder for what write_png writes (8-bit RGB, filter 0): checks the signature and every chunk's CRC.
-Decoded decode_png(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-  if (b.size() < 8 || !std::equal(signature, signature + 8, b.begin()))
-    throw std::runtime_error("no signature");
-  Decoded d;
-  std::vector<std::uint8_t> z;
-  bool end = false;
-  for (std::size_t at = 8; !end;) {
-    if (at + 12 > b.size()) throw std::runtime_error("truncated chunk");
-    const std::uint32_t n = be32(&b[at]);
-    const std::string type(b.begin() + at + 4, b.begin() + at + 8);
-    if (at + 12 + n > b.size()) throw std::runtime_error("truncated " + type);
-    if (crc32(0, &b[at + 4], n + 4) != be32(&b[at + 8 + n])) throw std::runtime_error("bad CRC in " + type);
-    const std::uint8_t* data = &b[at + 8];
-    if (type == "IHDR") {
-      d.width = int(be32(data)), d.height = int(be32(data + 4));
-      if (data[8] != 8 || data[9] != 2) throw std::runtime_error("not 8-bit RGB");
-    }
-    if (type == "IDAT") z.insert(z.end(), data, data + n);
-    end = type == "IEND";
-    at += 12 + n;
-  }
-  std::vector<std::uint8_t> raw(std::size_t(d.height) * (1 + 3 * std::size_t(d.width)));
-  uLongf size = raw.size();
-  if (uncompress(raw.data(), &size, z.data(), z.size()) != Z_OK || size != raw.size())
-    throw std::runtime_error("bad deflate stream");
-  for (int y = 0; y < d.height; ++y) {
-    const auto row = raw.begin() + std::ptrdiff_t(y) * (1 + 3 * d.width);
-    if (*row != 0) throw std::runtime_error("unexpected filter");
-    d.rgb.insert(d.rgb.end(), row + 1, row + 1 + 3 * d.width);
-  }
-  return d;
-}
 
 emma::cli::Series line_series(std::vector<double> x, std::vector<double> y, Rgb color = kRed) {
   emma::cli::Series s;
@@ -74,18 +29,7 @@ emma::cli::Series line_series(std::vector<double> x, std::vector<double> y, Rgb 
   return s;
 }
 
-// The message of the emma::Error `f` throws ("" when it throws none).
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const emma::Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-TEST(Plot, WrittenPngDecodesToTheStatedSizeAndPixels) {
+TEST(Plot, WrittenPngHasTheStatedSizeAndIsWhatWasRendered) {
   emma::cli::PlotSpec spec;
   spec.title = "decode";
   spec.width = 640, spec.height = 480;
@@ -93,12 +37,71 @@ TEST(Plot, WrittenPngDecodesToTheStatedSizeAndPixels) {
   const std::string path = ::testing::TempDir() + "emma_plot_decode.png";
   std::remove(path.c_str());
   emma::cli::plot_xy(path, spec);
-  const Decoded d = decode_png(path);
-  EXPECT_EQ(d.width, 640);
-  EXPECT_EQ(d.height, 480);
-  EXPECT_EQ(d.rgb, emma::cli::render_xy(spec).canvas.rgb());  // deterministic, and what was drawn
-  std::ifstream file(path, std::ios::binary | std::ios::ate);
-  EXPECT_LT(file.tellg(), 640 * 480 * 3 / 10) << "compressed";
+  const Raster d = Raster::load_png(path);
+  EXPECT_EQ(d.width(), 640);
+  EXPECT_EQ(d.height(), 480);
+  EXPECT_EQ(d.rgb(), emma::cli::render_xy(spec).surface.raster().rgb());  // deterministic, and what was drawn
+}
+
+// The frame is a 2 px black rectangle on the layout's box (room for the title, the numbers and the labels);
+// tick marks and numbers stand outside it, at the ticks.
+TEST(Plot, FrameTicksAndNumbersAreWhereTheLayoutPutsThem) {
+  emma::cli::PlotSpec spec;
+  spec.title = "layout";
+  spec.x_label = "x [m]";
+  spec.y_label = "y [m]";
+  spec.series = {line_series({0, 10}, {0, 4})};
+  spec.x_range = {0, 10}, spec.y_range = {0, 4};
+  const emma::cli::Rendered r = emma::cli::render_xy(spec);
+  const Raster px = r.surface.raster();
+  const Frame& f = r.frames.at(0);
+  EXPECT_EQ(f.left, 125);
+  EXPECT_EQ(f.right, 1200 - 30);
+  EXPECT_EQ(f.top, 65);
+  EXPECT_EQ(f.bottom, 800 - 80);
+  const int mid_x = 700, mid_y = 300;  // off the ticks: x 5.5, y 2.6
+  for (int x : {124, 125, 1169, 1170}) EXPECT_EQ(px.pixel(x, mid_y), kBlack) << "frame side at x " << x;
+  for (int y : {64, 65, 719, 720}) EXPECT_EQ(px.pixel(mid_x, y), kBlack) << "frame side at y " << y;
+  EXPECT_FALSE(dark(px.pixel(128, mid_y))) << "inside the frame";
+  EXPECT_FALSE(dark(px.pixel(mid_x, 723))) << "below the frame, between two ticks";
+  // A tick mark and a number under each x tick (0, 1, ... 10: about every 90 px), none between them.
+  const auto ink_below = [&](double x) {
+    int n = 0;
+    for (int y = 722; y < 760; ++y)
+      for (int dx = -12; dx <= 12; ++dx) n += dark(px.pixel(int(x) + dx, y));
+    return n;
+  };
+  for (int t = 0; t <= 10; ++t) EXPECT_GT(ink_below(f.to_px(t, 0).x), 20) << "tick " << t;
+  for (int t = 0; t < 10; ++t) EXPECT_EQ(ink_below(f.to_px(t + 0.5, 0).x), 0) << "after tick " << t;
+  // The title over the frame, centred.
+  int title_ink = 0;
+  for (int y = 15; y < 45; ++y)
+    for (int x = 560; x < 640; ++x) title_ink += dark(px.pixel(x, y));
+  EXPECT_GT(title_ink, 50);
+}
+
+// Data is clipped to its axes: a series running far past the range leaves no pixel of its colour outside
+// the frame.
+TEST(Plot, SeriesPixelsLieInsideTheFrame) {
+  emma::cli::PlotSpec spec;
+  emma::cli::Series s = line_series({-50, 0, 5, 60}, {-30, 0, 1, 40});
+  s.width_px = 4;
+  s.label = "";  // no legend sample
+  spec.series = {s};
+  spec.x_range = {-1, 6}, spec.y_range = {-1, 2};
+  const emma::cli::Rendered r = emma::cli::render_xy(spec);
+  const Raster px = r.surface.raster();
+  const Frame& f = r.frames.at(0);
+  long inside = 0, outside = 0;
+  for (int y = 0; y < px.height(); ++y)
+    for (int x = 0; x < px.width(); ++x) {
+      const Rgb p = px.pixel(x, y);
+      if (!(p.r > 150 && p.g < 120 && p.b < 120)) continue;  // red, antialiased edges included
+      const bool in = x >= f.left - 1 && x <= f.right && y >= f.top - 1 && y <= f.bottom;
+      (in ? inside : outside) += 1;
+    }
+  EXPECT_GT(inside, 1000);
+  EXPECT_EQ(outside, 0);
 }
 
 TEST(Plot, HorizontalLineAtZeroLandsOnItsPixelRow) {
@@ -107,15 +110,16 @@ TEST(Plot, HorizontalLineAtZeroLandsOnItsPixelRow) {
   spec.series[0].width_px = 3;
   spec.y_range = {-1, 1};
   const emma::cli::Rendered r = emma::cli::render_xy(spec);
+  const Raster px = r.surface.raster();
   const Frame& f = r.frames.at(0);
-  const emma::cli::Point zero = f.to_px(5, 0);
+  const emma::cli::Point zero = f.to_px(5.5, 0);  // between two grid lines
   EXPECT_NEAR(zero.y, (f.top + f.bottom) / 2, 1e-9);
   const int x = int(zero.x), row = int(std::floor(zero.y));
-  EXPECT_EQ(r.canvas.pixel(x, row), kRed);
-  EXPECT_EQ(r.canvas.pixel(x, row - 1), kRed);  // 3 px wide: centre row +-1
-  EXPECT_EQ(r.canvas.pixel(x, row + 1), kRed);
-  EXPECT_NE(r.canvas.pixel(x, row - 3), kRed);
-  EXPECT_NE(r.canvas.pixel(x, row + 3), kRed);
+  EXPECT_EQ(px.pixel(x, row), kRed);
+  EXPECT_EQ(px.pixel(x, row - 1), kRed);  // 3 px wide about the row's centre: whole pixels +-1
+  EXPECT_EQ(px.pixel(x, row + 1), kRed);
+  EXPECT_EQ(px.pixel(x, row - 3), kWhite);
+  EXPECT_EQ(px.pixel(x, row + 3), kWhite);
 }
 
 TEST(Plot, EqualAspectGivesTheSamePixelsPerMetre) {
@@ -124,6 +128,7 @@ TEST(Plot, EqualAspectGivesTheSamePixelsPerMetre) {
   spec.series = {line_series({0, 10}, {0, 1})};
   spec.polygons = {{{2, 3, 3, 2}, {0, 0, 1, 1}, {90, 90, 200}, ""}};  // no legend patch of that colour
   const emma::cli::Rendered r = emma::cli::render_xy(spec);
+  const Raster px = r.surface.raster();
   const Frame& f = r.frames.at(0);
   EXPECT_NEAR(f.px_per_x(), f.px_per_y(), 1e-9 * f.px_per_x());
   EXPECT_GT(f.x_hi - f.x_lo, 10);  // the data still fits
@@ -133,12 +138,12 @@ TEST(Plot, EqualAspectGivesTheSamePixelsPerMetre) {
   int min_x = 1 << 20, max_x = -1, min_y = 1 << 20, max_y = -1;
   for (int y = int(f.top); y < int(f.bottom); ++y)
     for (int x = int(f.left); x < int(f.right); ++x)
-      if (r.canvas.pixel(x, y) == Rgb{90, 90, 200})
+      if (px.pixel(x, y) == Rgb{90, 90, 200})
         min_x = std::min(min_x, x), max_x = std::max(max_x, x), min_y = std::min(min_y, y),
         max_y = std::max(max_y, y);
   ASSERT_GE(max_x, 0);
   EXPECT_NEAR(max_x - min_x, max_y - min_y, 1);
-  EXPECT_NEAR(max_x - min_x + 1, f.px_per_x(), 3);  // minus the outline
+  EXPECT_NEAR(max_x - min_x + 1, f.px_per_x(), 3);  // minus the outline and its antialiased edge
 }
 
 TEST(Plot, NiceTicksAreOneTwoOrFiveTimesAPowerOfTen) {
@@ -162,11 +167,12 @@ TEST(Plot, NonFinitePointsAreSkippedNotDrawn) {
                  line_series({std::numeric_limits<double>::infinity(), 2}, {5, kNaN}, {0, 0, 255})};
   spec.x_range = {-1, 5};
   const emma::cli::Rendered r = emma::cli::render_xy(spec);
+  const Raster px = r.surface.raster();
   const Frame& f = r.frames.at(0);
   EXPECT_LT(f.y_hi, 1) << "the non-finite points must not widen the range";
   const emma::cli::Point drawn = f.to_px(0.5, 0), gap = f.to_px(2, 0);
-  EXPECT_EQ(r.canvas.pixel(int(drawn.x), int(drawn.y)), kRed);
-  EXPECT_NE(r.canvas.pixel(int(gap.x), int(gap.y)), kRed) << "no line through the NaN";
+  EXPECT_EQ(px.pixel(int(drawn.x), int(drawn.y)), kRed);
+  EXPECT_NE(px.pixel(int(gap.x), int(gap.y)), kRed) << "no line through the NaN";
 
   emma::cli::PlotSpec all_nan;
   all_nan.series = {line_series({kNaN, 1}, {0, kNaN})};
@@ -211,25 +217,26 @@ TEST(Plot, BadInputThrowsWithAMessage) {
   Plot3dSpec box;
   box.boxes = {{0, 0, 0, 1, -1, 1, 0, {}, "crate"}};
   EXPECT_NE(message([&] { render_3d(box); }).find("box 'crate'"), std::string::npos);
-
-  EXPECT_NE(message([] { Canvas(10, 10).pixel(10, 0); }).find("outside the 10 x 10 canvas"),
-            std::string::npos);
 }
 
-TEST(Plot, NoFileIsLeftWhenTheDirectoryDoesNotExist) {
+TEST(Plot, NoFileIsLeftWhenTheDirectoryDoesNotExistOrTheExtensionIsUnknown) {
   emma::cli::PlotSpec spec;
   spec.series = {line_series({0, 1}, {0, 1})};
   const std::string dir = ::testing::TempDir() + "emma_plot_no_such_dir/";
   const std::string path = dir + "figure.png";
   EXPECT_NE(error_of([&] { emma::cli::plot_xy(path, spec); }).find("emma_plot_no_such_dir"),
             std::string::npos);
-  EXPECT_FALSE(std::ifstream(path).good());
-  EXPECT_FALSE(std::ifstream(path + ".partial").good());
+  EXPECT_FALSE(std::filesystem::exists(path));
+  EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+  const std::string gif = ::testing::TempDir() + "emma_plot.gif";
+  EXPECT_NE(error_of([&] { emma::cli::plot_xy(gif, spec); }).find("must end in .png, .svg or .pdf"),
+            std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(gif));
 
   const std::string ok = ::testing::TempDir() + "emma_plot_ok.png";
   emma::cli::plot_xy(ok, spec);
-  EXPECT_TRUE(std::ifstream(ok).good());
-  EXPECT_FALSE(std::ifstream(ok + ".partial").good());
+  EXPECT_TRUE(std::filesystem::exists(ok));
+  EXPECT_FALSE(std::filesystem::exists(ok + ".partial"));
 }
 
 TEST(Plot, TimeSeriesPanelsShareTheXAxisAndTheShading) {
@@ -240,6 +247,7 @@ TEST(Plot, TimeSeriesPanelsShareTheXAxisAndTheShading) {
   spec.shaded = {{4, 6}};
   spec.shade_label = "fixed pose";
   const emma::cli::Rendered r = emma::cli::render_time_series(spec);
+  const Raster px = r.surface.raster();
   ASSERT_EQ(r.frames.size(), 2u);
   EXPECT_EQ(r.frames[0].x_lo, r.frames[1].x_lo);
   EXPECT_EQ(r.frames[0].x_hi, r.frames[1].x_hi);
@@ -247,9 +255,9 @@ TEST(Plot, TimeSeriesPanelsShareTheXAxisAndTheShading) {
   for (const Frame& f : r.frames) {
     // Off the grid lines (drawn over the shading): x and y between ticks.
     const emma::cli::Point p = f.to_px(4.7, f.y_lo + 0.13 * (f.y_hi - f.y_lo));
-    EXPECT_EQ(r.canvas.pixel(int(p.x), int(p.y)), spec.shade_color);
+    EXPECT_EQ(px.pixel(int(p.x), int(p.y)), spec.shade_color);
     const emma::cli::Point q = f.to_px(7.7, f.y_lo + 0.13 * (f.y_hi - f.y_lo));
-    EXPECT_NE(r.canvas.pixel(int(q.x), int(q.y)), spec.shade_color);
+    EXPECT_NE(px.pixel(int(q.x), int(q.y)), spec.shade_color);
   }
 }
 
@@ -258,14 +266,18 @@ TEST(Plot, BarsRiseFromZeroToTheirValue) {
   spec.categories = {"grasping", "inspection"};
   spec.groups = {{"EMMa", {0.01, 0.02}, {31, 119, 180}}, {"baseline", {0.03, kNaN}, {255, 127, 14}}};
   const emma::cli::Rendered r = emma::cli::render_bars(spec);
+  const Raster px = r.surface.raster();
   const Frame& f = r.frames.at(0);
   EXPECT_EQ(f.y_lo, 0);
   // Category 1, group 0 spans x in [1.1, 1.5]; its bar is 0.02 high.
   const emma::cli::Point inside = f.to_px(1.3, 0.019), above = f.to_px(1.3, 0.0215);
-  EXPECT_EQ(r.canvas.pixel(int(inside.x), int(inside.y)), (Rgb{31, 119, 180}));
-  EXPECT_NE(r.canvas.pixel(int(above.x), int(above.y)), (Rgb{31, 119, 180}));
+  EXPECT_EQ(px.pixel(int(inside.x), int(inside.y)), (Rgb{31, 119, 180}));
+  EXPECT_NE(px.pixel(int(above.x), int(above.y)), (Rgb{31, 119, 180}));
   const emma::cli::Point missing = f.to_px(1.7, 0.005);  // the NaN bar is not drawn
-  EXPECT_NE(r.canvas.pixel(int(missing.x), int(missing.y)), (Rgb{255, 127, 14}));
+  EXPECT_NE(px.pixel(int(missing.x), int(missing.y)), (Rgb{255, 127, 14}));
+  const std::string pdf = ::testing::TempDir() + "emma_plot_bars.pdf";
+  emma::cli::plot_bars(pdf, spec);
+  EXPECT_TRUE(figure_test::is_pdf_file(pdf));
 }
 
 TEST(Plot, ThreeDViewDrawsPathsAndObstacles) {
@@ -276,53 +288,26 @@ TEST(Plot, ThreeDViewDrawsPathsAndObstacles) {
   spec.boxes = {{1.5, -0.5, 0.3, 0.4, 0.4, 0.6, 0.5, {120, 120, 200}, "box"}};
   spec.cylinders = {{2.5, 1.5, 0.2, 0, 1, {200, 150, 100}, "pillar"}};
   const emma::cli::Rendered r = emma::cli::render_3d(spec);
+  const Raster px = r.surface.raster();
   long red = 0, non_white = 0;
-  for (int y = 0; y < r.canvas.height(); ++y)
-    for (int x = 0; x < r.canvas.width(); ++x) {
-      red += r.canvas.pixel(x, y) == kRed;
-      non_white += r.canvas.pixel(x, y) != kWhite;
+  for (int y = 0; y < px.height(); ++y)
+    for (int x = 0; x < px.width(); ++x) {
+      const Rgb p = px.pixel(x, y);
+      red += p.r > 150 && p.g < 100 && p.b < 100;
+      non_white += p != kWhite;
     }
   EXPECT_GT(red, 100);  // the path segment 0-1 (the others touch the NaN)
   EXPECT_GT(non_white, 20000);
+  // As vectors: the faces and the path as SVG paths, not one embedded image.
   spec.filled = false;
-  const std::string path_png = ::testing::TempDir() + "emma_plot_3d.png";
-  emma::cli::plot_3d(path_png, spec);
-  EXPECT_EQ(decode_png(path_png).width, 1200);
-}
-
-TEST(PlotCanvas, TextUsesTheBitmapFontAtAnIntegerScale) {
-  Canvas c(40, 40);
-  c.text({10, 10}, "I", {0, 0, 0}, 2);  // 'I': a vertical bar in column 2, serifs in columns 1 and 3
-  EXPECT_EQ(c.pixel(10 + 2 * 2, 10), (Rgb{0, 0, 0}));
-  EXPECT_EQ(c.pixel(10 + 2 * 2 + 1, 10 + 13), (Rgb{0, 0, 0}));
-  EXPECT_EQ(c.pixel(10, 10), kWhite);
-  EXPECT_EQ(c.pixel(10 + 2 * 2, 10 + 14), kWhite);  // 7 rows of 2 px
-  EXPECT_EQ(Canvas::text_width("ab", 2), 22);
-
-  Canvas v(40, 40);
-  v.text({10, 30}, "I", {0, 0, 0}, 1, emma::cli::Align::kStart, emma::cli::Align::kEnd, true);
-  // Turned up: the bar runs left to right on one row (column 2 of the glyph counts up from the bottom).
-  EXPECT_EQ(v.pixel(10, 30 - 3), (Rgb{0, 0, 0}));
-  EXPECT_EQ(v.pixel(16, 30 - 3), (Rgb{0, 0, 0}));
-}
-
-TEST(PlotCanvas, ShapesFillTheirPixelsAndClip) {
-  Canvas c(100, 100);
-  c.fill_rect({10, 10}, {20, 30}, kRed);
-  EXPECT_EQ(c.pixel(10, 10), kRed);
-  EXPECT_EQ(c.pixel(19, 29), kRed);
-  EXPECT_EQ(c.pixel(20, 15), kWhite);  // [10, 20) x [10, 30)
-  c.fill_circle({60, 60}, 10, kRed);
-  EXPECT_EQ(c.pixel(60, 60), kRed);
-  EXPECT_EQ(c.pixel(60, 72), kWhite);
-  c.clip({0, 0}, {50, 50});
-  c.line({0, 80}, {1e12, 80}, kRed, 3);  // far outside: clipped, and cheap
-  EXPECT_EQ(c.pixel(45, 80), kWhite);
-  c.unclip();
-  c.line({0, 90}, {1e12, 90}, kRed, 1, 10);  // dashed: 10 on, 10 off
-  EXPECT_EQ(c.pixel(5, 90), kRed);
-  EXPECT_EQ(c.pixel(15, 90), kWhite);
-  EXPECT_EQ(c.pixel(25, 90), kRed);
+  const std::string svg = ::testing::TempDir() + "emma_plot_3d.svg";
+  emma::cli::plot_3d(svg, spec);
+  const figure_test::SvgSummary summary = figure_test::parse_svg_file(svg);
+  EXPECT_TRUE(summary.well_formed);
+  EXPECT_EQ(summary.root, "svg");
+  EXPECT_EQ(summary.width, "1200pt");
+  EXPECT_GT(summary.paths, 50);
+  EXPECT_EQ(summary.images, 0);
 }
 
 }  // namespace
