@@ -40,9 +40,11 @@ find_package(spdlog 1.10 REQUIRED CONFIG)
 find_package(urdfdom REQUIRED CONFIG)
 find_package(octomap 1.9 REQUIRED CONFIG)
 find_package(fcl 0.7 REQUIRED CONFIG)
-# Cairo draws the figures (apps/emma); found here so its imported target is visible to the tests too.
+# Cairo draws the figures (apps/emma), with fonts from fontconfig; found here so their imported targets are
+# visible to the tests too.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 
 add_library(emma_warnings INTERFACE)
 target_compile_options(emma_warnings INTERFACE -Wall -Wextra -Wpedantic -Wnon-virtual-dtor -Woverloaded-virtual)

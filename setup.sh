@@ -19,7 +19,7 @@ packages=(
   liburdfdom-dev liburdfdom-headers-dev libconsole-bridge-dev
   liboctomap-dev libfcl-dev libccd-dev libdynamicedt3d-dev
   libcli11-dev nlohmann-json3-dev
-  libcairo2-dev fonts-dejavu-core libexpat1-dev
+  libcairo2-dev libfontconfig-dev fonts-dejavu-core libexpat1-dev
   libgtest-dev googletest libbenchmark-dev
   libnlopt-cxx-dev
   liborocos-kdl-dev libceres-dev

@@ -3,14 +3,17 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
+#include <fontconfig/fontconfig.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <ostream>
 
 #include "emma/kernel/errors.hpp"
 #include "emma/kernel/files.hpp"
+#include "rect_clip.hpp"
 
 namespace emma::cli {
 namespace {
@@ -19,10 +22,24 @@ struct SurfaceDeleter {
   void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
 };
 using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+struct ContextDeleter {
+  void operator()(cairo_t* cr) const { cairo_destroy(cr); }
+};
+using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
 
 // Cairo keeps geometry in 24.8 fixed point: a coordinate beyond about 8e6 px wraps around. Everything drawn
 // is clipped to this band around the image first, which is wider than any line is thick.
 constexpr double kGuard = 100;
+
+// Cairo and fontconfig keep the fonts they load until the process ends; they are released at exit, when no
+// figure is left, so that leak checkers (the ASan build) report only real leaks.
+void release_font_caches_at_exit() {
+  static const bool registered = std::atexit([] {
+                                   cairo_debug_reset_static_data();
+                                   FcFini();
+                                 }) == 0;
+  (void)registered;
+}
 
 bool finite(Point p) {
   return std::isfinite(p.x) && std::isfinite(p.y);
@@ -38,22 +55,24 @@ cairo_status_t write_to_stream(void* stream, const unsigned char* data, unsigned
   return out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
 }
 
-// `source` painted over white into a new RGB image: what a PNG holds, and what pixels are read from.
-SurfacePtr flatten(cairo_surface_t* source, int width, int height) {
-  SurfacePtr image(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
-  cairo_t* cr = cairo_create(image.get());
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_set_source_surface(cr, source, 0, 0);
-  cairo_paint(cr);
-  const cairo_status_t status = cairo_status(cr);
-  cairo_destroy(cr);
-  check_status(status, "figure");
-  cairo_surface_flush(image.get());
-  return image;
+// What every target starts from: the same fill rule, line ends, font and font metrics, so that text
+// measured once lines up on an image, an SVG and a PDF alike.
+void set_up(cairo_t* cr) {
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_font_options_t* options = cairo_font_options_create();
+  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
+  cairo_set_font_options(cr, options);
+  cairo_font_options_destroy(options);
 }
 
-Raster read_pixels(cairo_surface_t* image) {  // an RGB24 image surface
+void set_color(cairo_t* cr, Rgb c, double opacity) {
+  cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, std::clamp(opacity, 0.0, 1.0));
+}
+
+Raster read_pixels(cairo_surface_t* image) {  // an RGB24 image surface, flushed
   const int w = cairo_image_surface_get_width(image), h = cairo_image_surface_get_height(image);
   const int stride = cairo_image_surface_get_stride(image);
   const unsigned char* data = cairo_image_surface_get_data(image);
@@ -65,55 +84,6 @@ Raster read_pixels(cairo_surface_t* image) {  // an RGB24 image surface
       rgb.insert(rgb.end(), {std::uint8_t(row[x] >> 16), std::uint8_t(row[x] >> 8), std::uint8_t(row[x])});
   }
   return Raster(w, h, std::move(rgb));
-}
-
-void write_png(cairo_surface_t* image, const std::string& path) {
-  write_file_atomically(path, [&](std::ostream& out) {
-    check_status(cairo_surface_write_to_png_stream(image, write_to_stream, &out), "PNG " + path);
-  });
-}
-
-// Liang-Barsky: clips segment ab to the rectangle; false when nothing is left.
-bool clip_segment(Point& a, Point& b, double x0, double y0, double x1, double y1) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double p[4] = {-dx, dx, -dy, dy}, q[4] = {a.x - x0, x1 - a.x, a.y - y0, y1 - a.y};
-  double t0 = 0, t1 = 1;
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0) {
-      if (q[i] < 0) return false;
-    } else if (p[i] < 0) {
-      t0 = std::max(t0, q[i] / p[i]);
-    } else {
-      t1 = std::min(t1, q[i] / p[i]);
-    }
-  }
-  if (t0 > t1) return false;
-  const Point a0 = a;
-  a = {a0.x + t0 * dx, a0.y + t0 * dy};
-  b = {a0.x + t1 * dx, a0.y + t1 * dy};
-  return true;
-}
-
-// Sutherland-Hodgman against the rectangle, one side at a time: the part of the polygon inside it, exact
-// inside (edges along the rectangle may be added, which lie outside the image).
-std::vector<Point> clip_polygon(std::vector<Point> poly, double x0, double y0, double x1, double y1) {
-  const auto side = [&](int k, Point p) {  // > 0 inside
-    return k == 0 ? p.x - x0 : k == 1 ? x1 - p.x : k == 2 ? p.y - y0 : y1 - p.y;
-  };
-  for (int k = 0; k < 4 && !poly.empty(); ++k) {
-    std::vector<Point> out;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      const Point a = poly[i], b = poly[(i + 1) % poly.size()];
-      const double sa = side(k, a), sb = side(k, b);
-      if (sa >= 0) out.push_back(a);
-      if ((sa >= 0) != (sb >= 0)) {
-        const double t = sa / (sa - sb);
-        out.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
-      }
-    }
-    poly = std::move(out);
-  }
-  return poly;
 }
 
 // Cairo refuses invalid UTF-8 by putting the whole context into an error state: such bytes become '?', as
@@ -145,9 +115,18 @@ Raster::Raster(int width, int height, std::vector<std::uint8_t> rgb)
 Raster Raster::load_png(const std::string& path) {
   SurfacePtr png(cairo_image_surface_create_from_png(path.c_str()));
   check_status(cairo_surface_status(png.get()), "PNG " + path);
-  return read_pixels(
-      flatten(png.get(), cairo_image_surface_get_width(png.get()), cairo_image_surface_get_height(png.get()))
-          .get());
+  // Over white into RGB, whatever the file's colour type and alpha.
+  SurfacePtr image(cairo_image_surface_create(CAIRO_FORMAT_RGB24, cairo_image_surface_get_width(png.get()),
+                                              cairo_image_surface_get_height(png.get())));
+  ContextPtr cr(cairo_create(image.get()));
+  cairo_set_source_rgb(cr.get(), 1, 1, 1);
+  cairo_paint(cr.get());
+  cairo_set_source_surface(cr.get(), png.get(), 0, 0);
+  cairo_paint(cr.get());
+  check_status(cairo_status(cr.get()), "PNG " + path);
+  cr.reset();
+  cairo_surface_flush(image.get());
+  return read_pixels(image.get());
 }
 
 Rgb Raster::pixel(int x, int y) const {
@@ -172,7 +151,9 @@ void Raster::save_png(const std::string& path) const {
     }
   }
   cairo_surface_mark_dirty(image.get());
-  write_png(image.get(), path);
+  write_file_atomically(path, [&](std::ostream& out) {
+    check_status(cairo_surface_write_to_png_stream(image.get(), write_to_stream, &out), "PNG " + path);
+  });
 }
 
 // ---- Surface ----
@@ -180,16 +161,15 @@ void Raster::save_png(const std::string& path) const {
 Surface::Surface(int width, int height, Rgb background) : width_(width), height_(height) {
   if (width <= 0 || height <= 0)
     throw Error("figure size " + std::to_string(width) + " x " + std::to_string(height) + " px is empty");
-  const cairo_rectangle_t extents = {0, 0, double(width), double(height)};
-  recording_ = cairo_recording_surface_create(CAIRO_CONTENT_COLOR, &extents);
-  cr_ = cairo_create(recording_);
-  cairo_set_fill_rule(cr_, CAIRO_FILL_RULE_EVEN_ODD);
-  cairo_set_line_cap(cr_, CAIRO_LINE_CAP_ROUND);
-  cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
-  cairo_select_font_face(cr_, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  set_color(background);
-  cairo_paint(cr_);
-  check();
+  release_font_caches_at_exit();
+  measure_surface_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
+  measure_ = cairo_create(measure_surface_);
+  set_up(measure_);
+  check_status(cairo_status(measure_), "figure");
+  steps_.push_back([background](cairo_t* cr) {
+    set_color(cr, background, 1);
+    cairo_paint(cr);
+  });
 }
 
 Surface::~Surface() {
@@ -197,48 +177,55 @@ Surface::~Surface() {
 }
 
 void Surface::release() {
-  if (cr_ != nullptr) cairo_destroy(cr_);
-  if (recording_ != nullptr) cairo_surface_destroy(recording_);
-  cr_ = nullptr, recording_ = nullptr;
+  if (measure_ != nullptr) cairo_destroy(measure_);
+  if (measure_surface_ != nullptr) cairo_surface_destroy(measure_surface_);
+  measure_ = nullptr, measure_surface_ = nullptr;
 }
 
 Surface::Surface(Surface&& other) noexcept
-    : width_(other.width_), height_(other.height_), recording_(other.recording_), cr_(other.cr_) {
-  other.recording_ = nullptr, other.cr_ = nullptr;
+    : width_(other.width_),
+      height_(other.height_),
+      steps_(std::move(other.steps_)),
+      measure_surface_(other.measure_surface_),
+      measure_(other.measure_) {
+  other.measure_surface_ = nullptr, other.measure_ = nullptr;
 }
 
 Surface& Surface::operator=(Surface&& other) noexcept {
   if (this != &other) {
     release();
-    width_ = other.width_, height_ = other.height_, recording_ = other.recording_, cr_ = other.cr_;
-    other.recording_ = nullptr, other.cr_ = nullptr;
+    width_ = other.width_, height_ = other.height_, steps_ = std::move(other.steps_);
+    measure_surface_ = other.measure_surface_, measure_ = other.measure_;
+    other.measure_surface_ = nullptr, other.measure_ = nullptr;
   }
   return *this;
 }
 
-void Surface::check() const {
-  check_status(cairo_status(cr_), "figure");
+void Surface::replay(cairo_t* target) const {
+  set_up(target);
+  for (const Step& step : steps_) step(target);
+  check_status(cairo_status(target), "figure");
 }
 
 Raster Surface::raster() const {
-  check();
-  return read_pixels(flatten(recording_, width_, height_).get());
+  SurfacePtr image(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_, height_));
+  ContextPtr cr(cairo_create(image.get()));
+  replay(cr.get());
+  cr.reset();
+  cairo_surface_flush(image.get());
+  return read_pixels(image.get());
 }
 
 void Surface::save(const std::string& path) const {
   const FigureFormat format = figure_format_of_file(path);
-  check();
-  if (format == FigureFormat::kPng) return write_png(flatten(recording_, width_, height_).get(), path);
+  if (format == FigureFormat::kPng) return raster().save_png(path);
   write_file_atomically(path, [&](std::ostream& out) {
     SurfacePtr target(format == FigureFormat::kSvg
                           ? cairo_svg_surface_create_for_stream(write_to_stream, &out, width_, height_)
                           : cairo_pdf_surface_create_for_stream(write_to_stream, &out, width_, height_));
-    cairo_t* cr = cairo_create(target.get());
-    cairo_set_source_surface(cr, recording_, 0, 0);  // replayed as vectors, not as an image
-    cairo_paint(cr);
-    const cairo_status_t status = cairo_status(cr);
-    cairo_destroy(cr);
-    check_status(status, name_of(format) + " " + path);
+    ContextPtr cr(cairo_create(target.get()));
+    replay(cr.get());
+    cr.reset();
     cairo_surface_finish(target.get());
     check_status(cairo_surface_status(target.get()), name_of(format) + " " + path);
   });
@@ -247,45 +234,59 @@ void Surface::save(const std::string& path) const {
 void Surface::clip(Point a, Point b) {
   const auto x = [this](double v) { return std::clamp(v, -kGuard, width_ + kGuard); };
   const auto y = [this](double v) { return std::clamp(v, -kGuard, height_ + kGuard); };
-  cairo_reset_clip(cr_);
-  cairo_rectangle(cr_, x(std::min(a.x, b.x)), y(std::min(a.y, b.y)),
-                  x(std::max(a.x, b.x)) - x(std::min(a.x, b.x)),
-                  y(std::max(a.y, b.y)) - y(std::min(a.y, b.y)));
-  cairo_clip(cr_);
+  const double x0 = x(std::min(a.x, b.x)), x1 = x(std::max(a.x, b.x));
+  const double y0 = y(std::min(a.y, b.y)), y1 = y(std::max(a.y, b.y));
+  steps_.push_back([=](cairo_t* cr) {
+    cairo_reset_clip(cr);
+    cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+    cairo_clip(cr);
+  });
 }
 
 void Surface::unclip() {
-  cairo_reset_clip(cr_);
+  steps_.push_back([](cairo_t* cr) { cairo_reset_clip(cr); });
 }
 
-void Surface::set_color(Rgb c, double opacity) {
-  cairo_set_source_rgba(cr_, c.r / 255.0, c.g / 255.0, c.b / 255.0, std::clamp(opacity, 0.0, 1.0));
-}
-
-bool Surface::path(const std::vector<Point>& points, bool closed) {
+Surface::Subpaths Surface::clipped(const std::vector<Point>& points, bool closed) const {
   const double x0 = -kGuard, y0 = -kGuard, x1 = width_ + kGuard, y1 = height_ + kGuard;
-  cairo_new_path(cr_);
   if (closed) {  // a shape, drawn whole or not at all
     if (points.size() < 2 || !std::all_of(points.begin(), points.end(), [](Point p) { return finite(p); }))
-      return false;
-    const std::vector<Point> inside = clip_polygon(points, x0, y0, x1, y1);
-    for (const Point& p : inside) cairo_line_to(cr_, p.x, p.y);  // the first line_to starts the path
-    if (!inside.empty()) cairo_close_path(cr_);
-    return !inside.empty();
+      return {};
+    std::vector<Point> inside = clip_polygon(points, x0, y0, x1, y1);
+    return inside.empty() ? Subpaths{} : Subpaths{std::move(inside)};
   }
-  bool joined = false, any = false;  // joined: the previous segment ended where this one starts
+  Subpaths out;
+  bool joined = false;  // the previous segment ended where this one starts
   for (std::size_t i = 1; i < points.size(); ++i) {
     Point a = points[i - 1], b = points[i];
     if (!finite(a) || !finite(b) || !clip_segment(a, b, x0, y0, x1, y1)) {
       joined = false;
       continue;
     }
-    if (!joined || a.x != points[i - 1].x || a.y != points[i - 1].y) cairo_move_to(cr_, a.x, a.y);
-    cairo_line_to(cr_, b.x, b.y);
+    if (!joined || a.x != points[i - 1].x || a.y != points[i - 1].y) out.push_back({a});
+    out.back().push_back(b);
     joined = b.x == points[i].x && b.y == points[i].y;
-    any = true;
   }
-  return any;
+  return out;
+}
+
+void Surface::shape(Subpaths paths, bool closed, Rgb c, double opacity, double width_px, double dash_px) {
+  if (paths.empty()) return;
+  steps_.push_back([paths = std::move(paths), closed, c, opacity, width_px, dash_px](cairo_t* cr) {
+    cairo_new_path(cr);
+    for (const std::vector<Point>& p : paths) {
+      cairo_move_to(cr, p[0].x, p[0].y);
+      for (std::size_t i = 1; i < p.size(); ++i) cairo_line_to(cr, p[i].x, p[i].y);
+      if (closed) cairo_close_path(cr);
+    }
+    set_color(cr, c, opacity);
+    if (width_px == 0) return cairo_fill(cr);
+    const double dashes[2] = {dash_px, dash_px};
+    cairo_set_dash(cr, dashes, dash_px > 0 ? 2 : 0, 0);
+    cairo_set_line_width(cr, width_px);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+  });
 }
 
 void Surface::line(Point a, Point b, Rgb c, double width_px, double dash_px) {
@@ -294,26 +295,15 @@ void Surface::line(Point a, Point b, Rgb c, double width_px, double dash_px) {
 
 void Surface::polyline(const std::vector<Point>& points, Rgb c, double width_px, double dash_px) {
   if (points.size() == 1) fill_circle(points[0], width_px / 2, c);
-  if (points.size() < 2 || !path(points, false)) return;
-  const double dashes[2] = {dash_px, dash_px};
-  cairo_set_dash(cr_, dashes, dash_px > 0 ? 2 : 0, 0);
-  cairo_set_line_width(cr_, width_px);
-  set_color(c);
-  cairo_stroke(cr_);
-  cairo_set_dash(cr_, nullptr, 0, 0);
+  if (width_px > 0) shape(clipped(points, false), false, c, 1, width_px, dash_px);
 }
 
 void Surface::fill_polygon(const std::vector<Point>& points, Rgb c, double opacity) {
-  if (points.size() < 3 || !path(points, true)) return;
-  set_color(c, opacity);
-  cairo_fill(cr_);
+  if (points.size() >= 3) shape(clipped(points, true), true, c, opacity, 0, 0);
 }
 
 void Surface::polygon(const std::vector<Point>& points, Rgb c, double width_px) {
-  if (!path(points, true)) return;
-  cairo_set_line_width(cr_, width_px);
-  set_color(c);
-  cairo_stroke(cr_);
+  if (width_px > 0) shape(clipped(points, true), true, c, 1, width_px, 0);
 }
 
 void Surface::fill_rect(Point a, Point b, Rgb c, double opacity) {
@@ -324,58 +314,63 @@ void Surface::rect(Point a, Point b, Rgb c, double width_px) {
   polygon({a, {b.x, a.y}, b, {a.x, b.y}}, c, width_px);
 }
 
-bool Surface::circle_path(Point centre, double radius) {
-  if (!finite(centre) || !(radius > 0) || std::abs(centre.x) > 1e6 || std::abs(centre.y) > 1e6) return false;
-  cairo_new_path(cr_);
-  cairo_arc(cr_, centre.x, centre.y, std::min(radius, 1e6), 0, 2 * M_PI);
-  return true;
+void Surface::arc(Point centre, double radius, Rgb c, double width_px) {
+  if (!finite(centre) || !(radius > 0) || std::abs(centre.x) > 1e6 || std::abs(centre.y) > 1e6) return;
+  radius = std::min(radius, 1e6);
+  steps_.push_back([=](cairo_t* cr) {
+    cairo_new_path(cr);
+    cairo_arc(cr, centre.x, centre.y, radius, 0, 2 * M_PI);
+    set_color(cr, c, 1);
+    if (width_px == 0) return cairo_fill(cr);
+    cairo_set_line_width(cr, width_px);
+    cairo_stroke(cr);
+  });
 }
 
 void Surface::fill_circle(Point centre, double radius, Rgb c) {
-  if (!circle_path(centre, radius)) return;
-  set_color(c);
-  cairo_fill(cr_);
+  arc(centre, radius, c, 0);
 }
 
 void Surface::circle(Point centre, double radius, Rgb c, double width_px) {
-  if (!circle_path(centre, radius)) return;
-  cairo_set_line_width(cr_, width_px);
-  set_color(c);
-  cairo_stroke(cr_);
+  if (width_px > 0) arc(centre, radius, c, width_px);
 }
 
 double Surface::text_width(const std::string& s, double size_px) const {
-  cairo_set_font_size(cr_, size_px);
+  cairo_set_font_size(measure_, size_px);
   cairo_text_extents_t e;
-  cairo_text_extents(cr_, printable(s).c_str(), &e);
+  cairo_text_extents(measure_, printable(s).c_str(), &e);
   return e.x_advance;
 }
 
 double Surface::text_height(double size_px) const {
-  cairo_set_font_size(cr_, size_px);
+  cairo_set_font_size(measure_, size_px);
   cairo_text_extents_t e;
-  cairo_text_extents(cr_, "H", &e);
+  cairo_text_extents(measure_, "H", &e);
   return e.height;
 }
 
 void Surface::text(Point at, const std::string& s, Rgb c, double size_px, Align h, Align v, bool vertical) {
   if (!(size_px > 0)) throw Error("text size must be > 0 px, not " + std::to_string(size_px));
   if (s.empty() || !finite(at) || std::abs(at.x) > 1e6 || std::abs(at.y) > 1e6) return;
-  const std::string shown = printable(s);
+  std::string shown = printable(s);
   const double along = text_width(shown, size_px), across = text_height(size_px);
   const double box_w = vertical ? across : along, box_h = vertical ? along : across;
   const auto offset = [](Align a, double size) {
     return a == Align::kStart ? 0.0 : a == Align::kCenter ? -size / 2 : -size;
   };
   const double left = at.x + offset(h, box_w), top = at.y + offset(v, box_h);
-  cairo_save(cr_);
   // The baseline runs along the box's bottom edge, or up its right edge when turned.
-  cairo_translate(cr_, vertical ? left + across : left, vertical ? top + box_h : top + across);
-  if (vertical) cairo_rotate(cr_, -M_PI / 2);
-  cairo_move_to(cr_, 0, 0);
-  set_color(c);
-  cairo_show_text(cr_, shown.c_str());
-  cairo_restore(cr_);
+  const Point origin = {vertical ? left + across : left, vertical ? top + box_h : top + across};
+  steps_.push_back([shown = std::move(shown), origin, c, size_px, vertical](cairo_t* cr) {
+    cairo_save(cr);
+    cairo_translate(cr, origin.x, origin.y);
+    if (vertical) cairo_rotate(cr, -M_PI / 2);
+    cairo_set_font_size(cr, size_px);
+    cairo_move_to(cr, 0, 0);
+    set_color(cr, c, 1);
+    cairo_show_text(cr, shown.c_str());
+    cairo_restore(cr);
+  });
 }
 
 }  // namespace emma::cli

@@ -1,10 +1,12 @@
-// A figure's drawing surface on Cairo: shapes and text are drawn antialiased into a recording, which is
-// rasterised for a PNG (and to read pixels back) or replayed as vectors into an SVG or a PDF, so every format
-// shows the same figure. Geometry is in pixels of the PNG (1 pixel = 1 pt in SVG and PDF); (0, 0) is the
-// top-left corner of the top-left pixel.
+// A figure's drawing surface on Cairo: every shape and string is kept as a drawing step, and the steps are
+// replayed antialiased onto an image (a PNG, or pixels to read back) or as vectors onto an SVG or a PDF, so
+// every format shows the same figure. Geometry is in pixels of the PNG (1 pixel = 1 pt in SVG and PDF);
+// (0, 0) is the top-left corner of the top-left pixel. The steps are ours, not a Cairo recording surface:
+// Cairo 1.16's SVG backend never frees a recording surface painted into it.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -84,15 +86,20 @@ class Surface {
   double text_height(double size_px) const;
 
  private:
-  // The current path, clipped to a band around the image; false when nothing of it is left to draw.
-  bool path(const std::vector<Point>& points, bool closed);
-  bool circle_path(Point centre, double radius);
-  void set_color(Rgb c, double opacity = 1.0);
-  void check() const;  // throws emma::Error if Cairo is in an error state
+  using Step = std::function<void(_cairo*)>;
+  using Subpaths = std::vector<std::vector<Point>>;
+  // The part of a polyline or polygon inside a band around the image; empty when nothing is left to draw.
+  Subpaths clipped(const std::vector<Point>& points, bool closed) const;
+  // Stroked `width_px` wide, or filled (even-odd) when width_px is 0.
+  void shape(Subpaths paths, bool closed, Rgb c, double opacity, double width_px, double dash_px);
+  void arc(Point centre, double radius, Rgb c, double width_px);
+  void replay(_cairo* target) const;  // throws emma::Error on a Cairo error
   void release();
   int width_, height_;
-  _cairo_surface* recording_ = nullptr;
-  _cairo* cr_ = nullptr;
+  std::vector<Step> steps_;
+  // Text is measured on a 1 x 1 image, with the same font options as every target.
+  _cairo_surface* measure_surface_ = nullptr;
+  _cairo* measure_ = nullptr;
 };
 
 }  // namespace emma::cli
