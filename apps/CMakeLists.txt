@@ -1,11 +1,11 @@
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
-find_package(ZLIB REQUIRED)
-
-# PNG figures (slices, evaluation plots): a library of its own so the tests can draw without the CLI.
-add_library(emma_plot STATIC emma/plot.cpp emma/png.cpp)
+# Figures (run and evaluation plots, field slices) drawn with Cairo and written as PNG, SVG or PDF: a library
+# of its own so the tests can draw without the CLI.
+add_library(emma_plot STATIC emma/figure_format.cpp emma/rect_clip.cpp emma/surface.cpp emma/plot_axes.cpp
+                             emma/plot_legend.cpp emma/plot_marks.cpp emma/plot_charts.cpp emma/plot_3d.cpp)
 target_include_directories(emma_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/emma)
-target_link_libraries(emma_plot PUBLIC emma_kernel PRIVATE emma_warnings ZLIB::ZLIB)
+target_link_libraries(emma_plot PUBLIC emma_kernel PRIVATE emma_warnings PkgConfig::CAIRO PkgConfig::FONTCONFIG)
 
 # The commit the binary is built from (emma eval's records carry it), refreshed at every build.
 set(EMMA_BUILD_REVISION_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/build_revision.cpp)

@@ -40,6 +40,7 @@ struct EvalOptions {
   std::string shard;              // "K/N" (the option's check rewrites "env"); empty: every run
   int jobs = available_cores();
   std::vector<std::string> merge;  // shard files or folders of them
+  FigureFormat format = FigureFormat::kPng;
 };
 
 ShardHeader shard_header(const Shard& shard, const Suite& suite, const std::vector<Prepared>& prepared,
@@ -60,7 +61,7 @@ ShardHeader shard_header(const Shard& shard, const Suite& suite, const std::vect
 }
 
 void run_eval(const EvalOptions& o) {
-  if (!o.merge.empty()) return merge_shards(o.merge, o.output);
+  if (!o.merge.empty()) return merge_shards(o.merge, o.output, o.format);
   Suite suite = load_suite(find_suite(o.suite));
   // Each method's controllers then name instances of this manifest; prepare() reports any it lacks.
   if (!o.robot.empty())
@@ -78,10 +79,10 @@ void run_eval(const EvalOptions& o) {
   for (const std::string& set : o.sets) made_by += " --set " + set;
 
   if (o.shard.empty()) {
-    const std::vector<Outcome> outcomes = execute_runs(prepared, runs, o.output, o.jobs);
+    const std::vector<Outcome> outcomes = execute_runs(prepared, runs, o.output, o.jobs, o.format);
     const std::string tables =
-        write_eval_reports(o.output, made_by, suite, outcomes, paper ? &*paper : nullptr);
-    print_eval_summary(tables, outcomes, o.output, paper.has_value());
+        write_eval_reports(o.output, made_by, suite, outcomes, paper ? &*paper : nullptr, o.format);
+    print_eval_summary(tables, outcomes, o.output, paper.has_value(), o.format);
     return;
   }
   const Shard shard = parse_shard(o.shard, [](const char*) { return nullptr; });
@@ -92,7 +93,7 @@ void run_eval(const EvalOptions& o) {
                            runs.size());
   // Hashed before the runs: the inputs as they were read, not as they may be edited meanwhile.
   const ShardHeader header = shard_header(shard, suite, prepared, runs, made_by);
-  const std::vector<Outcome> outcomes = execute_runs(prepared, mine, o.output, o.jobs);
+  const std::vector<Outcome> outcomes = execute_runs(prepared, mine, o.output, o.jobs, o.format);
   const std::string file = o.output + "/" + shard_file_name(shard);
   write_shard_file(file, header, outcomes);
   const auto succeeded =
@@ -115,6 +116,7 @@ void add_eval_command(CLI::App& app) {
                            ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "output folder (created)")->required();
   CLI::Option* set = add_set_option(*cmd, o->sets);
+  add_figure_format_option(*cmd, o->format);
   CLI::Option* shard =
       cmd->add_option(
              "--shard", o->shard,

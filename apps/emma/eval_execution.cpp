@@ -42,9 +42,10 @@ struct RunInputs {
   const Replanning* replanning = nullptr;
 };
 
-// Runs one reference closed loop and writes its files; `figures` also writes the trajectory and plots.
+// Runs one reference closed loop and writes its files; with `figures` also the trajectory and the plots in
+// that format.
 Outcome run_one(const Prepared& p, const SuiteRun& r, const RunInputs& in, const std::string& dir,
-                bool figures, EvalProgress& progress, int worker) {
+                std::optional<FigureFormat> figures, EvalProgress& progress, int worker) {
   Outcome o;
   o.id = r.id;
   o.entry = p.label;
@@ -76,7 +77,7 @@ Outcome run_one(const Prepared& p, const SuiteRun& r, const RunInputs& in, const
         dir + "/trajectory.csv", run,
         std::max(1, static_cast<int>(std::lround(in.settings.control_rate / in.settings.metrics_rate))));
     write_replans_csv(dir, run);
-    write_run_figures(dir,
+    write_run_figures(dir, *figures,
                       p.label + " (" + p.method->name + (in.variant.empty() ? "" : ", " + in.variant) + ")",
                       in.robot->world(), *in.reference, run, o.metrics);
   }
@@ -85,7 +86,8 @@ Outcome run_one(const Prepared& p, const SuiteRun& r, const RunInputs& in, const
 
 // Plans the group's reference (or builds the swing), then runs each of its runs into out[run index].
 void run_group(const std::vector<Prepared>& prepared, const std::vector<SuiteRun>& runs, const PlanGroup& g,
-               const std::string& output, EvalProgress& progress, int worker, std::vector<Outcome>& out) {
+               const std::string& output, FigureFormat format, EvalProgress& progress, int worker,
+               std::vector<Outcome>& out) {
   const Prepared& p = prepared[runs[g.begin].prepared];
   const bool ablation = p.entry->table == SuiteTable::kAblation;
   PlanTask task = p.scenario.task ? *p.scenario.task : PlanTask{};
@@ -122,11 +124,11 @@ void run_group(const std::vector<Prepared>& prepared, const std::vector<SuiteRun
       in.settings.base_controller = variant.base_controller;
       in.arm = variant.arm_controller;
       in.variant = variant.name;
-      out[i] = run_one(p, r, in, dir, true, progress, worker);
+      out[i] = run_one(p, r, in, dir, format, progress, worker);
     } else {
       progress.start(worker, fmt::format("{} / {}{}: {}trial {}", p.label, p.method->name, at,
                                          i == g.begin ? "plan and " : "", r.trial));
-      out[i] = run_one(p, r, in, dir, r.trial == 0, progress, worker);
+      out[i] = run_one(p, r, in, dir, r.trial == 0 ? std::optional(format) : std::nullopt, progress, worker);
     }
     progress.finish(worker);
   }
@@ -135,13 +137,13 @@ void run_group(const std::vector<Prepared>& prepared, const std::vector<SuiteRun
 }  // namespace
 
 std::vector<Outcome> execute_runs(const std::vector<Prepared>& prepared, const std::vector<SuiteRun>& runs,
-                                  const std::string& output, int jobs) {
+                                  const std::string& output, int jobs, FigureFormat format) {
   const std::vector<PlanGroup> groups = plan_groups(runs);
   const int workers = static_cast<int>(std::min<std::size_t>(groups.size(), static_cast<std::size_t>(jobs)));
   EvalProgress progress(static_cast<int>(runs.size()), std::max(1, workers));
   std::vector<Outcome> out(runs.size());
   run_on_workers(groups.size(), workers, [&](std::size_t g, int worker) {
-    run_group(prepared, runs, groups[g], output, progress, worker, out);
+    run_group(prepared, runs, groups[g], output, format, progress, worker, out);
   });
   progress.close();
   return out;

@@ -10,11 +10,13 @@
 
 #include "eval_outcome.hpp"
 #include "eval_suite.hpp"
+#include "figure_format.hpp"
 
 namespace emma::cli {
 
 // The outcomes of `runs` in their order, whatever the order they finished in: the same for any `jobs`.
+// First trials and variants also write their figures in `format`.
 std::vector<Outcome> execute_runs(const std::vector<Prepared>& prepared, const std::vector<SuiteRun>& runs,
-                                  const std::string& output, int jobs);
+                                  const std::string& output, int jobs, FigureFormat format);
 
 }  // namespace emma::cli

@@ -127,7 +127,7 @@ int copy_run_folders(const std::vector<ShardFile>& files, const std::string& out
 
 }  // namespace
 
-void merge_shards(const std::vector<std::string>& inputs, const std::string& output) {
+void merge_shards(const std::vector<std::string>& inputs, const std::string& output, FigureFormat format) {
   std::vector<ShardFile> files;
   for (const std::string& input : inputs)
     for (const std::string& file : shard_files(input)) files.push_back(read_shard_file(file));
@@ -157,14 +157,14 @@ void merge_shards(const std::vector<std::string>& inputs, const std::string& out
   if (!header.paper_values.empty()) paper = load_paper_values(header.paper_values);
   create_output_folder("-o", output);
   const std::string tables =
-      write_eval_reports(output, header.made_by, suite, runs, paper ? &*paper : nullptr);
+      write_eval_reports(output, header.made_by, suite, runs, paper ? &*paper : nullptr, format);
   const int absent = copy_run_folders(files, output);
   if (absent > 0)
     std::cerr << fmt::format(
         "emma eval --merge: {} run folder(s) were not beside their shard files: the tables "
         "have every run, {}/runs/ lacks those folders\n",
         absent, output);
-  print_eval_summary(tables, runs, output, paper.has_value());
+  print_eval_summary(tables, runs, output, paper.has_value(), format);
 }
 
 }  // namespace emma::cli
