@@ -3,6 +3,8 @@
 // scenarios executed within their success criteria.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "emma/kernel/metrics.hpp"
@@ -185,6 +187,26 @@ TEST(Execution, ObstacleAwareGraspingFlipsTheElbowAndHoldsTheGrasp) {
   for (const std::string& f : m.failures) ADD_FAILURE() << f;
 }
 
+// Largest distance (m) from an EE waypoint of `path` to the EE polyline of `previous`, over the waypoints
+// whose nearest point on `previous` lies later than `after` (s, on the run's clock).
+double ee_moved_beyond(const Path& path, const Path& previous, double after) {
+  double largest = 0.0;
+  for (const Waypoint& w : path) {
+    const Eigen::Vector3d p = w.ee.translation();
+    double nearest = HUGE_VAL, at = 0.0;
+    for (std::size_t i = 0; i + 1 < previous.size(); ++i) {
+      const Eigen::Vector3d a = previous[i].ee.translation(), d = previous[i + 1].ee.translation() - a;
+      const double f = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+      if ((a + f * d - p).norm() < nearest) {
+        nearest = (a + f * d - p).norm();
+        at = previous[i].t + f * (previous[i + 1].t - previous[i].t);
+      }
+    }
+    if (at > after) largest = std::max(largest, nearest);
+  }
+  return largest;
+}
+
 // The warm start in the loop : Sec. IV-C with the chassis drive held for 5 s shortly before the
 // second viewpoint. Replanning from the measured state whenever the chassis is 5 cm off its reference holds
 // every viewpoint within the 2 cm tolerance; tracking the old reference, the chassis sprints after it and
@@ -195,8 +217,14 @@ TEST(Execution, ReplanningOnDriftRecoversFromAChassisStall) {
   ASSERT_EQ(r.run.status, Status::kOk) << r.run.stop_reason;
   ASSERT_FALSE(r.run.replans.empty());
   std::size_t k = 0;
+  const Path* previous = &r.plan.path;  // the reference each replan replaced
   for (const ReplanEvent& e : r.run.replans) {
     EXPECT_TRUE(e.accepted) << "t = " << e.t << ": " << e.reason;
+    // Beyond its re-join stretch (the previous reference's next 2 s, + a step of slack), the new reference
+    // keeps the EE path within 10 mm of the one it replaced.
+    EXPECT_LT(ee_moved_beyond(e.path, *previous, e.t + PlannerOptions{}.replan_rejoin_s + 0.5), 0.010)
+        << "t = " << e.t;
+    if (e.accepted) previous = &e.path;
     EXPECT_GT(e.drift, r.settings.replan_drift);
     EXPECT_GE(e.t, r.settings.stall.at) << "no drift before the stall";
     // The controllers track the new reference from the replan's tick on, and it starts at the robot.

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "emma/kernel/math/parallel.hpp"
 #include "emma/kernel/path_problem.hpp"
 #include "emma/kernel/planner.hpp"
 #include "emma/kernel/scenario.hpp"
@@ -266,6 +267,76 @@ TEST(Planner, WarmStartContinuesFromTheRobotsStateAndHoldsIt) {
   EXPECT_NEAR(again.path.back().base.x, first.path.back().base.x, 1e-9) << "same goal";
   EXPECT_LT(again.solver_iterations, first.solver_iterations) << "warm: starts near the optimum";
   EXPECT_LT(again.constraints.max_ee_consistency_error, 1e-6);
+}
+
+// The parallel parts (the distance field's passes at load, FCL validation of the initial and planned paths)
+// give the same bits on 1, 2 and 4 threads: the plan, its clearances and its field distances.
+TEST(Planner, PlansTheSameBitsOnOneTwoAndFourThreads) {
+  const Scenario scenario = load_scenario(kSource + "/scenarios/obstacle_aware_grasping.yaml");
+  std::vector<PlanResult> plans;
+  std::vector<double> distances;
+  for (const int threads : {1, 2, 4}) {
+    const ThreadLimit limit(threads);
+    const std::unique_ptr<Robot> robot = load_robot(scenario);
+    plans.push_back(Planner(*robot).plan(*scenario.task));
+    const DistanceField* field = robot->find<DistanceField>("field");
+    ASSERT_NE(field, nullptr);
+    for (const Waypoint& w : plans.back().path) distances.push_back(field->distance(w.ee.translation()));
+  }
+  const std::size_t per_plan = distances.size() / 3;
+  for (std::size_t k = 1; k < plans.size(); ++k) {
+    const PlanResult &a = plans[0], &b = plans[k];
+    ASSERT_EQ(a.path.size(), b.path.size());
+    for (std::size_t i = 0; i < a.path.size(); ++i) {
+      ASSERT_TRUE(a.path[i].ee.matrix() == b.path[i].ee.matrix()) << "waypoint " << i;
+      ASSERT_TRUE(a.path[i].q == b.path[i].q) << "waypoint " << i;
+      ASSERT_EQ(a.path[i].t, b.path[i].t);
+    }
+    for (int part = 0; part < 3; ++part) {
+      EXPECT_EQ(a.validation.min_clearance[part], b.validation.min_clearance[part]);
+      EXPECT_EQ(a.validation.min_clearance_at[part], b.validation.min_clearance_at[part]);
+      EXPECT_EQ(a.initial_validation.min_clearance[part], b.initial_validation.min_clearance[part]);
+    }
+    EXPECT_EQ(a.validation.first_violation, b.validation.first_violation);
+    EXPECT_EQ(a.initial_validation.first_collision, b.initial_validation.first_collision);
+    for (std::size_t i = 0; i < per_plan; ++i) ASSERT_EQ(distances[i], distances[k * per_plan + i]);
+  }
+}
+
+// A replan moves only its re-join stretch: every waypoint of the previous path more than
+// PlannerOptions::replan_rejoin_s ahead of the robot comes back exactly where it was (EE and base), the
+// fixed-pose ones included, and the stretch itself takes the robot from its drifted state back onto them.
+TEST(Planner, ReplanHoldsThePathBeyondItsRejoinStretch) {
+  for (const char* name : {"grasping_during_locomotion", "inspection_during_locomotion"}) {
+    const Scenario scenario = load_scenario(kSource + "/scenarios/" + name + ".yaml");
+    const std::unique_ptr<Robot> robot = load_robot(scenario);
+    Planner planner(*robot);
+    const PlanResult first = planner.plan(*scenario.task, false);
+    const Waypoint& now = first.path[first.path.size() / 4];
+    RobotState drifted{now.base, now.q};
+    drifted.base.y += 0.05;
+    const PlanResult again = planner.replan(*scenario.task, first.path, drifted, false);
+    ASSERT_EQ(again.solver.status, Status::kOk) << name;
+    const double rejoin_end = now.t + PlannerOptions{}.replan_rejoin_s + 0.5;  // + a step's slack
+    int held = 0;
+    for (const Waypoint& w : again.path) {
+      if (w.flags & kWaypointInserted) continue;
+      const Waypoint* same = nullptr;  // the previous waypoint it continues (the same base x, y)
+      for (const Waypoint& p : first.path)
+        if (!(p.flags & kWaypointInserted) && p.t > rejoin_end && p.base.x == w.base.x &&
+            p.base.y == w.base.y)
+          same = &p;
+      if (same == nullptr) continue;
+      ++held;
+      EXPECT_TRUE(w.ee.matrix() == same->ee.matrix()) << name << ": EE moved at t = " << same->t;
+      EXPECT_EQ(w.base.yaw, same->base.yaw) << name;
+    }
+    int beyond = 0;
+    for (const Waypoint& p : first.path) beyond += !(p.flags & kWaypointInserted) && p.t > rejoin_end + 0.5;
+    EXPECT_GE(held, beyond) << name << ": every waypoint beyond the stretch is still there, unmoved";
+    EXPECT_LT(again.constraints.max_fixed_position_error, 1e-9) << name;
+    EXPECT_DOUBLE_EQ(again.path.front().base.y, drifted.base.y) << name;
+  }
 }
 
 // A replan from inside a fixed-pose window keeps every fixed waypoint ahead of the robot (the robot's own
