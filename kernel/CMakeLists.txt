@@ -15,6 +15,7 @@ add_library(emma_kernel SHARED
   src/planner.cpp
   src/holistic_avoidance.cpp
   src/path_timing.cpp
+  src/plan_checks.cpp
   src/plugin_loader.cpp
   src/reference.cpp
   src/robot.cpp
