@@ -112,7 +112,11 @@ void BM_Replan(benchmark::State& state, const std::string& name) {
     benchmark::DoNotOptimize(r.path.data());
   }
   report(state, r);
-  const Deviation moved = ee_deviation(r.path, first.path, now.t + emma::PlannerOptions{}.replan_rejoin_s);
+  // Beyond the stretch: a waypoint whose nearest previous point is more than a step past its end (a stretch
+  // waypoint near the end may project onto the next previous segment).
+  const emma::PlanTask& task = *l.scenario.task;
+  const double rejoin_end = now.t + emma::PlannerOptions{}.replan_rejoin_s + task.step / task.v_max;
+  const Deviation moved = ee_deviation(r.path, first.path, rejoin_end);
   state.counters["ee_moved_max_mm"] = 1e3 * moved.largest;
   state.counters["ee_moved_mean_mm"] = 1e3 * moved.mean;
   state.counters["ee_moved_beyond_rejoin_max_mm"] = 1e3 * moved.largest_beyond;
