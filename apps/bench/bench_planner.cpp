@@ -58,29 +58,24 @@ void BM_Plan(benchmark::State& state, const std::string& name) {
 
 struct Deviation {
   double largest = 0.0, mean = 0.0;  // m, over the whole new path
-  double largest_beyond = 0.0;       // m, over its waypoints beyond the re-join stretch
+  double largest_held = 0.0;         // m, over the waypoints the replan held (beyond its re-join stretch)
 };
 
 // Distance (m) from the EE waypoints of `path` to the EE polyline of `previous`: how far a replan moves the
-// path the robot was following. A waypoint is beyond the re-join stretch when its nearest point on
-// `previous` lies later than `rejoin_end` (s, the previous path's time).
-Deviation ee_deviation(const emma::Path& path, const emma::Path& previous, double rejoin_end) {
+// path the robot was following.
+Deviation ee_deviation(const emma::Path& path, const emma::Path& previous) {
   Deviation out;
   double sum = 0.0;
   for (const emma::Waypoint& w : path) {
     const Eigen::Vector3d p = w.ee.translation();
-    double nearest = HUGE_VAL, at = 0.0;
+    double nearest = HUGE_VAL;
     for (std::size_t i = 0; i + 1 < previous.size(); ++i) {
       const Eigen::Vector3d a = previous[i].ee.translation(), d = previous[i + 1].ee.translation() - a;
       const double f = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-      const double distance = (a + f * d - p).norm();
-      if (distance < nearest) {
-        nearest = distance;
-        at = previous[i].t + f * (previous[i + 1].t - previous[i].t);
-      }
+      nearest = std::min(nearest, (a + f * d - p).norm());
     }
     out.largest = std::max(out.largest, nearest);
-    if (at > rejoin_end) out.largest_beyond = std::max(out.largest_beyond, nearest);
+    if (w.flags & emma::kWaypointHeld) out.largest_held = std::max(out.largest_held, nearest);
     sum += nearest;
   }
   out.mean = path.empty() ? 0.0 : sum / static_cast<double>(path.size());
@@ -112,14 +107,10 @@ void BM_Replan(benchmark::State& state, const std::string& name) {
     benchmark::DoNotOptimize(r.path.data());
   }
   report(state, r);
-  // Beyond the stretch: a waypoint whose nearest previous point is more than a step past its end (a stretch
-  // waypoint near the end may project onto the next previous segment).
-  const emma::PlanTask& task = *l.scenario.task;
-  const double rejoin_end = now.t + emma::PlannerOptions{}.replan_rejoin_s + task.step / task.v_max;
-  const Deviation moved = ee_deviation(r.path, first.path, rejoin_end);
+  const Deviation moved = ee_deviation(r.path, first.path);
   state.counters["ee_moved_max_mm"] = 1e3 * moved.largest;
   state.counters["ee_moved_mean_mm"] = 1e3 * moved.mean;
-  state.counters["ee_moved_beyond_rejoin_max_mm"] = 1e3 * moved.largest_beyond;
+  state.counters["ee_moved_held_max_mm"] = 1e3 * moved.largest_held;
   state.counters["fixed_pose_error_mm"] = 1e3 * fixed_pose_error(r.path, *l.scenario.task);
 }
 

@@ -324,13 +324,13 @@ PlanResult Planner::replan(const PlanTask& task, const Path& previous, const Rob
   const double rejoin_end = kept[next]->t + impl_->options.replan_rejoin_s;
   for (std::size_t k = next; k < kept.size(); ++k) {
     Waypoint& w = r.path.emplace_back(*kept[k]);
+    w.flags &= static_cast<std::uint8_t>(~kWaypointHeld);  // an earlier replan's
     if (w.t > rejoin_end) w.flags |= kWaypointHeld;
   }
   r.path.back().flags &= static_cast<std::uint8_t>(~kWaypointInserted);
   r.initial_path = r.path;
   r.times.initial = seconds_since(start);
   impl_->run(r, task, validate, start, state, false, true);
-  for (Waypoint& w : r.path) w.flags &= static_cast<std::uint8_t>(~kWaypointHeld);
   return r;
 }
 

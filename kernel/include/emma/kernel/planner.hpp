@@ -140,8 +140,9 @@ class EMMA_API Planner {
   // travelled, or all of it); it optimises from the previous solution (its Algorithm 2 insertions dropped
   // and re-derived). Every fixed-pose waypoint ahead and the goal stay. The new path is timed from t = 0
   // at the robot's state, starting at its velocities; its first segment (from wherever the robot is to the
-  // next waypoint) is not a nominal step and takes the speed limits only. Throws Error when the robot is
-  // at the path's end.
+  // next waypoint) is not a nominal step and takes the speed limits only. Only the re-join stretch moves
+  // (PlannerOptions::replan_rejoin_s); the waypoints held beyond it carry kWaypointHeld in the result. Throws
+  // Error when the robot is at the path's end.
   PlanResult replan(const PlanTask& task, const Path& previous, const RobotState& now, bool validate = true);
 
  private:
