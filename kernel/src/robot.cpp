@@ -1,5 +1,7 @@
 #include "emma/kernel/robot.hpp"
 
+#include <algorithm>
+
 #include "emma/kernel/log.hpp"
 #include "emma/kernel/parameters.hpp"
 #include "yaml_reader.hpp"
@@ -85,7 +87,9 @@ std::unique_ptr<Robot> Robot::load(const std::string& manifest_path, const Robot
     const PluginEntry& e = entries[i];
     LoadedPlugin loaded;
     loaded.entry = &e;
-    if (!e.enabled) {
+    const bool enabled =
+        e.enabled || std::find(options.enable.begin(), options.enable.end(), e.instance) != options.enable.end();
+    if (!enabled) {
       robot->plugins_.push_back(std::move(loaded));
       continue;
     }

@@ -141,7 +141,11 @@ RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::strin
     stack.pop_back();
     LinkInfo info;
     info.name = link->name;
-    if (link->inertial) info.mass = link->inertial->mass;
+    if (const urdf::InertialSharedPtr& in = link->inertial) {
+      info.mass = in->mass;
+      info.inertial_origin = to_isometry(in->origin);
+      info.inertia << in->ixx, in->ixy, in->ixz, in->ixy, in->iyy, in->iyz, in->ixz, in->iyz, in->izz;
+    }
     for (const auto& c : link->collision_array) {
       if (!c || !c->geometry) continue;
       CollisionShape s;

@@ -282,6 +282,9 @@ std::unique_ptr<Robot> load_robot(const Scenario& scenario) {
   try {
     RobotLoadOptions options = scenario.robot_options;
     options.world = scenario.world.get();
+    // The plant the run takes is created even when the manifest lists it disabled (a second plant, e.g.
+    // mujoco_plant, kept off for every other use of the manifest).
+    if (scenario.execution) options.enable.push_back(scenario.execution->plant);
     return Robot::load(scenario.robot_manifest, options);
   } catch (const ConfigError& e) {
     // Errors inside the manifest already name it; say which scenario led there.

@@ -27,6 +27,9 @@ struct RobotLoadOptions {
   std::vector<std::pair<std::string, RawParameter>> overrides;
   SourceLocation overrides_where;                 // where the overrides come from, for unknown instance names
   std::vector<std::string> extra_plugin_folders;  // searched first
+  // Instances created even though the manifest lists them with `enabled: false` (e.g. the plant a scenario's
+  // execution.plant or `--plant` selects); names the manifest does not list are left to the caller to report.
+  std::vector<std::string> enable;
   const World* world = nullptr;  // handed to plugins (PluginContext::world); must outlive the Robot
 };
 

@@ -44,6 +44,10 @@ struct LinkInfo {
   int parent_joint = -1;  // index into tree_joints(), -1 for the root
   int chain_joint = -1;   // index of the arm joint that moves this link relative to its parent, -1 if none
   double mass = 0.0;      // kg, from <inertial>
+  // The <inertial> frame (link_T_com, its axes those of `inertia`) and the inertia tensor about the centre of
+  // mass in it, kg m^2: what a dynamic simulation (mujoco_plant) needs; zero when the URDF gives none.
+  Eigen::Isometry3d inertial_origin = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
   std::vector<CollisionShape> collisions;
 };
 
