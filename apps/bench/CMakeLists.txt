@@ -38,6 +38,10 @@ add_dependencies(bench_f3b ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse 
                  f3b_controller)
 emma_add_benchmark(bench_plant bench_plant.cpp)
 add_dependencies(bench_plant ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver nullspace_interpolator f3b_controller tracked_plant)
+if(TARGET mujoco_plant)  # the MuJoCo plant's cases beside tracked_plant's
+  add_dependencies(bench_plant mujoco_plant)
+  target_compile_definitions(bench_plant PRIVATE EMMA_WITH_MUJOCO=1)
+endif()
 emma_add_benchmark(bench_base_mpc bench_base_mpc.cpp)
 add_dependencies(bench_base_mpc base_mpc)
 emma_add_benchmark(bench_redyn bench_redyn.cpp)

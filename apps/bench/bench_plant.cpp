@@ -1,6 +1,7 @@
-// tracked_plant per step(), through the Plant interface as the executor calls it at 1 kHz: on flat ground and
-// on a rough heightmap (the contact plane's terrain samples included). Counters: steps per second and the
-// real-time factor, simulated time per wall-clock time (issue target: >= 1000 at 1 kHz, i.e. <= 1 us a step).
+// The plants per step(), through the Plant interface as the executor calls it at 1 kHz: tracked_plant (the
+// manifest's `plant`) and mujoco_plant (its `mujoco`, when built) on flat ground and on a rough heightmap.
+// Counters: steps per second and the real-time factor, simulated time per wall-clock time (targets: >= 1000
+// for tracked_plant, <= 1 us a step; >= 100 for mujoco_plant, <= 10 us a step).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -38,6 +39,9 @@ const emma::Robot& robot(bool rough) {
   const auto load = [](const emma::World* world) {
     emma::RobotLoadOptions options;
     options.world = world;
+#if EMMA_WITH_MUJOCO
+    options.enable = {"mujoco"};  // listed disabled in the manifest
+#endif
     return emma::Robot::load(EMMA_SOURCE_DIR "/robots/raigor_ur5e/manifest.yaml", options);
   };
   static const std::unique_ptr<emma::Robot> flat = load(nullptr);
@@ -45,11 +49,11 @@ const emma::Robot& robot(bool rough) {
   return rough ? *uneven : *flat;
 }
 
-void run_plant(benchmark::State& state, bool rough) {
+void run_plant(benchmark::State& state, const char* instance, bool rough) {
   const emma::Robot& robot = ::robot(rough);
-  const auto* plant = robot.find<emma::Plant>("plant");
+  const auto* plant = robot.find<emma::Plant>(instance);
   if (plant == nullptr) {
-    state.SkipWithError("no plant instance in the manifest");
+    state.SkipWithError("no such plant instance (mujoco_plant not built?)");
     return;
   }
   auto ws = plant->make_workspace(1);
@@ -77,14 +81,24 @@ void run_plant(benchmark::State& state, bool rough) {
 }
 
 void BM_PlantStepFlat(benchmark::State& state) {
-  run_plant(state, false);
+  run_plant(state, "plant", false);
 }
 BENCHMARK(BM_PlantStepFlat);
 
 void BM_PlantStepRoughTerrain(benchmark::State& state) {
-  run_plant(state, true);
+  run_plant(state, "plant", true);
 }
 BENCHMARK(BM_PlantStepRoughTerrain);
+
+void BM_MujocoPlantStepFlat(benchmark::State& state) {
+  run_plant(state, "mujoco", false);
+}
+BENCHMARK(BM_MujocoPlantStepFlat);
+
+void BM_MujocoPlantStepRoughTerrain(benchmark::State& state) {
+  run_plant(state, "mujoco", true);
+}
+BENCHMARK(BM_MujocoPlantStepRoughTerrain);
 
 }  // namespace
 

@@ -38,6 +38,7 @@ struct EvalOptions {
   std::string robot;  // a manifest in place of every method's; empty: the suite's
   std::string output;
   std::vector<std::string> sets;  // --set INSTANCE.PARAM=VALUE, for every method's robot
+  std::string plant;              // --plant INSTANCE, for every run
 };
 
 // A (suite entry, method) pair, loaded and checked before anything runs.
@@ -67,7 +68,8 @@ std::string find_suite(const std::string& name) {
 }
 
 // Loads every (entry, method) and checks it: scenario, robot, controllers, task. Collects every problem.
-std::vector<Prepared> prepare(const Suite& suite, const std::vector<std::string>& sets) {
+std::vector<Prepared> prepare(const Suite& suite, const std::vector<std::string>& sets,
+                              const std::string& plant) {
   std::vector<Prepared> out;
   std::vector<std::string> problems;
   std::map<std::string, int> labels;
@@ -83,6 +85,7 @@ std::vector<Prepared> prepare(const Suite& suite, const std::vector<std::string>
         p.scenario = load_scenario(entry.scenario);
         p.scenario.robot_manifest = method.manifest;
         apply_set_options(sets, p.scenario.robot_options);
+        apply_plant_option(plant, p.scenario);
         p.label = entry.label.empty() ? p.scenario.name : entry.label;
         if (k == 0 && labels[p.label]++ > 0)
           throw ConfigError(entry.where, "entries", "the label '" + p.label + "' is used twice in the suite");
@@ -255,7 +258,7 @@ void run_eval(const EvalOptions& o) {
     for (SuiteMethod& m : suite.methods) m.manifest = o.robot;
   std::cerr << fmt::format("emma eval: checking the {} entries of suite '{}'...\n", suite.entries.size(),
                            suite.name);
-  const std::vector<Prepared> prepared = prepare(suite, o.sets);
+  const std::vector<Prepared> prepared = prepare(suite, o.sets, o.plant);
   // Read before the runs, so a bad file stops the suite before minutes of work.
   std::optional<PaperValues> paper;
   if (!suite.paper_values.empty()) paper = load_paper_values(suite.paper_values);
@@ -268,6 +271,7 @@ void run_eval(const EvalOptions& o) {
   std::string made_by = o.suite;  // the command's arguments that shape the results
   if (!o.robot.empty()) made_by += " --robot " + o.robot;
   for (const std::string& set : o.sets) made_by += " --set " + set;
+  if (!o.plant.empty()) made_by += " --plant " + o.plant;
   const std::string tables = write_eval_reports(o.output, made_by, suite, runs, paper ? &*paper : nullptr);
   int succeeded = 0;
   for (const Outcome& r : runs) succeeded += r.success() ? 1 : 0;
@@ -290,6 +294,7 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "output folder (created)")->required();
   add_set_option(*cmd, o->sets);
+  add_plant_option(*cmd, o->plant);
   cmd->callback([o] { run_eval(*o); });
 }
 

@@ -36,12 +36,14 @@ struct RunOptions {
   std::optional<double> replan_drift;  // m, in place of the scenario's execution.replan_drift_m
   std::string reference = "plan";      // plan: EMMa's planned path; task: the task alone (a baseline's input)
   std::vector<std::string> sets;       // --set INSTANCE.PARAM=VALUE
+  std::string plant;                   // --plant INSTANCE, in place of the scenario's execution.plant
 };
 
 void run_run(const RunOptions& o) {
   Scenario scenario = load_scenario(o.scenario);
   scenario.robot_manifest = o.manifest;  // the command line's manifest runs the scenario
   apply_set_options(o.sets, scenario.robot_options);
+  apply_plant_option(o.plant, scenario);
   ExecutionSettings settings = scenario.execution ? *scenario.execution : ExecutionSettings{};
   if (o.replan_drift) settings.replan_drift = *o.replan_drift;
   if (!settings.swing && !scenario.task)
@@ -180,6 +182,7 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"plan", "task"}))
       ->capture_default_str();
   add_set_option(*cmd, o->sets);
+  add_plant_option(*cmd, o->plant);
   cmd->callback([o] { run_run(*o); });
 }
 

@@ -1,5 +1,8 @@
 #include "set_option.hpp"
 
+#include <memory>
+#include <utility>
+
 #include "emma/kernel/errors.hpp"
 
 namespace emma::cli {
@@ -9,6 +12,21 @@ void add_set_option(CLI::App& cmd, std::vector<std::string>& sets) {
                  "override a plugin parameter of the manifest: INSTANCE.PARAM=VALUE (YAML value, e.g. "
                  "f3b.n0=-0.1 or plant.joint_command_delay=0.014); repeatable, the last one wins")
       ->take_all();
+}
+
+void add_plant_option(CLI::App& cmd, std::string& plant) {
+  cmd.add_option("--plant", plant,
+                 "plant instance of the manifest the runs take, in place of the scenario's execution.plant "
+                 "(e.g. mujoco: the MuJoCo simulation, listed disabled in the shipped manifests)");
+}
+
+void apply_plant_option(const std::string& plant, Scenario& scenario) {
+  if (plant.empty()) return;
+  auto execution =
+      std::make_shared<ExecutionSettings>(scenario.execution ? *scenario.execution : ExecutionSettings{});
+  execution->plant = plant;
+  execution->plant_where = SourceLocation{};
+  scenario.execution = std::move(execution);
 }
 
 void apply_set_options(const std::vector<std::string>& sets, RobotLoadOptions& options) {

@@ -99,7 +99,8 @@ class TrackDrive {
   }
 
   // One step of dt on the command: the lags, the belts, slip and the ICR twist, then x, y, yaw moved by the
-  // twist's horizontal part on a ground plane at `ground_roll`, `ground_pitch` (the body velocity lies in it).
+  // twist's horizontal part on a ground plane at `ground_roll`, `ground_pitch` (the body velocity lies in
+  // it).
   void step(TrackDriveState& s, double v_command, double omega_command, double ground_roll,
             double ground_pitch) const noexcept {
     s.v = lag(s.v, v_command, v_alpha_, v_delta_);

@@ -4,9 +4,10 @@
 // Chassis. The commanded (v, omega) drive x, y, yaw through the lags, slip and skid-steer ICR model of
 // plugins/common/track_drive.hpp (shared with mujoco_plant). z, roll, pitch rest on the terrain: a
 // least-squares plane through heightmap samples under both tracks (the paper's bounded z/roll/pitch
-// hypothesis, Sec. III-A: the planner plans in SE(2), the ground tilts the executed run), plus track-cleat vibration: a bump per cleat passing, its phase the distance each track has
-// run, its amplitude growing with track speed and each cleat's height scaled by a seeded random gain, so
-// the hull does not vibrate standing still.
+// hypothesis, Sec. III-A: the planner plans in SE(2), the ground tilts the executed run), plus track-cleat
+// vibration: a bump per cleat passing, its phase the distance each track has run, its amplitude growing with
+// track speed and each cleat's height scaled by a seeded random gain, so the hull does not vibrate standing
+// still.
 //
 // Arm. Each joint velocity command reaches the servos after a dead time (the controller's transport and
 // interpolation delay), then the velocity follows it through a first-order servo lag, limited in

@@ -127,6 +127,20 @@ plugins:
       # Motion capture: 6-7 ms end to end, a Qualisys system measured at ETH Zurich (qualisys.com, "Real-time
       # latency tests ... at ETH Zurich"); OptiTrack gives 5.6 ms of camera latency below 180 Hz plus the solve.
       mocap_latency: 0.007
+  # The same robot simulated by MuJoCo (plugins/mujoco_plant/README.md); off unless a run selects it
+  # (`emma run|eval --plant mujoco`, or a scenario's `execution: {plant: mujoco}`). Torque limits: the URDF's
+  # efforts, UR's published maximum joint torques of the UR10e's size 4/3/2 joints (330/150/56 N m). Servo
+  # gains: mujoco_menagerie universal_robots_ur10e/ur10e.xml (kp 5000 and kd 500 on every joint; armature
+  # 0.1, the default).
+  - name: mujoco
+    plugin: mujoco_plant
+    kind: plant
+    enabled: false
+    params:
+      joint_command_delay: 0.014   # as the plant above
+      mocap_latency: 0.007
+      servo_stiffness: [5000, 5000, 5000, 5000, 5000, 5000]
+      servo_damping: [500, 500, 500, 500, 500, 500]
   - name: base_mpc              # Sec. III-D: the chassis tracks the optimised base path X*_base
     plugin: base_mpc
     kind: controller

@@ -118,7 +118,7 @@ plugins:
   - name: plant                 # the simulated heavy tracked chassis + arm servos, 1 kHz
     plugin: tracked_plant
     kind: plant
-    params:
+    params: &hardware_delays     # mujoco below takes the same delays
       # The hardware's delays, as measured (docs/eq26.md). The arm: 34 ms from a servoj command to the joint's
       # motion on a UR10e, by cross-correlation at 2 ms (github.com/UniversalRobots/Universal_Robots_Client_Library/issues/86),
       # ~35 ms on a UR5 under the ROS 2 driver (github.com/UniversalRobots/Universal_Robots_ROS2_Driver/issues/1311):
@@ -127,6 +127,14 @@ plugins:
       # Motion capture: 6-7 ms end to end, a Qualisys system measured at ETH Zurich (qualisys.com, "Real-time
       # latency tests ... at ETH Zurich"); OptiTrack gives 5.6 ms of camera latency below 180 Hz plus the solve.
       mocap_latency: 0.007
+  # The same robot simulated by MuJoCo (plugins/mujoco_plant/README.md): hull contacts on the terrain, arm
+  # dynamics, torque-limited servos (mujoco_menagerie's UR5e gains, the parameters' defaults), payloads.
+  # Off unless a run selects it: `emma run|eval --plant mujoco`, or a scenario's `execution: {plant: mujoco}`.
+  - name: mujoco
+    plugin: mujoco_plant
+    kind: plant
+    enabled: false
+    params: *hardware_delays
   - name: base_mpc              # Sec. III-D: the chassis tracks the optimised base path X*_base
     plugin: base_mpc
     kind: controller

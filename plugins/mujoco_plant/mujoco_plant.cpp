@@ -1,0 +1,316 @@
+// Plugin mujoco_plant (Plant): the same robot as tracked_plant, its dynamics simulated by MuJoCo 2.2 from an
+// MJCF written at load from the robot's URDF model and the scenario's world (mjcf_writer.hpp); README.md
+// beside this file says what is modelled and why.
+//
+// Chassis. MuJoCo has no tracks: the hull's x, y, yaw follow the commanded (v, omega) through the lag, slip
+// and ICR model tracked_plant uses (plugins/common/track_drive.hpp), prescribed on three heavy planar joints
+// by the force that gives them the model's acceleration, so the arm feels the hull's accelerations; heave,
+// pitch and roll are free, the hull carried by a compliant foundation under each track on the terrain
+// (track_support.hpp).
+//
+// Arm. Each joint's servo acts on the command of joint_command_delay ago: its reference q_ref integrates the
+// commanded speed (within the URDF speed limits), and the actuator gives
+//     tau = kp (q_ref - q) + kd (qdot_cmd - qdot) + bias(q, qdot),
+// limited to the URDF effort, bias being MuJoCo's gravity and velocity-product torque (the UR controller's
+// model-based feedforward). Gains and armature: the manifests, from mujoco_menagerie's UR5e and UR10e.
+//
+// Sensors: plugins/common/plant_sensors.hpp, as tracked_plant. One mjModel per instance (immutable after
+// construction), one mjData per workspace: step() allocates nothing and touches no global state.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "delay_line.hpp"
+#include "emma/kernel/math/so3.hpp"
+#include "emma/kernel/robot_model.hpp"
+#include "emma/kernel/world.hpp"
+#include "emma/plant.hpp"
+#include "emma/plugin_export.hpp"
+#include "mjcf_writer.hpp"
+#include "mujoco_model.hpp"
+#include "mujoco_plant_params.hpp"
+#include "plant_sensors.hpp"
+#include "track_drive.hpp"
+#include "track_support.hpp"
+
+namespace emma {
+namespace {
+
+using mujoco_plant::DataPtr;
+using mujoco_plant::ModelPtr;
+
+class MujocoWorkspace final : public Workspace {
+ public:
+  std::uint64_t seed = 0;
+  DataPtr data;
+  TrackDriveState drive;
+  DelayLine<JointVector> commands;
+  SensorState sensors;
+  JointVector q_ref, q, qdot;
+  std::vector<double> depth;  // each support point's depth in the ground at the last step
+  long long steps = 0;
+  double t0 = 0.0;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Twist twist = Twist::Zero();
+};
+
+class MujocoPlant final : public Plant {
+ public:
+  explicit MujocoPlant(const PluginContext& c)
+      : robot_(c.robot()),
+        dt_(1.0 / c.parameters().get_double("rate_hz")),
+        drive_(c.parameters(), dt_, "mujoco_plant"),
+        sensors_(c.parameters(), dt_) {
+    if (robot_ == nullptr)
+      throw std::runtime_error("mujoco_plant needs the robot model (load it through a manifest)");
+    const ParameterSet& p = c.parameters();
+    const int n = robot_->dof();
+    if (n > kMaxDof) throw std::runtime_error("mujoco_plant: the arm has more than kMaxDof joints");
+    const mujoco_plant::MjcfSettings settings = mujoco_plant::mjcf_settings(p, *robot_, dt_);
+    model_ = mujoco_plant::compile_model(mujoco_plant::write_mjcf(*robot_, c.world(), settings), c.world());
+    for (int i = 0; i < n; ++i) {
+      const int joint = mujoco_plant::require_id(*model_, mjOBJ_JOINT, robot_->chain_joints()[i].name);
+      qpos_[i] = model_->jnt_qposadr[joint];
+      dof_[i] = model_->jnt_dofadr[joint];
+      actuator_[i] =
+          mujoco_plant::require_id(*model_, mjOBJ_ACTUATOR, "servo_" + robot_->chain_joints()[i].name);
+    }
+    for (int k = 0; k < 6; ++k)  // the writer puts the chassis joints first
+      if (model_->jnt_qposadr[mujoco_plant::require_id(*model_, mjOBJ_JOINT, mujoco_plant::kBaseJoints[k])] !=
+          k)
+        throw std::runtime_error("mujoco_plant: the chassis joints are not the model's first");
+    if (settings.slosh_mass > 0.0)
+      slosh_joint_ = mujoco_plant::require_id(*model_, mjOBJ_JOINT, mujoco_plant::kSloshJoints[0]);
+    stiffness_ = settings.stiffness;
+    damping_ = settings.damping;
+    for (int i = 0; i < n; ++i) {
+      torque_limit_[i] = settings.torque_limit[i] > 0.0 ? settings.torque_limit[i] : HUGE_VAL;
+      velocity_limit_[i] = robot_->velocity_limits()[i] > 0.0 ? robot_->velocity_limits()[i] : HUGE_VAL;
+      // The reference runs at most this far ahead of the joint: the error that saturates the torque (no
+      // wind-up while the servo is at its limit).
+      lead_limit_[i] = settings.torque_limit[i] > 0.0 ? settings.torque_limit[i] / stiffness_[i] : HUGE_VAL;
+    }
+    command_delay_steps_ = whole_steps(p.get_double("joint_command_delay"), dt_);
+    settle_steps_ = whole_steps(p.get_double("settle_time"), dt_);
+    feedforward_ = p.get_bool("gravity_compensation");
+    const Terrain* terrain =
+        c.world() != nullptr && !c.world()->terrain.empty() ? &c.world()->terrain : nullptr;
+    double mass = settings.payload_mass + settings.slosh_mass;
+    for (int b = 0; b < model_->nbody; ++b) mass += model_->body_mass[b];
+    support_.emplace(static_cast<int>(p.get_int("support_points")), drive_.footprint_length(),
+                     drive_.half_gauge(), mass, p.get_double("ground_frequency"),
+                     p.get_double("ground_damping_ratio"), terrain);
+  }
+
+  double time_step() const noexcept override { return dt_; }
+
+  std::unique_ptr<Workspace> make_workspace(std::uint64_t seed) const override {
+    auto ws = std::make_unique<MujocoWorkspace>();
+    ws->seed = seed;
+    ws->data.reset(mj_makeData(model_.get()));
+    if (!ws->data) throw std::runtime_error("mujoco_plant: MuJoCo could not allocate its data");
+    sensors_.make(ws->sensors);
+    ws->depth.assign(support_->points(), 0.0);
+    ws->commands.assign(command_delay_steps_, JointVector::Zero(robot_->dof()));
+    PlantState initial;
+    initial.q =
+        JointVector::Zero(robot_->dof()).cwiseMax(robot_->lower_limits()).cwiseMin(robot_->upper_limits());
+    if (reset(initial, *ws) != Status::kOk)
+      throw std::runtime_error("mujoco_plant: the model does not settle");
+    return ws;
+  }
+
+  Status reset(const PlantState& initial, Workspace& workspace) const noexcept override {
+    auto& ws = static_cast<MujocoWorkspace&>(workspace);
+    const int n = robot_->dof();
+    if (initial.q.size() != n || !initial.q.allFinite()) return Status::kInvalidInput;
+    if (initial.qdot.size() != 0 && (initial.qdot.size() != n || !initial.qdot.allFinite()))
+      return Status::kInvalidInput;
+    if (!initial.world_T_chassis.matrix().allFinite() || !std::isfinite(initial.t))
+      return Status::kInvalidInput;
+    mjData* d = ws.data.get();
+    mj_resetData(model_.get(), d);
+    const Eigen::Vector3d p = initial.world_T_chassis.translation();
+    TrackDrive::reset(ws.drive, p.x(), p.y(), rotation_to_rpy(initial.world_T_chassis.linear()).z());
+    d->qpos[0] = ws.drive.x;
+    d->qpos[1] = ws.drive.y;
+    d->qpos[2] = ws.drive.yaw;
+    d->qpos[3] = support_->highest_ground(ws.drive.x, ws.drive.y, ws.drive.yaw);
+    ws.q = initial.q.cwiseMax(robot_->lower_limits()).cwiseMin(robot_->upper_limits());
+    for (int i = 0; i < n; ++i) d->qpos[qpos_[i]] = ws.q[i];
+    ws.q_ref = ws.q;
+    ws.commands.fill(JointVector::Zero(n));
+    // The hull settles onto the ground with the arm held (the start is at rest: the initial velocities
+    // are not taken), then the clock starts.
+    mj_forward(model_.get(), d);
+    hang_slosh(d);
+    mj_forward(model_.get(), d);
+    const JointVector zero = JointVector::Zero(n);
+    support_->depths(d->qpos, ws.depth.data());
+    for (std::size_t k = 0; k < settle_steps_; ++k) {
+      d->qvel[0] = d->qvel[1] = d->qvel[2] = 0.0;
+      support_->forces(d->qpos, dt_, ws.depth.data(), d->qfrc_applied + 3);
+      set_servos(d, ws.q_ref, zero);
+      mj_step(model_.get(), d);
+      d->qpos[0] = ws.drive.x;
+      d->qpos[1] = ws.drive.y;
+      d->qpos[2] = ws.drive.yaw;
+    }
+    d->qvel[0] = d->qvel[1] = d->qvel[2] = 0.0;
+    if (!healthy(ws)) return Status::kDiverged;
+    ws.steps = 0;
+    ws.t0 = initial.t;
+    read_state(ws);
+    ws.twist.setZero();
+    sensors_.reset(ws.sensors, ws.seed, ws.pose);
+    sensors_.update(ws.sensors, time(ws), ws.twist, ws.q, ws.qdot);
+    return Status::kOk;
+  }
+
+  Status step(const PlantCommand& command, Workspace& workspace) const noexcept override {
+    auto& ws = static_cast<MujocoWorkspace&>(workspace);
+    const int n = robot_->dof();
+    if (!std::isfinite(command.v) || !std::isfinite(command.omega) || command.qdot.size() != n ||
+        !command.qdot.allFinite())
+      return Status::kInvalidInput;
+    mjData* d = ws.data.get();
+
+    // The chassis: the drive model's next x, y, yaw on the hull's present tilt, reached in one step by the
+    // planar joints' acceleration (their armature dwarfs every other force on them), then set exactly.
+    const double x = d->qpos[0], y = d->qpos[1], yaw = d->qpos[2];
+    drive_.step(ws.drive, command.v, command.omega, d->qpos[5], d->qpos[4]);
+    const double target[3] = {ws.drive.x, ws.drive.y, ws.drive.yaw};
+    const double now[3] = {x, y, yaw};
+    for (int k = 0; k < 3; ++k) {
+      const double velocity = (target[k] - now[k]) / dt_;
+      d->qfrc_applied[k] = model_->dof_armature[k] * (velocity - d->qvel[k]) / dt_;
+    }
+
+    support_->forces(d->qpos, dt_, ws.depth.data(), d->qfrc_applied + 3);
+
+    // The arm: the delayed command within the speed limits, integrated into the servos' reference.
+    ws.commands.push(command.qdot);
+    JointVector speed = ws.commands.oldest();
+    for (int i = 0; i < n; ++i) {
+      speed[i] = std::clamp(speed[i], -velocity_limit_[i], velocity_limit_[i]);
+      const double q = d->qpos[qpos_[i]];
+      ws.q_ref[i] = std::clamp(ws.q_ref[i] + speed[i] * dt_, q - lead_limit_[i], q + lead_limit_[i]);
+      ws.q_ref[i] = std::clamp(ws.q_ref[i], robot_->lower_limits()[i], robot_->upper_limits()[i]);
+    }
+    set_servos(d, ws.q_ref, speed);
+    mj_step(model_.get(), d);
+    for (int k = 0; k < 3; ++k) {
+      d->qpos[k] = target[k];
+      d->qvel[k] = (target[k] - now[k]) / dt_;
+    }
+    if (!healthy(ws)) return Status::kDiverged;
+
+    ++ws.steps;
+    const Eigen::Isometry3d previous = ws.pose;
+    read_state(ws);
+    // World-frame twist of the chassis origin, differenced from the poses as tracked_plant does.
+    ws.twist.head<3>() = (ws.pose.translation() - previous.translation()) / dt_;
+    ws.twist.tail<3>() = so3::log(ws.pose.linear() * previous.linear().transpose()) / dt_;
+    sensors_.record(ws.sensors, ws.pose);
+    sensors_.update(ws.sensors, time(ws), ws.twist, ws.q, ws.qdot);
+    return Status::kOk;
+  }
+
+  void state(const Workspace& workspace, PlantState& out) const noexcept override {
+    const auto& ws = static_cast<const MujocoWorkspace&>(workspace);
+    out.t = time(ws);
+    out.world_T_chassis = ws.pose;
+    out.chassis_twist = ws.twist;
+    out.q = ws.q;
+    out.qdot = ws.qdot;
+  }
+
+  void measure(const Workspace& workspace, PlantMeasurement& out) const noexcept override {
+    out = static_cast<const MujocoWorkspace&>(workspace).sensors.measurement;
+  }
+
+ private:
+  double time(const MujocoWorkspace& ws) const noexcept {
+    return ws.t0 + static_cast<double>(ws.steps) * dt_;
+  }
+
+  // The servo law tau = kp (q_ref - q) + kd (qdot_ref - qdot) + bias within the torque limit, applied as
+  // motor = tau + kd qdot: the joint's damping (the kd MuJoCo integrates implicitly) takes kd qdot back, so
+  // the net torque is tau at the step's new velocity. The bias (gravity and velocity products) is the last
+  // step's, as MuJoCo computes it at the start of a step: 1 ms old.
+  void set_servos(mjData* d, const JointVector& q_ref, const JointVector& qdot_ref) const noexcept {
+    for (int i = 0; i < robot_->dof(); ++i) {
+      const double q = d->qpos[qpos_[i]], qdot = d->qvel[dof_[i]];
+      const double bias = feedforward_ ? d->qfrc_bias[dof_[i]] : 0.0;
+      const double tau = stiffness_[i] * (q_ref[i] - q) + damping_[i] * (qdot_ref[i] - qdot) + bias;
+      d->ctrl[actuator_[i]] = std::clamp(tau, -torque_limit_[i], torque_limit_[i]) + damping_[i] * qdot;
+    }
+  }
+
+  // The slosh pendulum's hinges (x then y in the EE link's axes) turned so the bob hangs along gravity.
+  void hang_slosh(mjData* d) const noexcept {
+    if (slosh_joint_ < 0) return;
+    const int pivot = model_->body_parentid[model_->jnt_bodyid[slosh_joint_]];
+    Eigen::Matrix3d r;  // world_R_EE-link, MuJoCo's row-major xmat
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) r(a, b) = d->xmat[9 * pivot + 3 * a + b];
+    const Eigen::Vector3d down = r.transpose() * Eigen::Vector3d(0.0, 0.0, -1.0);
+    // Rx(a) Ry(b) (0, 0, -1) = (-sin b, sin a cos b, -cos a cos b).
+    const int adr = model_->jnt_qposadr[slosh_joint_];
+    d->qpos[adr] = std::atan2(down.y(), -down.z());
+    d->qpos[adr + 1] = std::asin(std::clamp(-down.x(), -1.0, 1.0));
+  }
+
+  bool healthy(MujocoWorkspace& ws) const noexcept {
+    const mjData* d = ws.data.get();
+    for (int i = 0; i < model_->nq; ++i)
+      if (!std::isfinite(d->qpos[i])) return false;
+    // MuJoCo resets the data itself after a numerically bad step: seen in its warning count.
+    return d->warning[mjWARN_BADQACC].number == 0 && d->warning[mjWARN_BADQPOS].number == 0 &&
+           d->warning[mjWARN_BADQVEL].number == 0;
+  }
+
+  void read_state(MujocoWorkspace& ws) const noexcept {
+    const mjData* d = ws.data.get();
+    const int n = robot_->dof();
+    ws.q.resize(n);
+    ws.qdot.resize(n);
+    for (int i = 0; i < n; ++i) {
+      ws.q[i] = d->qpos[qpos_[i]];
+      ws.qdot[i] = d->qvel[dof_[i]];
+    }
+    // The chassis joints compose as x, y, yaw, heave, pitch, roll about the chassis origin.
+    ws.pose = make_pose(Eigen::Vector3d(d->qpos[0], d->qpos[1], d->qpos[3]),
+                        Eigen::Vector3d(d->qpos[5], d->qpos[4], d->qpos[2]));
+  }
+
+  const RobotModel* robot_;
+  double dt_;
+  TrackDrive drive_;
+  PlantSensors sensors_;
+  ModelPtr model_;
+  std::optional<mujoco_plant::TrackSupport> support_;  // built once the model's mass is known
+  int qpos_[kMaxDof] = {}, dof_[kMaxDof] = {}, actuator_[kMaxDof] = {};
+  int slosh_joint_ = -1;  // the first slosh hinge, -1 without a slosh pendulum
+  std::vector<double> stiffness_, damping_;
+  double velocity_limit_[kMaxDof] = {}, lead_limit_[kMaxDof] = {}, torque_limit_[kMaxDof] = {};
+  std::size_t command_delay_steps_ = 0, settle_steps_ = 0;
+  bool feedforward_ = true;
+};
+
+const PluginDescriptor kPlugins[] = {describe<MujocoPlant>(
+    PluginKind::kPlant, "mujoco_plant",
+    "the tracked robot simulated by MuJoCo 2.2 (MJCF from the URDF and the world): the chassis prescribed by "
+    "tracked_plant's drive and slip model, heave/pitch/roll from track contacts on the terrain, velocity "
+    "servos with torque limits, a payload and a slosh pendulum, tracked_plant's sensors, at 1 kHz",
+    mujoco_plant::kParams)};
+
+}  // namespace
+}  // namespace emma
+
+EMMA_PLUGIN_LIBRARY("0.1.0", emma::kPlugins)
