@@ -87,8 +87,8 @@ std::unique_ptr<Robot> Robot::load(const std::string& manifest_path, const Robot
     const PluginEntry& e = entries[i];
     LoadedPlugin loaded;
     loaded.entry = &e;
-    const bool enabled =
-        e.enabled || std::find(options.enable.begin(), options.enable.end(), e.instance) != options.enable.end();
+    const bool enabled = e.enabled || std::find(options.enable.begin(), options.enable.end(), e.instance) !=
+                                          options.enable.end();
     if (!enabled) {
       robot->plugins_.push_back(std::move(loaded));
       continue;
