@@ -13,6 +13,15 @@ target_compile_definitions(test_cli_inputs PRIVATE EMMA_SOURCE_DIR="${PROJECT_SO
 add_dependencies(test_cli_inputs test_cli)  # the plugins test_cli waits for
 gtest_discover_tests(test_cli_inputs DISCOVERY_TIMEOUT 60)
 
+# `--plant`: the MuJoCo plant through the CLI.
+if(TARGET mujoco_plant)
+  add_executable(test_cli_plant test_cli_plant.cpp)
+  target_link_libraries(test_cli_plant PRIVATE emma_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_cli_plant PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMMA_BINARY="$<TARGET_FILE:emma>")
+  add_dependencies(test_cli_plant test_cli mujoco_plant)
+  gtest_discover_tests(test_cli_plant DISCOVERY_TIMEOUT 60)
+endif()
+
 # The PNG figure module, without the CLI; the test decodes what it writes with zlib.
 find_package(ZLIB REQUIRED)
 add_executable(test_plot test_plot.cpp)

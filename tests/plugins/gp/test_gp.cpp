@@ -11,49 +11,10 @@
 #include "emma/distance_field.hpp"
 #include "emma/kernel/execution.hpp"
 #include "emma/kernel/robot.hpp"
+#include "allocation_counter.hpp"
 #include "emma/kernel/scenario.hpp"
 #include "sensor_faults.hpp"
 #include "whole_body_sim.hpp"
-
-// Counts heap allocations while `counting` is set: the executable's malloc family (glibc's own underneath)
-// serves the kernel, the plugin and Eigen (which calls malloc, not operator new). Not under
-// AddressSanitizer, which owns malloc.
-#if defined(__SANITIZE_ADDRESS__)
-#define EMMA_COUNT_ALLOCATIONS 0
-#else
-#define EMMA_COUNT_ALLOCATIONS 1
-namespace {
-bool counting = false;
-long allocations = 0;
-}  // namespace
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void* malloc(std::size_t n) {
-  if (counting) ++allocations;
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t count, std::size_t n) {
-  if (counting) ++allocations;
-  return __libc_calloc(count, n);
-}
-void* realloc(void* p, std::size_t n) {
-  if (counting) ++allocations;
-  return __libc_realloc(p, n);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t n) {
-  if (counting) ++allocations;
-  return __libc_memalign(alignment, n);
-}
-int posix_memalign(void** p, std::size_t alignment, std::size_t n) {
-  if (counting) ++allocations;
-  *p = __libc_memalign(alignment, n);
-  return *p != nullptr ? 0 : ENOMEM;
-}
-}
-#endif
 
 namespace emma {
 namespace {
