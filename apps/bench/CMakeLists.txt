@@ -38,9 +38,17 @@ add_dependencies(bench_f3b ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse 
                  f3b_controller)
 emma_add_benchmark(bench_plant bench_plant.cpp)
 add_dependencies(bench_plant ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver nullspace_interpolator f3b_controller tracked_plant)
+# The chassis's step responses on each plant, as a markdown table (docs/mujoco.md).
+add_executable(chassis_response chassis_response.cpp)
+target_link_libraries(chassis_response PRIVATE emma_kernel emma_warnings)
+target_compile_definitions(chassis_response PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(chassis_response ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver nullspace_interpolator
+                 f3b_controller tracked_plant base_mpc redyn_controller gp_controller)
 if(TARGET mujoco_plant)  # the MuJoCo plant's cases beside tracked_plant's
   add_dependencies(bench_plant mujoco_plant)
   target_compile_definitions(bench_plant PRIVATE EMMA_WITH_MUJOCO=1)
+  add_dependencies(chassis_response mujoco_plant)
+  target_compile_definitions(chassis_response PRIVATE EMMA_WITH_MUJOCO=1)
 endif()
 emma_add_benchmark(bench_base_mpc bench_base_mpc.cpp)
 add_dependencies(bench_base_mpc base_mpc)
