@@ -9,6 +9,11 @@ name: ablation glass holding
 description: Sec. V-C - chassis yaw swing in place, EE holds a glass level for 15 s; F3B/FB at Kp 3 and 1
 robot: ../robots/raigor_ur5e/manifest.yaml
 seed: 5
+# The glass, for the MuJoCo plant (`--plant mujoco`; tracked_plant is kinematic and ignores it): 0.15 kg of
+# glass and 0.13 kg of wine held rigidly 0.15 m ahead of the tool, and the wine's first sloshing mode as a
+# pendulum (plugins/mujoco_plant/README.md: a bowl of 35 mm radius filled 50 mm deep).
+plugins:
+  mujoco: {payload_mass: 0.28, payload_com: [0.0, 0.0, 0.15], slosh_mass: 0.06, slosh_length: 0.019}
 world:
   resolution: 0.05
   bounds: {min: [-3.0, -3.0, -0.1], max: [3.0, 3.0, 2.0]}

@@ -7,6 +7,10 @@ name: payload transport
 description: Sec. IV-D - 10 m line, elbow-up, payload carried past debris
 robot: ../robots/raigor_ur5e/manifest.yaml
 seed: 4
+# The payload, for the MuJoCo plant (`--plant mujoco`; tracked_plant is kinematic and ignores it): a 2 kg box
+# whose centre is 0.1 m beyond the tool.
+plugins:
+  mujoco: {payload_mass: 2.0, payload_com: [0.0, 0.0, 0.1]}
 world:
   resolution: 0.05
   bounds: {min: [-1.0, -2.0, -0.1], max: [11.0, 2.0, 1.6]}

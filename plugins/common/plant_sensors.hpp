@@ -39,11 +39,6 @@
    "joint-position quantum (about 2 pi / 2^20, a 20-bit absolute encoder); 0 = none"}, \
   {"encoder_velocity_noise", ParamType::kDouble, "0.0", 0.0, 10.0, 0, nullptr, "rad/s", \
    "standard deviation of the joint-velocity readings"}
-// The arm's dead time, shared by both plants' servos (ParamSpec).
-#define EMMA_JOINT_COMMAND_DELAY_PARAM \
-  {"joint_command_delay", ParamType::kDouble, "0.0", 0.0, 1.0, 0, nullptr, "s", \
-   "dead time from a joint velocity command to the servo acting on it (transport, the controller's " \
-   "interpolation), rounded to whole steps; the manifests give the measured figures (docs/eq26.md)"}
 // clang-format on
 
 namespace emma {

@@ -6,11 +6,13 @@
 // and ICR model tracked_plant uses (plugins/common/track_drive.hpp), prescribed on three heavy planar joints
 // by the force that gives them the model's acceleration, so the arm feels the hull's accelerations; heave,
 // pitch and roll are free, the hull carried by a compliant foundation under each track on the terrain
-// (track_support.hpp).
+// (track_support.hpp), the ground under it raised by tracked_plant's cleat vibration
+// (plugins/common/cleat_vibration.hpp).
 //
-// Arm. Each joint's servo acts on the command of joint_command_delay ago: its reference q_ref integrates the
-// commanded speed (within the URDF speed limits), and the actuator gives
-//     tau = kp (q_ref - q) + kd (qdot_cmd - qdot) + bias(q, qdot),
+// Arm. Each joint's speed command is shaped as the UR controller does (plugins/common/joint_servo.hpp, as
+// tracked_plant: dead time, first-order lag, acceleration and speed limits) into a reference speed qdot_ref,
+// integrated into q_ref, and the joint's servo gives
+//     tau = kp (q_ref - q) + kd (qdot_ref - qdot) + bias(q, qdot),
 // limited to the URDF effort, bias being MuJoCo's gravity and velocity-product torque (the UR controller's
 // model-based feedforward). Gains and armature: the manifests, from mujoco_menagerie's UR5e and UR10e.
 //
@@ -25,12 +27,14 @@
 #include <string>
 #include <vector>
 
+#include "cleat_vibration.hpp"
 #include "delay_line.hpp"
 #include "emma/kernel/math/so3.hpp"
 #include "emma/kernel/robot_model.hpp"
 #include "emma/kernel/world.hpp"
 #include "emma/plant.hpp"
 #include "emma/plugin_export.hpp"
+#include "joint_servo.hpp"
 #include "mjcf_writer.hpp"
 #include "mujoco_model.hpp"
 #include "mujoco_plant_params.hpp"
@@ -51,8 +55,9 @@ class MujocoWorkspace final : public Workspace {
   TrackDriveState drive;
   DelayLine<JointVector> commands;
   SensorState sensors;
-  JointVector q_ref, q, qdot;
-  std::vector<double> depth;  // each support point's depth in the ground at the last step
+  CleatState vibration;
+  JointVector q_ref, qdot_ref, q, qdot;  // the servos' references; the joints
+  std::vector<double> depth;             // each support point's depth in the ground at the last step
   long long steps = 0;
   double t0 = 0.0;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -65,7 +70,9 @@ class MujocoPlant final : public Plant {
       : robot_(c.robot()),
         dt_(1.0 / c.parameters().get_double("rate_hz")),
         drive_(c.parameters(), dt_, "mujoco_plant"),
-        sensors_(c.parameters(), dt_) {
+        sensors_(c.parameters(), dt_),
+        servo_(c.parameters(), dt_, c.robot() != nullptr ? c.robot()->velocity_limits() : JointVector()),
+        vibration_(c.parameters()) {
     if (robot_ == nullptr)
       throw std::runtime_error("mujoco_plant needs the robot model (load it through a manifest)");
     const ParameterSet& p = c.parameters();
@@ -90,12 +97,10 @@ class MujocoPlant final : public Plant {
     damping_ = settings.damping;
     for (int i = 0; i < n; ++i) {
       torque_limit_[i] = settings.torque_limit[i] > 0.0 ? settings.torque_limit[i] : HUGE_VAL;
-      velocity_limit_[i] = robot_->velocity_limits()[i] > 0.0 ? robot_->velocity_limits()[i] : HUGE_VAL;
       // The reference runs at most this far ahead of the joint: the error that saturates the torque (no
       // wind-up while the servo is at its limit).
       lead_limit_[i] = settings.torque_limit[i] > 0.0 ? settings.torque_limit[i] / stiffness_[i] : HUGE_VAL;
     }
-    command_delay_steps_ = whole_steps(p.get_double("joint_command_delay"), dt_);
     settle_steps_ = whole_steps(p.get_double("settle_time"), dt_);
     feedforward_ = p.get_bool("gravity_compensation");
     const Terrain* terrain =
@@ -116,7 +121,7 @@ class MujocoPlant final : public Plant {
     if (!ws->data) throw std::runtime_error("mujoco_plant: MuJoCo could not allocate its data");
     sensors_.make(ws->sensors);
     ws->depth.assign(support_->points(), 0.0);
-    ws->commands.assign(command_delay_steps_, JointVector::Zero(robot_->dof()));
+    ws->commands.assign(servo_.delay_steps(), JointVector::Zero(robot_->dof()));
     PlantState initial;
     initial.q =
         JointVector::Zero(robot_->dof()).cwiseMax(robot_->lower_limits()).cwiseMin(robot_->upper_limits());
@@ -137,6 +142,7 @@ class MujocoPlant final : public Plant {
     mj_resetData(model_.get(), d);
     const Eigen::Vector3d p = initial.world_T_chassis.translation();
     TrackDrive::reset(ws.drive, p.x(), p.y(), rotation_to_rpy(initial.world_T_chassis.linear()).z());
+    vibration_.reset(ws.vibration, ws.seed);  // its own stream; the sensors' is seeded below
     d->qpos[0] = ws.drive.x;
     d->qpos[1] = ws.drive.y;
     d->qpos[2] = ws.drive.yaw;
@@ -144,6 +150,7 @@ class MujocoPlant final : public Plant {
     ws.q = initial.q.cwiseMax(robot_->lower_limits()).cwiseMin(robot_->upper_limits());
     for (int i = 0; i < n; ++i) d->qpos[qpos_[i]] = ws.q[i];
     ws.q_ref = ws.q;
+    ws.qdot_ref = JointVector::Zero(n);
     ws.commands.fill(JointVector::Zero(n));
     // The hull settles onto the ground with the arm held (the start is at rest: the initial velocities
     // are not taken), then the clock starts.
@@ -154,7 +161,7 @@ class MujocoPlant final : public Plant {
     support_->depths(d->qpos, ws.depth.data());
     for (std::size_t k = 0; k < settle_steps_; ++k) {
       d->qvel[0] = d->qvel[1] = d->qvel[2] = 0.0;
-      support_->forces(d->qpos, dt_, ws.depth.data(), d->qfrc_applied + 3);
+      support_->forces(d->qpos, dt_, Eigen::Vector3d::Zero(), ws.depth.data(), d->qfrc_applied + 3);
       set_servos(d, ws.q_ref, zero);
       mj_step(model_.get(), d);
       d->qpos[0] = ws.drive.x;
@@ -191,18 +198,20 @@ class MujocoPlant final : public Plant {
       d->qfrc_applied[k] = model_->dof_armature[k] * (velocity - d->qvel[k]) / dt_;
     }
 
-    support_->forces(d->qpos, dt_, ws.depth.data(), d->qfrc_applied + 3);
+    Eigen::Vector3d raise = Eigen::Vector3d::Zero();  // heave, roll, pitch
+    vibration_.offsets(ws.vibration, ws.drive, raise[0], raise[1], raise[2]);
+    support_->forces(d->qpos, dt_, raise, ws.depth.data(), d->qfrc_applied + 3);
 
-    // The arm: the delayed command within the speed limits, integrated into the servos' reference.
+    // The arm: the delayed command shaped into the servos' reference speed, integrated into their reference.
     ws.commands.push(command.qdot);
-    JointVector speed = ws.commands.oldest();
+    const JointVector& delayed = ws.commands.oldest();
     for (int i = 0; i < n; ++i) {
-      speed[i] = std::clamp(speed[i], -velocity_limit_[i], velocity_limit_[i]);
+      ws.qdot_ref[i] = servo_.next(i, ws.qdot_ref[i], delayed[i]);
       const double q = d->qpos[qpos_[i]];
-      ws.q_ref[i] = std::clamp(ws.q_ref[i] + speed[i] * dt_, q - lead_limit_[i], q + lead_limit_[i]);
+      ws.q_ref[i] = std::clamp(ws.q_ref[i] + ws.qdot_ref[i] * dt_, q - lead_limit_[i], q + lead_limit_[i]);
       ws.q_ref[i] = std::clamp(ws.q_ref[i], robot_->lower_limits()[i], robot_->upper_limits()[i]);
     }
-    set_servos(d, ws.q_ref, speed);
+    set_servos(d, ws.q_ref, ws.qdot_ref);
     mj_step(model_.get(), d);
     for (int k = 0; k < 3; ++k) {
       d->qpos[k] = target[k];
@@ -298,8 +307,10 @@ class MujocoPlant final : public Plant {
   int qpos_[kMaxDof] = {}, dof_[kMaxDof] = {}, actuator_[kMaxDof] = {};
   int slosh_joint_ = -1;  // the first slosh hinge, -1 without a slosh pendulum
   std::vector<double> stiffness_, damping_;
-  double velocity_limit_[kMaxDof] = {}, lead_limit_[kMaxDof] = {}, torque_limit_[kMaxDof] = {};
-  std::size_t command_delay_steps_ = 0, settle_steps_ = 0;
+  JointSpeedShaping servo_;
+  CleatVibration vibration_;
+  double lead_limit_[kMaxDof] = {}, torque_limit_[kMaxDof] = {};
+  std::size_t settle_steps_ = 0;
   bool feedforward_ = true;
 };
 

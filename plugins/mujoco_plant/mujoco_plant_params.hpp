@@ -6,9 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "cleat_vibration.hpp"
 #include "emma/kernel/robot_model.hpp"
 #include "emma/parameters.hpp"
 #include "emma/plugin.hpp"
+#include "joint_servo.hpp"
 #include "mjcf_writer.hpp"
 #include "plant_sensors.hpp"
 #include "track_drive.hpp"
@@ -33,7 +35,8 @@ inline const ParamSpec kParams[] = {
      "damping ratio of that bounce (1: critically damped, as MuJoCo's default contact)"},
     {"settle_time", ParamType::kDouble, "0.5", 0.0, 10.0, 0, nullptr, "s",
      "simulated time reset() lets the hull settle onto the ground, the arm held, before the clock starts"},
-    EMMA_JOINT_COMMAND_DELAY_PARAM,
+    EMMA_CLEAT_VIBRATION_PARAMS,
+    EMMA_JOINT_SERVO_PARAMS,
     {"servo_stiffness", ParamType::kVector, "[3500, 3500, 3500, 3000, 3000, 3000]", 1.0, 1e7, 0, nullptr,
      "N m/rad", "kp per joint on the integrated speed command (mujoco_menagerie's UR5e position gains)"},
     {"servo_damping", ParamType::kVector, "[200, 200, 200, 15, 15, 15]", 0.0, 1e6, 0, nullptr, "N m s/rad",

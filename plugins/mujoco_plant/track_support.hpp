@@ -43,8 +43,10 @@ class TrackSupport {
 
   // The generalised forces on heave, pitch, roll (q[0..5] = x, y, yaw, heave, pitch, roll of the hull, as
   // mjcf_writer.hpp orders them) and each point's depth for the next step's damping (depth.size() ==
-  // points(); a point's depth rate is differenced over dt).
-  void forces(const double* q, double dt, double* depth, double* generalised) const noexcept {
+  // points(); a point's depth rate is differenced over dt). `raise` lifts the ground under the tracks as a
+  // hull offset (heave m, roll and pitch rad: the cleat vibration) would move their points.
+  void forces(const double* q, double dt, const Eigen::Vector3d& raise, double* depth,
+              double* generalised) const noexcept {
     const double sp = std::sin(q[4]), cp = std::cos(q[4]), sr = std::sin(q[5]), cr = std::cos(q[5]);
     generalised[0] = generalised[1] = generalised[2] = 0.0;
     for (std::size_t k = 0; k < points_.size(); ++k) {
@@ -52,7 +54,7 @@ class TrackSupport {
       // World z of the point (x, y, -sink) under R = Rz(yaw) Ry(pitch) Rx(roll), and its partial
       // derivatives in pitch and roll (yaw leaves it alone).
       const double z = q[3] - sp * p.x + cp * sr * p.y - cp * cr * sink_;
-      const double d = ground(q[0], q[1], q[2], p) - z;
+      const double d = ground(q[0], q[1], q[2], p) + raise[0] + raise[1] * p.y - raise[2] * p.x - z;
       const double rate = (d - depth[k]) / dt;
       depth[k] = d;
       if (!(d > 0.0)) continue;

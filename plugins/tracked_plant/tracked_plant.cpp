@@ -4,10 +4,8 @@
 // Chassis. The commanded (v, omega) drive x, y, yaw through the lags, slip and skid-steer ICR model of
 // plugins/common/track_drive.hpp (shared with mujoco_plant). z, roll, pitch rest on the terrain: a
 // least-squares plane through heightmap samples under both tracks (the paper's bounded z/roll/pitch
-// hypothesis, Sec. III-A: the planner plans in SE(2), the ground tilts the executed run), plus track-cleat
-// vibration: a bump per cleat passing, its phase the distance each track has run, its amplitude growing with
-// track speed and each cleat's height scaled by a seeded random gain, so the hull does not vibrate standing
-// still.
+// hypothesis, Sec. III-A: the planner plans in SE(2), the ground tilts the executed run), plus the
+// track-cleat vibration of plugins/common/cleat_vibration.hpp (shared with mujoco_plant).
 //
 // Arm. Each joint velocity command reaches the servos after a dead time (the controller's transport and
 // interpolation delay), then the velocity follows it through a first-order servo lag, limited in
@@ -27,20 +25,20 @@
 #include <string>
 #include <vector>
 
+#include "cleat_vibration.hpp"
 #include "delay_line.hpp"
 #include "emma/kernel/math/so3.hpp"
 #include "emma/kernel/robot_model.hpp"
 #include "emma/kernel/world.hpp"
 #include "emma/plant.hpp"
 #include "emma/plugin_export.hpp"
+#include "joint_servo.hpp"
 #include "plant_sensors.hpp"
 #include "seeded_random.hpp"
 #include "track_drive.hpp"
 
 namespace emma {
 namespace {
-
-constexpr double kTwoPi = 2.0 * M_PI;
 
 const ParamSpec kParams[] = {
     {"rate_hz", ParamType::kDouble, "1000", 10.0, 100000.0, 0, nullptr, "Hz",
@@ -51,47 +49,19 @@ const ParamSpec kParams[] = {
      "heightmap samples along each track for the contact plane (least squares over both tracks)"},
     {"terrain_points_across", ParamType::kInt, "1", 1, 8, 0, nullptr, "",
      "heightmap samples across each track (1 = its centre line)"},
-    // Track-cleat vibration.
-    {"cleat_pitch", ParamType::kDouble, "0.1", 0.005, 1.0, 0, nullptr, "m",
-     "distance between the track's cleats (grousers): one bump per pitch run"},
-    {"vibration_z", ParamType::kDouble, "0.002", 0.0, 0.1, 0, nullptr, "m",
-     "peak heave of the cleat vibration at or above vibration_full_speed (a few mm on a rubber-padded "
-     "track); 0 = off"},
-    {"vibration_roll", ParamType::kDouble, "0.002", 0.0, 0.1, 0, nullptr, "rad",
-     "peak roll of the cleat vibration (the two tracks' bumps out of phase); 0 = off"},
-    {"vibration_pitch", ParamType::kDouble, "0.002", 0.0, 0.1, 0, nullptr, "rad",
-     "peak pitch of the cleat vibration (a cleat entering at the front as one leaves at the back); 0 = off"},
-    {"vibration_randomness", ParamType::kDouble, "0.5", 0.0, 1.0, 0, nullptr, "",
-     "each cleat's bump is scaled by a seeded uniform gain in [1 - r, 1] (worn cleats, grit); 0 = periodic"},
-    {"vibration_full_speed", ParamType::kDouble, "0.2", 1e-3, 10.0, 0, nullptr, "m/s",
-     "track speed at which the vibration reaches its peak; below it grows linearly from none standing still"},
-    // Arm servos.
-    EMMA_JOINT_COMMAND_DELAY_PARAM,
-    {"joint_time_constant", ParamType::kDouble, "0.02", 1e-4, 1.0, 0, nullptr, "s",
-     "first-order lag of each joint velocity behind its command (a UR joint servo answers speed commands "
-     "within a few of its 2 ms control cycles)"},
-    {"joint_acceleration_limit", ParamType::kDouble, "10.0", 1e-3, 1000.0, 0, nullptr, "rad/s^2",
-     "largest joint acceleration; the data sheet gives speeds only (taken from the URDF velocity limits); "
-     "10 rad/s^2 reaches the UR5e's 3.14 rad/s in about 0.3 s"},
+    EMMA_CLEAT_VIBRATION_PARAMS,
+    EMMA_JOINT_SERVO_PARAMS,
     EMMA_PLANT_SENSOR_PARAMS,
-};
-
-// One cleat-bump signal: the cleat under it (index) and that cleat's random height gain.
-struct CleatChannel {
-  long long index = 0;
-  double gain = 1.0;
 };
 
 class PlantWorkspace final : public Workspace {
  public:
   std::uint64_t seed = 0;
-  SeededRandom terrain_random;  // cleat gains and phases: independent of the sensor settings
+  CleatState vibration;
   SensorState sensors;
   // Chassis.
   TrackDriveState drive;
-  double right_phase = 0.0;                      // right track's cleat phase offset, in pitches
   double ground_roll = 0.0, ground_pitch = 0.0;  // of the terrain plane (no vibration), rad
-  CleatChannel cleats[4];                        // left, right heave; left, right pitch (quadrature)
   long long steps = 0;
   double t0 = 0.0;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -107,25 +77,14 @@ class TrackedPlant final : public Plant {
       : model_(c.robot()),
         dt_(1.0 / c.parameters().get_double("rate_hz")),
         drive_(c.parameters(), dt_, "tracked_plant"),
-        sensors_(c.parameters(), dt_) {
+        sensors_(c.parameters(), dt_),
+        servo_(c.parameters(), dt_, robot_velocity_limits(c.robot())),
+        vibration_(c.parameters()) {
     if (model_ == nullptr)
       throw std::runtime_error("tracked_plant needs the robot model (load it through a manifest)");
     const ParameterSet& p = c.parameters();
-    cleat_pitch_ = p.get_double("cleat_pitch");
-    vibration_z_ = p.get_double("vibration_z");
-    vibration_roll_ = p.get_double("vibration_roll");
-    vibration_pitch_ = p.get_double("vibration_pitch");
-    vibration_randomness_ = p.get_double("vibration_randomness");
-    vibration_full_speed_ = p.get_double("vibration_full_speed");
-    command_delay_steps_ = whole_steps(p.get_double("joint_command_delay"), dt_);
-    joint_alpha_ = 1.0 - std::exp(-dt_ / p.get_double("joint_time_constant"));
-    joint_delta_ = p.get_double("joint_acceleration_limit") * dt_;
-
-    const int n = model_->dof();
-    if (n > kMaxDof) throw std::runtime_error("tracked_plant: the arm has more than kMaxDof joints");
-    velocity_limit_ = model_->velocity_limits();
-    for (int i = 0; i < n; ++i)  // 0 = the URDF gives none
-      if (!(velocity_limit_[i] > 0.0)) velocity_limit_[i] = std::numeric_limits<double>::infinity();
+    if (model_->dof() > kMaxDof)
+      throw std::runtime_error("tracked_plant: the arm has more than kMaxDof joints");
 
     if (const World* world = c.world(); world != nullptr && !world->terrain.empty()) {
       if (!(world->terrain.resolution > 0.0))
@@ -143,7 +102,7 @@ class TrackedPlant final : public Plant {
     auto ws = std::make_unique<PlantWorkspace>();
     ws->seed = seed;
     sensors_.make(ws->sensors);
-    ws->commands.assign(command_delay_steps_, JointVector::Zero(model_->dof()));
+    ws->commands.assign(servo_.delay_steps(), JointVector::Zero(model_->dof()));
     PlantState initial;
     initial.q =
         JointVector::Zero(model_->dof()).cwiseMax(model_->lower_limits()).cwiseMin(model_->upper_limits());
@@ -161,26 +120,18 @@ class TrackedPlant final : public Plant {
     if (!initial.world_T_chassis.matrix().allFinite() || !std::isfinite(initial.t))
       return Status::kInvalidInput;
 
-    // Seeds as splitmix64 of the workspace seed, so the two streams differ even for seed 0.
-    ws.terrain_random.seed(splitmix64(ws.seed));
+    // Two streams (vibration, sensors), each seeded from the workspace seed, differing even for seed 0.
+    vibration_.reset(ws.vibration, ws.seed);
     // The chassis starts at rest (its initial twist is not taken): only x, y and yaw of the pose count; z,
     // roll and pitch come from the terrain there.
     TrackDrive::reset(ws.drive, initial.world_T_chassis.translation().x(),
                       initial.world_T_chassis.translation().y(),
                       rotation_to_rpy(initial.world_T_chassis.linear()).z());
-    ws.right_phase = ws.terrain_random.uniform();  // the tracks' cleats are not in step
-    for (int k = 0; k < 4; ++k) {
-      ws.cleats[k].index = 0;
-      ws.cleats[k].gain = 1.0 - vibration_randomness_ * ws.terrain_random.uniform();
-    }
-    ws.cleats[1].index = static_cast<long long>(std::floor(ws.right_phase));
-    ws.cleats[2].index = -1;  // the quadrature channels start a quarter pitch behind
-    ws.cleats[3].index = static_cast<long long>(std::floor(ws.right_phase - 0.25));
     ws.steps = 0;
     ws.t0 = initial.t;
     ws.q = initial.q.cwiseMax(model_->lower_limits()).cwiseMin(model_->upper_limits());
     if (initial.qdot.size() == n)
-      ws.qdot = initial.qdot.cwiseMax(-velocity_limit_.head(n)).cwiseMin(velocity_limit_.head(n));
+      ws.qdot = initial.qdot.cwiseMax(-servo_.velocity_limits()).cwiseMin(servo_.velocity_limits());
     else
       ws.qdot = JointVector::Zero(n);
     ws.pose = chassis_pose(ws, false);
@@ -212,8 +163,7 @@ class TrackedPlant final : public Plant {
     const JointVector& lower = model_->lower_limits();
     const JointVector& upper = model_->upper_limits();
     for (int i = 0; i < n; ++i) {
-      double qd = lag(ws.qdot[i], servo_command[i], joint_alpha_, joint_delta_);
-      qd = std::clamp(qd, -velocity_limit_[i], velocity_limit_[i]);
+      double qd = servo_.next(i, ws.qdot[i], servo_command[i]);
       double q = ws.q[i] + qd * dt_;
       if (q > upper[i]) {
         q = upper[i];
@@ -252,6 +202,10 @@ class TrackedPlant final : public Plant {
     double w0, wx, wy;  // rows of (A^T A)^-1 A^T for the plane h = h0 + hx x + hy y
   };
 
+  static JointVector robot_velocity_limits(const RobotModel* model) {
+    return model != nullptr ? model->velocity_limits() : JointVector();
+  }
+
   double time(const PlantWorkspace& ws) const noexcept { return ws.t0 + static_cast<double>(ws.steps) * dt_; }
 
   // Samples spread evenly over each track's contact patch; the plane fit's weights are fixed by their
@@ -282,7 +236,6 @@ class TrackedPlant final : public Plant {
   // `moving`, the cleat vibration at the last step's belt speeds. Updates the terrain angles and the cleats.
   Eigen::Isometry3d chassis_pose(PlantWorkspace& ws, bool moving) const noexcept {
     const TrackDriveState& d = ws.drive;
-    const double belt_left = moving ? d.belt_left : 0.0, belt_right = moving ? d.belt_right : 0.0;
     double z = 0.0, roll = 0.0, pitch = 0.0;
     if (terrain_ != nullptr) {
       const double c = std::cos(d.yaw), s = std::sin(d.yaw);
@@ -301,35 +254,8 @@ class TrackedPlant final : public Plant {
     }
     ws.ground_roll = roll;
     ws.ground_pitch = pitch;
-    if (belt_left != 0.0 || belt_right != 0.0) {
-      const double left = vibration_envelope(belt_left), right = vibration_envelope(belt_right);
-      const double u_left = d.left_travel / cleat_pitch_;
-      const double u_right = d.right_travel / cleat_pitch_ + ws.right_phase;
-      const double heave_left = left * cleat(ws.cleats[0], u_left, ws.terrain_random);
-      const double heave_right = right * cleat(ws.cleats[1], u_right, ws.terrain_random);
-      const double pitch_left = left * cleat(ws.cleats[2], u_left - 0.25, ws.terrain_random);
-      const double pitch_right = right * cleat(ws.cleats[3], u_right - 0.25, ws.terrain_random);
-      z += vibration_z_ * 0.5 * (heave_left + heave_right);
-      roll += vibration_roll_ * 0.5 * (heave_left - heave_right);  // left track up: positive roll
-      pitch += vibration_pitch_ * 0.5 * (pitch_left + pitch_right);
-    }
+    if (moving) vibration_.offsets(ws.vibration, d, z, roll, pitch);
     return make_pose(Eigen::Vector3d(d.x, d.y, z), Eigen::Vector3d(roll, pitch, d.yaw));
-  }
-
-  double vibration_envelope(double belt_speed) const noexcept {
-    return std::min(1.0, std::abs(belt_speed) / vibration_full_speed_);
-  }
-
-  // One bump per cleat, u in pitches: zero where one cleat hands over to the next, so a new cleat's random
-  // gain starts without a jump.
-  double cleat(CleatChannel& channel, double u, SeededRandom& random) const noexcept {
-    const double cell = std::floor(u);
-    const auto index = static_cast<long long>(cell);
-    if (index != channel.index) {
-      channel.index = index;
-      channel.gain = 1.0 - vibration_randomness_ * random.uniform();
-    }
-    return channel.gain * std::sin(kTwoPi * (u - cell));
   }
 
   const RobotModel* model_;
@@ -337,11 +263,8 @@ class TrackedPlant final : public Plant {
   double dt_;
   TrackDrive drive_;
   PlantSensors sensors_;
-  double cleat_pitch_ = 0.1, vibration_z_ = 0.0, vibration_roll_ = 0.0, vibration_pitch_ = 0.0;
-  double vibration_randomness_ = 0.0, vibration_full_speed_ = 1.0;
-  double joint_alpha_ = 0.0, joint_delta_ = 0.0;
-  JointVector velocity_limit_;
-  std::size_t command_delay_steps_ = 0;
+  JointSpeedShaping servo_;
+  CleatVibration vibration_;
   std::vector<ContactPoint> contact_;
 };
 

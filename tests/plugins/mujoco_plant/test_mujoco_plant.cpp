@@ -1,7 +1,8 @@
-// mujoco_plant: the hull at rest on flat ground and on a bump, the chassis following tracked_plant's drive
-// model, the arm's velocity servos and their torque limits, a slosh pendulum that hangs and swings, input
-// and parameter checks, determinism (the same seed gives the same bits, another seed other noise) and an
-// allocation-free step. The plant is the manifests' `mujoco` instance, enabled for these tests.
+// mujoco_plant: the hull at rest on flat ground and on a ramp, shaken by the cleats only when driving, the
+// chassis following tracked_plant's drive model, the arm's velocity servos and their torque limits, a slosh
+// pendulum that hangs and swings, input and parameter checks, determinism (the same seed gives the same bits,
+// another seed other noise) and an allocation-free step. The plant is the manifests' `mujoco` instance,
+// enabled for these tests.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -109,6 +110,30 @@ TEST(MujocoPlant, ChassisFollowsTheDriveModelOfTrackedPlant) {
   EXPECT_NEAR(rotation_to_rpy(mujoco.state.world_T_chassis.linear()).z(),
               rotation_to_rpy(tracked.state.world_T_chassis.linear()).z(), 1e-6);
   EXPECT_GT(a.norm(), 0.8);
+}
+
+TEST(MujocoPlant, CleatVibrationShakesTheHullOnlyWhenItDrives) {
+  Sim sim = load();
+  // How far the hull's corners move over `seconds`: heave, roll over half the gauge, pitch over half the
+  // length, each as its range.
+  const auto shake = [&](double seconds) {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL), hi = -lo;
+    for (int k = 0; k < std::lround(seconds / sim.plant->time_step()); ++k) {
+      EXPECT_EQ(sim.step(), Status::kOk);
+      const Eigen::Vector3d rpy = rotation_to_rpy(sim.state.world_T_chassis.linear());
+      const Eigen::Vector3d x(sim.state.world_T_chassis.translation().z(), rpy.x(), rpy.y());
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+    const Eigen::Vector3d range = hi - lo;
+    return range[0] + 0.36 * range[1] + 0.55 * range[2];
+  };
+  EXPECT_LT(shake(1.0), 1e-5);
+  sim.command.v = 0.3;
+  shake(1.0);
+  // tracked_plant's cleat vibration (+-2 mm, +-2 mrad), followed through the foundation (its 3 Hz at
+  // 0.3 m/s well below the 10 Hz bounce).
+  EXPECT_GT(shake(2.0), 1.5e-3);
 }
 
 TEST(MujocoPlant, HullRidesTheTerrain) {
