@@ -37,7 +37,9 @@ emma_add_benchmark(bench_f3b bench_f3b.cpp)
 add_dependencies(bench_f3b ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver nullspace_interpolator
                  f3b_controller)
 emma_add_benchmark(bench_plant bench_plant.cpp)
-add_dependencies(bench_plant ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver nullspace_interpolator f3b_controller tracked_plant)
+target_sources(bench_plant PRIVATE bench_closed_loop.cpp)  # the closed loop on each plant, same binary
+add_dependencies(bench_plant ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver nullspace_interpolator f3b_controller tracked_plant
+                 base_mpc redyn_controller gp_controller)
 # The chassis's step responses on each plant, as a markdown table (docs/mujoco.md).
 add_executable(chassis_response chassis_response.cpp)
 target_link_libraries(chassis_response PRIVATE emma_kernel emma_warnings)

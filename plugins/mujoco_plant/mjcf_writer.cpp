@@ -14,10 +14,11 @@ namespace {
 struct Writer {
   std::ostringstream out;
   // Contacts are the listed pairs only (MuJoCo's collision="predefined": no broad phase, whose sort was a
-  // sixth of a step): the robot's URDF shapes with the obstacles, and the arm's (not the hull's, which rests
-  // on the ground through track_support.hpp) with the ground.
-  std::vector<std::string> hull_shapes, arm_shapes, grounds, obstacles;
-  bool in_hull = true;  // the shapes being written belong to the chassis body
+  // sixth of a step): the arm's URDF shapes with the obstacles and the ground. The hull has none: its
+  // planar motion is prescribed, so an obstacle could not stop it, and the ground carries it through
+  // track_support.hpp (the FCL validator judges the hull's clearance on both plants).
+  std::vector<std::string> shapes, grounds, obstacles;
+  bool in_hull = true;  // the links being written belong to the chassis body
   Writer() {
     out.precision(std::numeric_limits<double>::max_digits10);  // the text round-trips every double
   }
@@ -37,7 +38,8 @@ struct Writer {
 
 // A URDF collision shape as a geom (sizes in MuJoCo's half-lengths); meshes are left out (no mesh loading).
 void write_shape(Writer& w, const CollisionShape& s, const Eigen::Isometry3d& body_T_link) {
-  const std::string name = "emma_shape_" + std::to_string(w.hull_shapes.size() + w.arm_shapes.size());
+  if (w.in_hull) return;
+  const std::string name = "emma_shape_" + std::to_string(w.shapes.size());
   switch (s.type) {
     case CollisionShape::Type::kBox:
       w.out << "<geom name=\"" << name << "\" type=\"box\" size=\"";
@@ -55,7 +57,7 @@ void write_shape(Writer& w, const CollisionShape& s, const Eigen::Isometry3d& bo
   w.out << '"';
   w.pose(body_T_link * s.origin);
   w.out << "/>\n";
-  (w.in_hull ? w.hull_shapes : w.arm_shapes).push_back(name);
+  w.shapes.push_back(name);
 }
 
 void write_inertial(Writer& w, const FusedBody& b) {
@@ -72,7 +74,7 @@ void write_servo_joint(Writer& w, const JointInfo& j, int chain, const MjcfSetti
   w.out << "<joint name=\"" << j.name << "\" type=\"" << (j.type == JointType::kPrismatic ? "slide" : "hinge")
         << "\" axis=\"";
   w.vec(j.axis);
-  w.out << "\" armature=\"" << s.armature[chain] << "\" damping=\"" << s.damping[chain] << '"';
+  w.out << "\" armature=\"" << s.armature[chain] << '"';
   if (std::isfinite(j.lower) && std::isfinite(j.upper))
     w.out << " limited=\"true\" range=\"" << j.lower << ' ' << j.upper << '"';
   w.out << "/>\n";
@@ -96,7 +98,7 @@ void write_payload(Writer& w, const MjcfSettings& s, const Eigen::Isometry3d& bo
     w.out << ">\n";
     for (int k = 0; k < 2; ++k)
       w.out << "<joint name=\"" << kSloshJoints[k] << "\" type=\"hinge\" axis=\""
-            << (k == 0 ? "1 0 0" : "0 1 0") << "\" damping=\"" << s.slosh_damping << "\"/>\n";
+            << (k == 0 ? "1 0 0" : "0 1 0") << "\"/>\n";
     w.out << "<inertial pos=\"0 0 " << -s.slosh_length << "\" mass=\"" << s.slosh_mass
           << "\" diaginertia=\"1e-9 1e-9 1e-9\"/>\n</body>\n";
   }
@@ -191,9 +193,8 @@ void write_pairs(Writer& w) {
     for (const std::string& x : a)
       for (const std::string& y : b) w.out << "<pair geom1=\"" << x << "\" geom2=\"" << y << "\"/>\n";
   };
-  pairs(w.hull_shapes, w.obstacles);
-  pairs(w.arm_shapes, w.obstacles);
-  pairs(w.arm_shapes, w.grounds);
+  pairs(w.shapes, w.obstacles);
+  pairs(w.shapes, w.grounds);
   w.out << "</contact>\n";
 }
 
@@ -216,8 +217,8 @@ std::string write_mjcf(const RobotModel& model, const World* world, const MjcfSe
   Writer w;
   w.out << "<mujoco model=\"" << model.name() << "\">\n"
         << "<compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
-        // Euler integrates joint damping implicitly: the servos' kd sits there (up to 500 N m s/rad on the
-        // UR10e, on joints of 0.1 kg m^2: unstable at 1 ms explicitly, kd dt / I > 2).
+        // Semi-implicit Euler with no joint damping (the plant applies every damping force itself, see
+        // mujoco_plant.cpp: a joint damping would cost a second factorisation of the mass matrix per step).
         << "<option timestep=\"" << s.time_step
         << "\" integrator=\"Euler\" gravity=\"0 0 -9.81\" collision=\"predefined\"/>\n"
         << "<size nconmax=\"100\" njmax=\"400\"/>\n";
@@ -234,11 +235,8 @@ std::string write_mjcf(const RobotModel& model, const World* world, const MjcfSe
   write_chassis(w, model, s);
   w.out << "</worldbody>\n";
   write_pairs(w);
-  // The servos' torque (computed by the plant, limits included) through unit-gain motors.
-  w.out << "<actuator>\n";
-  for (const JointInfo& j : model.chain_joints())
-    w.out << "<motor name=\"servo_" << j.name << "\" joint=\"" << j.name << "\" gear=\"1\"/>\n";
-  w.out << "</actuator>\n</mujoco>\n";
+  // No actuators: the plant applies the servos' torques (limits included) as joint forces.
+  w.out << "</mujoco>\n";
   return w.out.str();
 }
 

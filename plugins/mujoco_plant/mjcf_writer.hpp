@@ -22,14 +22,13 @@ struct MjcfSettings {
   double time_step = 1e-3;     // s
   double base_armature = 1e6;  // kg (kg m^2 for yaw) on the prescribed planar joints
   // The arm's servos, one entry per chain joint: tau = kp (q_ref - q) + kd (qdot_ref - qdot) + ff,
-  // limited to +-torque_limit (0: unlimited). The writer puts kd on the joints as damping (integrated
-  // implicitly) and a unit motor per joint, which the plant drives with the rest of the law.
+  // limited to +-torque_limit (0: unlimited), applied by the plant as joint forces.
   std::vector<double> stiffness, damping, armature, torque_limit;
   // A rigid payload at the EE link, and the liquid's first sloshing mode as a spherical pendulum there.
   double payload_mass = 0.0;                              // kg
   Eigen::Vector3d payload_com = Eigen::Vector3d::Zero();  // m, in the EE link frame
   double slosh_mass = 0.0, slosh_length = 0.02;           // kg, m
-  double slosh_damping = 0.0;                             // N m s/rad on each pendulum hinge
+  double slosh_damping = 0.0;                             // N m s/rad on each pendulum hinge (the plant's)
 };
 
 // Throws std::runtime_error when the chassis link is not the URDF's root or a shape cannot be written.

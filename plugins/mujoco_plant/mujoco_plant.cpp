@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "cleat_vibration.hpp"
+#include "contact_gate.hpp"
 #include "delay_line.hpp"
 #include "emma/kernel/math/so3.hpp"
 #include "emma/kernel/robot_model.hpp"
@@ -51,6 +52,7 @@ using mujoco_plant::ModelPtr;
 class MujocoWorkspace final : public Workspace {
  public:
   std::uint64_t seed = 0;
+  ModelPtr model;  // the instance's, copied: step() switches its contact detection on and off
   DataPtr data;
   TrackDriveState drive;
   DelayLine<JointVector> commands;
@@ -84,8 +86,6 @@ class MujocoPlant final : public Plant {
       const int joint = mujoco_plant::require_id(*model_, mjOBJ_JOINT, robot_->chain_joints()[i].name);
       qpos_[i] = model_->jnt_qposadr[joint];
       dof_[i] = model_->jnt_dofadr[joint];
-      actuator_[i] =
-          mujoco_plant::require_id(*model_, mjOBJ_ACTUATOR, "servo_" + robot_->chain_joints()[i].name);
     }
     for (int k = 0; k < 6; ++k)  // the writer puts the chassis joints first
       if (model_->jnt_qposadr[mujoco_plant::require_id(*model_, mjOBJ_JOINT, mujoco_plant::kBaseJoints[k])] !=
@@ -95,6 +95,7 @@ class MujocoPlant final : public Plant {
       slosh_joint_ = mujoco_plant::require_id(*model_, mjOBJ_JOINT, mujoco_plant::kSloshJoints[0]);
     stiffness_ = settings.stiffness;
     damping_ = settings.damping;
+    slosh_damping_ = settings.slosh_damping;
     for (int i = 0; i < n; ++i) {
       torque_limit_[i] = settings.torque_limit[i] > 0.0 ? settings.torque_limit[i] : HUGE_VAL;
       // The reference runs at most this far ahead of the joint: the error that saturates the torque (no
@@ -107,6 +108,7 @@ class MujocoPlant final : public Plant {
         c.world() != nullptr && !c.world()->terrain.empty() ? &c.world()->terrain : nullptr;
     double mass = settings.payload_mass + settings.slosh_mass;
     for (int b = 0; b < model_->nbody; ++b) mass += model_->body_mass[b];
+    gate_.emplace(*model_, c.world(), 0.05);  // 5 cm: the arm moves a few mm in a step
     support_.emplace(static_cast<int>(p.get_int("support_points")), drive_.footprint_length(),
                      drive_.half_gauge(), mass, p.get_double("ground_frequency"),
                      p.get_double("ground_damping_ratio"), terrain);
@@ -117,7 +119,8 @@ class MujocoPlant final : public Plant {
   std::unique_ptr<Workspace> make_workspace(std::uint64_t seed) const override {
     auto ws = std::make_unique<MujocoWorkspace>();
     ws->seed = seed;
-    ws->data.reset(mj_makeData(model_.get()));
+    ws->model.reset(mj_copyModel(nullptr, model_.get()));
+    if (ws->model) ws->data.reset(mj_makeData(ws->model.get()));
     if (!ws->data) throw std::runtime_error("mujoco_plant: MuJoCo could not allocate its data");
     sensors_.make(ws->sensors);
     ws->depth.assign(support_->points(), 0.0);
@@ -139,7 +142,8 @@ class MujocoPlant final : public Plant {
     if (!initial.world_T_chassis.matrix().allFinite() || !std::isfinite(initial.t))
       return Status::kInvalidInput;
     mjData* d = ws.data.get();
-    mj_resetData(model_.get(), d);
+    mjModel* m = ws.model.get();
+    mj_resetData(m, d);
     const Eigen::Vector3d p = initial.world_T_chassis.translation();
     TrackDrive::reset(ws.drive, p.x(), p.y(), rotation_to_rpy(initial.world_T_chassis.linear()).z());
     vibration_.reset(ws.vibration, ws.seed);  // its own stream; the sensors' is seeded below
@@ -154,16 +158,17 @@ class MujocoPlant final : public Plant {
     ws.commands.fill(JointVector::Zero(n));
     // The hull settles onto the ground with the arm held (the start is at rest: the initial velocities
     // are not taken), then the clock starts.
-    mj_forward(model_.get(), d);
+    m->opt.disableflags &= ~mjDSBL_CONTACT;
+    mj_forward(m, d);
     hang_slosh(d);
-    mj_forward(model_.get(), d);
+    mj_forward(m, d);
     const JointVector zero = JointVector::Zero(n);
     support_->depths(d->qpos, ws.depth.data());
     for (std::size_t k = 0; k < settle_steps_; ++k) {
       d->qvel[0] = d->qvel[1] = d->qvel[2] = 0.0;
       support_->forces(d->qpos, dt_, Eigen::Vector3d::Zero(), ws.depth.data(), d->qfrc_applied + 3);
       set_servos(d, ws.q_ref, zero);
-      mj_step(model_.get(), d);
+      mj_step(m, d);
       d->qpos[0] = ws.drive.x;
       d->qpos[1] = ws.drive.y;
       d->qpos[2] = ws.drive.yaw;
@@ -212,7 +217,12 @@ class MujocoPlant final : public Plant {
       ws.q_ref[i] = std::clamp(ws.q_ref[i], robot_->lower_limits()[i], robot_->upper_limits()[i]);
     }
     set_servos(d, ws.q_ref, ws.qdot_ref);
-    mj_step(model_.get(), d);
+    mjModel* m = ws.model.get();
+    if (gate_->near(*m, *d))
+      m->opt.disableflags &= ~mjDSBL_CONTACT;
+    else
+      m->opt.disableflags |= mjDSBL_CONTACT;
+    mj_step(m, d);
     for (int k = 0; k < 3; ++k) {
       d->qpos[k] = target[k];
       d->qvel[k] = (target[k] - now[k]) / dt_;
@@ -248,17 +258,27 @@ class MujocoPlant final : public Plant {
     return ws.t0 + static_cast<double>(ws.steps) * dt_;
   }
 
-  // The servo law tau = kp (q_ref - q) + kd (qdot_ref - qdot) + bias within the torque limit, applied as
-  // motor = tau + kd qdot: the joint's damping (the kd MuJoCo integrates implicitly) takes kd qdot back, so
-  // the net torque is tau at the step's new velocity. The bias (gravity and velocity products) is the last
-  // step's, as MuJoCo computes it at the start of a step: 1 ms old.
+  // The servo law tau = kp (q_ref - q) + kd' (qdot_ref - qdot) + bias within the torque limit, as joint
+  // forces. kd' = kd / (1 + dt kd / M_ii), M_ii the joint's inertia (armature included) at the last step,
+  // damps each joint as implicit Euler would (exactly so for one joint alone): explicitly, kd dt / M_ii > 2
+  // is unstable (the UR10e's 500 N m s/rad on a 0.1 kg m^2 wrist). The bias (gravity and velocity
+  // products) is the last step's, as MuJoCo computes it at the start of a step: 1 ms old. The slosh
+  // pendulum's damping likewise.
   void set_servos(mjData* d, const JointVector& q_ref, const JointVector& qdot_ref) const noexcept {
     for (int i = 0; i < robot_->dof(); ++i) {
       const double q = d->qpos[qpos_[i]], qdot = d->qvel[dof_[i]];
+      const double inertia = d->qM[model_->dof_Madr[dof_[i]]];
+      const double damping = damping_[i] / (1.0 + dt_ * damping_[i] / inertia);
       const double bias = feedforward_ ? d->qfrc_bias[dof_[i]] : 0.0;
-      const double tau = stiffness_[i] * (q_ref[i] - q) + damping_[i] * (qdot_ref[i] - qdot) + bias;
-      d->ctrl[actuator_[i]] = std::clamp(tau, -torque_limit_[i], torque_limit_[i]) + damping_[i] * qdot;
+      const double tau = stiffness_[i] * (q_ref[i] - q) + damping * (qdot_ref[i] - qdot) + bias;
+      d->qfrc_applied[dof_[i]] = std::clamp(tau, -torque_limit_[i], torque_limit_[i]);
     }
+    if (slosh_joint_ >= 0)
+      for (int k = 0; k < 2; ++k) {
+        const int dof = model_->jnt_dofadr[slosh_joint_] + k;
+        const double c = slosh_damping_ / (1.0 + dt_ * slosh_damping_ / d->qM[model_->dof_Madr[dof]]);
+        d->qfrc_applied[dof] = -c * d->qvel[dof];
+      }
   }
 
   // The slosh pendulum's hinges (x then y in the EE link's axes) turned so the bob hangs along gravity.
@@ -304,9 +324,11 @@ class MujocoPlant final : public Plant {
   PlantSensors sensors_;
   ModelPtr model_;
   std::optional<mujoco_plant::TrackSupport> support_;  // built once the model's mass is known
-  int qpos_[kMaxDof] = {}, dof_[kMaxDof] = {}, actuator_[kMaxDof] = {};
+  std::optional<mujoco_plant::ContactGate> gate_;
+  int qpos_[kMaxDof] = {}, dof_[kMaxDof] = {};
   int slosh_joint_ = -1;  // the first slosh hinge, -1 without a slosh pendulum
   std::vector<double> stiffness_, damping_;
+  double slosh_damping_ = 0.0;
   JointSpeedShaping servo_;
   CleatVibration vibration_;
   double lead_limit_[kMaxDof] = {}, torque_limit_[kMaxDof] = {};
