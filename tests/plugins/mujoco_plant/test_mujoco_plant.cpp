@@ -1,4 +1,5 @@
-// mujoco_plant: the hull at rest on flat ground and on a ramp, shaken by the cleats only when driving, the
+// mujoco_plant: the hull at rest on flat ground and on a ramp, shaken by the cleats only when driving, an
+// obstacle in the arm's way, the
 // chassis following tracked_plant's drive model, the arm's velocity servos and their torque limits, a slosh
 // pendulum that hangs and swings, input and parameter checks, determinism (the same seed gives the same bits,
 // another seed other noise) and an allocation-free step. The plant is the manifests' `mujoco` instance,
@@ -154,6 +155,27 @@ TEST(MujocoPlant, HullRidesTheTerrain) {
   const Eigen::Vector3d rpy = rotation_to_rpy(sim.state.world_T_chassis.linear());
   EXPECT_NEAR(sim.state.world_T_chassis.translation().z(), 0.1, 2e-3);
   EXPECT_NEAR(rpy.x(), std::atan(0.1), 5e-3);  // left track (+y) higher: positive roll
+}
+
+TEST(MujocoPlant, AnObstacleStopsTheArm) {
+  World world;  // a post ahead and to the left of the EE; the shoulder pans the arm into it
+  world.resolution = 0.1;
+  world.bounds.min = Eigen::Vector3d(-3.0, -3.0, -0.5);
+  world.bounds.max = Eigen::Vector3d(3.0, 3.0, 1.5);
+  WorldShape post;
+  post.type = WorldShape::Type::kBox;
+  post.pose.translation() =
+      Eigen::Vector3d(0.753, 0.344, 0.7);  // on the EE's circle about the shoulder, 0.6 rad on
+  post.size = Eigen::Vector3d(0.1, 0.1, 1.4);
+  world.shapes.push_back(post);
+  Sim free = load(), blocked = load({}, &world);
+  for (Sim* s : {&free, &blocked}) {
+    s->command.qdot[0] = 0.5;
+    s->run(1.5);
+  }
+  EXPECT_GT(free.state.q[0], 0.7);
+  EXPECT_LT(blocked.state.q[0], 0.6);
+  EXPECT_GT(blocked.state.q[0], 0.1);
 }
 
 TEST(MujocoPlant, ServoFollowsASpeedCommandWithinItsDelay) {
