@@ -22,6 +22,7 @@ packages=(
   libgtest-dev googletest libbenchmark-dev
   libnlopt-cxx-dev
   liborocos-kdl-dev libceres-dev
+  libmujoco-dev libgl-dev libopengl-dev libqhull-dev
 )
 
 install_missing() {
