@@ -17,7 +17,8 @@
 // model-based feedforward). Gains and armature: the manifests, from mujoco_menagerie's UR5e and UR10e.
 //
 // Sensors: plugins/common/plant_sensors.hpp, as tracked_plant. One mjModel per instance (immutable after
-// construction), one mjData per workspace: step() allocates nothing and touches no global state.
+// construction), copied with an mjData into each workspace (a run's own, whose contact switch step() sets):
+// step() allocates nothing and touches no global state.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -106,7 +107,7 @@ class MujocoPlant final : public Plant {
     feedforward_ = p.get_bool("gravity_compensation");
     const Terrain* terrain =
         c.world() != nullptr && !c.world()->terrain.empty() ? &c.world()->terrain : nullptr;
-    double mass = settings.payload_mass + settings.slosh_mass;
+    double mass = 0.0;  // the whole robot's, payload included
     for (int b = 0; b < model_->nbody; ++b) mass += model_->body_mass[b];
     gate_.emplace(*model_, c.world(), 0.05);  // 5 cm: the arm moves a few mm in a step
     support_.emplace(static_cast<int>(p.get_int("support_points")), drive_.footprint_length(),
