@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -268,11 +269,18 @@ TEST(MujocoPlant, SameSeedSameBitsOtherSeedOtherNoise) {
 
 TEST(MujocoPlant, StepAllocatesNothing) {
   if (!EMMA_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
+#if EMMA_COUNT_ALLOCATIONS
   Sim sim = load({{"payload_mass", "0.28"}, {"slosh_mass", "0.06"}});
   sim.command.v = 0.3;
   sim.command.omega = 0.2;
   sim.command.qdot[2] = 0.1;
   sim.run(0.1);  // warm
+  {
+    counting = true;
+    std::unique_ptr<int> probe(new int(1));  // the counter sees what the program allocates
+    counting = false;
+    ASSERT_EQ(allocations, 1);
+  }
   allocations = 0;
   counting = true;
   for (int k = 0; k < 1000; ++k) {
@@ -282,6 +290,7 @@ TEST(MujocoPlant, StepAllocatesNothing) {
   }
   counting = false;
   EXPECT_EQ(allocations, 0);
+#endif
 }
 
 }  // namespace
