@@ -24,6 +24,7 @@ packages=(
   libnlopt-cxx-dev
   liborocos-kdl-dev libceres-dev
   libtbb-dev
+  libmujoco-dev libgl-dev libopengl-dev libqhull-dev
 )
 
 install_missing() {

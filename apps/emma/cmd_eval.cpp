@@ -41,6 +41,7 @@ struct EvalOptions {
   int jobs = available_cores();
   std::vector<std::string> merge;  // shard files or folders of them
   FigureFormat format = FigureFormat::kPng;
+  std::string plant;  // --plant INSTANCE, for every run
 };
 
 ShardHeader shard_header(const Shard& shard, const Suite& suite, const std::vector<Prepared>& prepared,
@@ -68,7 +69,7 @@ void run_eval(const EvalOptions& o) {
     for (SuiteMethod& m : suite.methods) m.manifest = o.robot;
   std::cerr << fmt::format("emma eval: checking the {} entries of suite '{}'...\n", suite.entries.size(),
                            suite.name);
-  const std::vector<Prepared> prepared = prepare(suite, o.sets);
+  const std::vector<Prepared> prepared = prepare(suite, o.sets, o.plant);
   const std::vector<SuiteRun> runs = suite_runs(prepared);
   // Read before the runs, so a bad file stops the suite before minutes of work.
   std::optional<PaperValues> paper;
@@ -77,6 +78,7 @@ void run_eval(const EvalOptions& o) {
   std::string made_by = o.suite;  // the command's arguments that shape the results
   if (!o.robot.empty()) made_by += " --robot " + o.robot;
   for (const std::string& set : o.sets) made_by += " --set " + set;
+  if (!o.plant.empty()) made_by += " --plant " + o.plant;
 
   if (o.shard.empty()) {
     const std::vector<Outcome> outcomes = execute_runs(prepared, runs, o.output, o.jobs, o.format);
@@ -117,6 +119,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "output folder (created)")->required();
   CLI::Option* set = add_set_option(*cmd, o->sets);
   add_figure_format_option(*cmd, o->format);
+  add_plant_option(*cmd, o->plant);
   CLI::Option* shard =
       cmd->add_option(
              "--shard", o->shard,

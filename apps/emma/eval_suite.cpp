@@ -27,7 +27,8 @@ std::string find_suite(const std::string& name) {
               EMMA_SUITES_DIR);
 }
 
-std::vector<Prepared> prepare(const Suite& suite, const std::vector<std::string>& sets) {
+std::vector<Prepared> prepare(const Suite& suite, const std::vector<std::string>& sets,
+                              const std::string& plant) {
   std::vector<Prepared> out;
   std::vector<std::string> problems;
   std::map<std::string, int> labels;
@@ -42,6 +43,7 @@ std::vector<Prepared> prepare(const Suite& suite, const std::vector<std::string>
         p.scenario = load_scenario(entry.scenario);
         p.scenario.robot_manifest = method.manifest;
         apply_set_options(sets, p.scenario.robot_options);
+        apply_plant_option(plant, p.scenario);
         p.label = entry.label.empty() ? p.scenario.name : entry.label;
         if (k == 0 && labels[p.label]++ > 0)
           throw ConfigError(entry.where, "entries", "the label '" + p.label + "' is used twice in the suite");

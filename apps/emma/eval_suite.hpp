@@ -44,7 +44,9 @@ std::string find_suite(const std::string& name);
 
 // Loads every (entry, method) and checks it: scenario, robot, controllers, task. Collects every problem into
 // one Error. `sets` are --set overrides for every method's robot.
-std::vector<Prepared> prepare(const Suite& suite, const std::vector<std::string>& sets);
+// `plant`: the plant instance every run takes (--plant), empty for the scenarios' own.
+std::vector<Prepared> prepare(const Suite& suite, const std::vector<std::string>& sets,
+                              const std::string& plant);
 
 // Every run of the prepared pairs, in suite order. Throws Error when two runs would have the same id (two
 // labels or names with the same slug).

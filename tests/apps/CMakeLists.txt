@@ -15,6 +15,15 @@ target_compile_definitions(test_cli_inputs PRIVATE EMMA_SOURCE_DIR="${PROJECT_SO
 add_dependencies(test_cli_inputs test_cli)  # the plugins test_cli waits for
 gtest_discover_tests(test_cli_inputs DISCOVERY_TIMEOUT 60)
 
+# `--plant`: the MuJoCo plant through the CLI.
+if(TARGET mujoco_plant)
+  add_executable(test_cli_plant test_cli_plant.cpp)
+  target_link_libraries(test_cli_plant PRIVATE emma_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_cli_plant PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMMA_BINARY="$<TARGET_FILE:emma>")
+  add_dependencies(test_cli_plant test_cli mujoco_plant)
+  gtest_discover_tests(test_cli_plant DISCOVERY_TIMEOUT 60)
+endif()
+
 # The figures `emma run` and `emma eval` write, in each --format.
 add_executable(test_cli_figures test_cli_figures.cpp)
 target_link_libraries(test_cli_figures PRIVATE emma_warnings GTest::gtest_main PkgConfig::EXPAT)
