@@ -5,6 +5,7 @@ option(EMMA_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(EMMA_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(EMMA_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
 option(EMMA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(EMMA_FUZZ "Build only the kernel and the libFuzzer targets of tests/fuzz (clang++, own build dir)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -58,7 +59,15 @@ endif()
 include(cmake/EmmaPlugin.cmake)
 
 add_subdirectory(interfaces)
+if(EMMA_FUZZ)
+  include(cmake/EmmaFuzz.cmake)
+endif()
 add_subdirectory(kernel)
+if(EMMA_FUZZ)
+  # The parsers live in the kernel: plugins, apps and the other tests stay out of the fuzz build.
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(plugins)
 add_subdirectory(apps)
 

@@ -5,6 +5,8 @@
 #                       scenario planned, run closed loop, validated and plotted into out/
 #   ./setup.sh test     install + build with warnings as errors + run the whole test suite (ctest)
 #   ./setup.sh asan     install + build under AddressSanitizer/UBSan (build-asan/) + run the test suite
+#   ./setup.sh fuzz     install + build the libFuzzer targets with clang (build-fuzz/) + run each for
+#                       FUZZ_SECONDS (default 5): a smoke; docs/fuzzing.md runs them long
 #
 # Needs root or sudo for apt-get only when a package is missing. JOBS (default: nproc) sets the parallelism.
 set -euo pipefail
@@ -23,6 +25,7 @@ packages=(
   libnlopt-cxx-dev
   liborocos-kdl-dev libceres-dev
   libtbb-dev
+  clang libclang-rt-14-dev
 )
 
 install_missing() {
@@ -67,8 +70,11 @@ case "$mode" in
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ctest --test-dir build-asan --output-on-failure -j "$jobs"
     ;;
+  fuzz)
+    JOBS="$jobs" tests/fuzz/run_fuzzers.sh "${FUZZ_SECONDS:-5}"
+    ;;
   *)
-    echo "usage: $0 [demo|test|asan]" >&2
+    echo "usage: $0 [demo|test|asan|fuzz]" >&2
     exit 2
     ;;
 esac

@@ -16,7 +16,7 @@ add_custom_target(emma_build_revision
 # Out of the unity batches: a new commit recompiles this one small file, not a batch of twelve.
 set_source_files_properties(${EMMA_BUILD_REVISION_SOURCE} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
-add_executable(emma emma/main.cpp emma/cmd_info.cpp emma/cmd_fk.cpp emma/cmd_ik.cpp emma/cmd_world.cpp emma/cmd_plan.cpp emma/cmd_run.cpp emma/cmd_eval.cpp emma/eval_tables.cpp emma/reproduction.cpp emma/set_option.cpp emma/cli_checks.cpp emma/run_outputs.cpp emma/figures.cpp emma/json_output.cpp
+add_executable(emma emma/main.cpp emma/cmd_info.cpp emma/cmd_fk.cpp emma/cmd_ik.cpp emma/poses_csv.cpp emma/cmd_world.cpp emma/cmd_plan.cpp emma/cmd_run.cpp emma/cmd_eval.cpp emma/eval_tables.cpp emma/reproduction.cpp emma/set_option.cpp emma/cli_checks.cpp emma/run_outputs.cpp emma/figures.cpp emma/json_output.cpp
                emma/eval_suite.cpp emma/eval_execution.cpp emma/eval_progress.cpp emma/eval_provenance.cpp emma/eval_records.cpp emma/eval_merge.cpp emma/shard.cpp ${EMMA_BUILD_REVISION_SOURCE})
 add_dependencies(emma emma_build_revision)
 target_include_directories(emma PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/emma)

@@ -21,6 +21,7 @@ add_library(emma_kernel SHARED
   src/robot_model.cpp
   src/scenario.cpp
   src/suite.cpp
+  src/urdf_joint_tree.cpp
   src/world.cpp
   src/world_parser.cpp
   src/yaml_reader.cpp)

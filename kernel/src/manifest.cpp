@@ -64,7 +64,7 @@ PluginEntry parse_entry(const yaml::Field& f) {
     if (!params.node.IsNull()) {
       params.expect_map();
       for (const auto& kv : params.node) {
-        const std::string key = kv.first.as<std::string>();
+        const std::string key = params.key(kv.first);
         const yaml::Field value{kv.second, f.file, params.path + "." + key};
         e.params.push_back(RawParameter{key, YAML::Dump(kv.second), value.path, value.where()});
       }

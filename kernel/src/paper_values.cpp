@@ -69,7 +69,7 @@ PaperFigure parse_paper_figure(const yaml::Field& f, const PaperValues& values) 
   rows.expect_map();
   for (const auto& kv : rows.node) {
     PaperFigure::Row row;
-    row.name = kv.first.as<std::string>();
+    row.name = rows.key(kv.first);
     const yaml::Field r = rows.child(row.name);
     if (fig.kind == PaperFigure::Kind::kOutcome) {
       row.values.push_back(parse_paper_value(r, fig.kind));
@@ -124,7 +124,7 @@ PaperValues load_paper_values(const std::string& path) {
   const yaml::Field units = root.child("units");
   units.expect_map();
   for (const auto& kv : units.node) {
-    const std::string name = kv.first.as<std::string>();
+    const std::string name = units.key(kv.first);
     const std::vector<std::string>& known = paper_metric_names();
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       const std::string hint = yaml::closest_match(name, known);

@@ -12,6 +12,7 @@
 
 #include "emma/kernel/errors.hpp"
 #include "emma/kernel/sincos.hpp"
+#include "urdf_joint_tree.hpp"
 
 namespace emma {
 namespace {
@@ -125,6 +126,7 @@ RobotModel RobotModel::from_urdf_file(const std::string& path, const std::string
 
 RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& chassis_link,
                                         const std::string& arm_base_link, const std::string& ee_link) {
+  check_joint_tree(xml);
   std::string diagnostics;
   const urdf::ModelInterfaceSharedPtr urdf = parse_urdf(xml, diagnostics);
   if (!urdf) {

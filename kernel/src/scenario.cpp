@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "emma/kernel/log.hpp"
 #include "world_parser.hpp"
@@ -9,6 +10,27 @@
 
 namespace emma {
 namespace {
+
+// The planner's paths have hundreds of waypoints; a step this fine for the length is a typo, and would
+// otherwise fill memory before any check.
+constexpr double kMaxWaypoints = 1e5;
+
+// The segment count of a path of `length` at about `step`, failing at `step` beyond kMaxWaypoints.
+int segment_count(const yaml::Field& step, double length, double step_m) {
+  const double segments = std::round(length / step_m);
+  if (!(segments < kMaxWaypoints))
+    step.fail("the path would have " + yaml::count_text(segments + 1) +
+              " waypoints, over 100000: use a larger step");
+  return std::max(1, static_cast<int>(segments));
+}
+
+// A waypoint index: an integer that fits an int (the path check then bounds it).
+int waypoint_index(const yaml::Field& f) {
+  const long long v = f.as_int();
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    f.fail("waypoint index " + std::to_string(v) + " is out of range");
+  return static_cast<int>(v);
+}
 
 // task.base_path: exactly one of `line` or `circle`, sampled at `step` metres, heading along the travel.
 void parse_base_path(const yaml::Field& f, PlanTask& task) {
@@ -23,7 +45,7 @@ void parse_base_path(const yaml::Field& f, PlanTask& task) {
     task.step = yaml::read_positive(line.child("step"), "step");
     const double length = (b - a).norm();
     if (!(length > 0.0)) line.child("to").fail("the line has zero length");
-    const int segments = std::max(1, static_cast<int>(std::lround(length / task.step)));
+    const int segments = segment_count(line.child("step"), length, task.step);
     const double yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
     for (int k = 0; k <= segments; ++k) {
       const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / segments);
@@ -41,7 +63,7 @@ void parse_base_path(const yaml::Field& f, PlanTask& task) {
   const double sweep =
       circle.has("sweep_deg") ? circle.child("sweep_deg").as_double() * M_PI / 180.0 : 2 * M_PI;
   if (!(std::abs(sweep) > 0.0)) circle.child("sweep_deg").fail("sweep_deg must not be 0");
-  const int segments = std::max(1, static_cast<int>(std::lround(std::abs(sweep) * radius / step)));
+  const int segments = segment_count(circle.child("step"), std::abs(sweep) * radius, step);
   const double direction = sweep > 0 ? 1.0 : -1.0;
   for (int k = 0; k <= segments; ++k) {
     const double a = start + sweep * k / segments;  // counter-clockwise for sweep > 0
@@ -82,8 +104,8 @@ std::shared_ptr<const PlanTask> parse_task(const yaml::Field& f) {
       FixedPoseWindow window;
       window.where = w.where();
       window.pose = make_pose(yaml::read_vector3(w.child("position")), yaml::read_vector3(w.child("rpy")));
-      window.first = static_cast<int>(w.child("first").as_int());
-      window.last = static_cast<int>(w.child("last").as_int());
+      window.first = waypoint_index(w.child("first"));
+      window.last = waypoint_index(w.child("last"));
       if (window.first < 0 || window.first >= n)
         w.child("first").fail("waypoint index out of the initial path (0.." + std::to_string(n - 1) + ")");
       if (window.last < window.first || window.last >= n)
@@ -199,7 +221,7 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
         const yaml::Field params = v.child("params");
         params.expect_map();
         for (const auto& kv : params.node) {
-          const std::string key = kv.first.as<std::string>();
+          const std::string key = params.key(kv.first);
           const yaml::Field value{kv.second, f.file, params.path + "." + key};
           variant.overrides.push_back(RawParameter{key, YAML::Dump(kv.second), value.path, value.where()});
         }
@@ -261,11 +283,11 @@ Scenario load_scenario(const std::string& path) {
     plugins.expect_map();
     s.robot_options.overrides_where = plugins.where();
     for (const auto& instance : plugins.node) {
-      const std::string name = instance.first.as<std::string>();
+      const std::string name = plugins.key(instance.first);
       const yaml::Field params{instance.second, path, "plugins." + name};
       params.expect_map();
       for (const auto& kv : params.node) {
-        const std::string key = kv.first.as<std::string>();
+        const std::string key = params.key(kv.first);
         const yaml::Field value{kv.second, path, params.path + "." + key};
         s.robot_options.overrides.emplace_back(
             name, RawParameter{key, YAML::Dump(kv.second), value.path, value.where()});

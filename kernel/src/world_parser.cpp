@@ -3,13 +3,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "world_parser.hpp"
 
 namespace emma {
 namespace {
+
+// Fails at `field` when the cells (counts per axis) exceed the budget (MB) or an int, before anything is
+// allocated; `what` is "the grid" or "the terrain", `extent` what to shrink.
+template <int N>
+void check_budget(const yaml::Field& field, const char* what, const char* extent,
+                  const Eigen::Matrix<double, N, 1>& counts, double bytes_per_cell, double budget) {
+  const double cells = counts.prod();
+  const double megabytes = cells * bytes_per_cell / (1024.0 * 1024.0);
+  if (!(counts.maxCoeff() <= std::numeric_limits<int>::max()))
+    field.fail(std::string(what) + " would have " + yaml::count_text(counts.maxCoeff()) +
+               " cells along one axis, more than an int holds; coarsen the resolution or shrink " + extent);
+  if (!(megabytes <= budget))
+    field.fail(std::string(what) + " would take " + yaml::count_text(megabytes) + " MB (" +
+               yaml::count_text(cells) + " cells), over memory_budget_mb " + yaml::count_text(budget) +
+               "; coarsen the resolution or shrink " + extent);
+}
 
 WorldShape parse_shape(const yaml::Field& f) {
   f.expect_map();
@@ -150,6 +168,12 @@ std::vector<double> read_height_file(const yaml::Field& field, const std::string
   if ((magic != "P2" && magic != "P5") || nx <= 0 || ny <= 0 || maxval <= 0 || maxval > 255 || !in) {
     throw ConfigError({path, 1, 0}, "", "not a PGM (P2/P5, 8-bit) heightmap");
   }
+  // Every value takes at least a byte: a header promising more than the file holds is refused unallocated.
+  std::error_code ec;
+  if (static_cast<double>(nx) * ny > static_cast<double>(std::filesystem::file_size(path, ec)))
+    throw ConfigError({path, 1, 0}, "",
+                      "the PGM header's " + std::to_string(nx) + " x " + std::to_string(ny) +
+                          " values do not fit in the file");
   heights.assign(static_cast<std::size_t>(nx) * ny, 0.0);
   if (magic == "P5") in.get();  // the single whitespace before binary data
   for (int row = 0; row < ny; ++row) {
@@ -169,7 +193,7 @@ std::vector<double> read_height_file(const yaml::Field& field, const std::string
   return heights;
 }
 
-Terrain parse_terrain(const yaml::Field& f, const std::string& directory) {
+Terrain parse_terrain(const yaml::Field& f, const std::string& directory, double budget) {
   f.check_keys({"origin", "size", "resolution", "base_height", "features", "file", "max_height"});
   Terrain t;
   t.resolution = yaml::read_positive(f.child("resolution"), "resolution");
@@ -186,6 +210,9 @@ Terrain parse_terrain(const yaml::Field& f, const std::string& directory) {
   }
   const Eigen::Vector2d size = yaml::read_vector2(f.child("size"));
   if (!(size.x() > 0.0 && size.y() > 0.0)) f.child("size").fail("terrain size must be > 0 m");
+  // A height is 8 bytes; checked in doubles first, as the counts may not fit an int.
+  const Eigen::Vector2d counts = (size / t.resolution).array().ceil() + 1.0;
+  check_budget(f.child("resolution"), "the terrain", "its size", counts, 8.0, budget);
   t.nx = static_cast<int>(std::ceil(size.x() / t.resolution)) + 1;
   t.ny = static_cast<int>(std::ceil(size.y() / t.resolution)) + 1;
   const double base = f.has("base_height") ? f.child("base_height").as_double() : 0.0;
@@ -249,23 +276,17 @@ std::shared_ptr<const World> parse_world(const yaml::Field& f, const std::string
   }
   // A grid cell costs 1 byte of occupancy and 4 bytes of distance field.
   const Eigen::Vector3d cells = ((w->bounds.max - w->bounds.min) / w->resolution).array().ceil();
-  const double megabytes = cells.prod() * 5.0 / (1024.0 * 1024.0);
   const double budget = f.has("memory_budget_mb")
                             ? yaml::read_positive(f.child("memory_budget_mb"), "memory_budget_mb")
                             : 2048.0;
-  if (megabytes > budget) {
-    resolution.fail("the grid would take " + std::to_string(static_cast<long long>(megabytes)) + " MB (" +
-                    std::to_string(static_cast<long long>(cells.prod())) + " cells), over memory_budget_mb " +
-                    std::to_string(static_cast<long long>(budget)) +
-                    "; coarsen the resolution or shrink the bounds");
-  }
+  check_budget(resolution, "the grid", "the bounds", cells, 5.0, budget);
   if (f.has("obstacles")) {
     const yaml::Field obstacles = f.child("obstacles");
     obstacles.expect_sequence();
     for (std::size_t i = 0; i < obstacles.node.size(); ++i)
       w->shapes.push_back(parse_shape(obstacles.element(i)));
   }
-  if (f.has("terrain")) w->terrain = parse_terrain(f.child("terrain"), directory);
+  if (f.has("terrain")) w->terrain = parse_terrain(f.child("terrain"), directory, budget);
   if (f.has("octomap")) {
     const yaml::Field file = f.child("octomap");
     w->octomap_file = yaml::resolve_path(directory, file.as_string());

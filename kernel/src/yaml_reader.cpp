@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -94,7 +95,7 @@ void Field::check_keys(std::initializer_list<const char*> allowed) const {
   expect_map();
   const std::vector<std::string> names(allowed.begin(), allowed.end());
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = this->key(kv.first);
     if (std::find(names.begin(), names.end(), key) != names.end()) continue;
     std::string message = "unknown key '" + key + "'";
     const std::string hint = closest_match(key, names);
@@ -102,6 +103,13 @@ void Field::check_keys(std::initializer_list<const char*> allowed) const {
     const std::string child_path = path.empty() ? key : path + "." + key;
     throw ConfigError(location_of(kv.first.Mark(), file), child_path, message);
   }
+}
+
+std::string Field::key(const YAML::Node& key_node) const {
+  if (!key_node.IsScalar())
+    throw ConfigError(location_of(key_node.Mark(), file), path,
+                      std::string("a key must be a name, found ") + node_kind(key_node));
+  return key_node.Scalar();
 }
 
 std::string Field::as_string() const {
@@ -179,6 +187,12 @@ std::string closest_match(const std::string& word, const std::vector<std::string
   // Close enough to be a typo: at most a third of the word, and at least one character.
   if (best_distance <= std::max<std::size_t>(1, word.size() / 3)) return best;
   return "";
+}
+
+std::string count_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, v < 1e15 ? "%.0f" : "%.3g", v);
+  return text;
 }
 
 std::string resolve_path(const std::string& directory, const std::string& path) {

@@ -30,6 +30,9 @@ struct Field {
   void expect_sequence() const;
   // Fails on a key not in `allowed`, with a did-you-mean hint.
   void check_keys(std::initializer_list<const char*> allowed) const;
+  // One of this map's keys as text; YAML also allows a list, a map or nothing as a key (`? [a, b]: 1`),
+  // which fails here, at the key, instead of escaping as a yaml-cpp conversion error.
+  std::string key(const YAML::Node& key_node) const;
 
   std::string as_string() const;
   double as_double() const;
@@ -48,6 +51,9 @@ Field load_file(const std::string& path);
 
 // The closest of `candidates` to `word` by edit distance, or "" when none is close.
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
+
+// A count or size for a message: whole below 1e15, else e-notation (1e92 would overflow a long long).
+std::string count_text(double v);
 
 // Resolves `path` against `directory` unless it is absolute.
 std::string resolve_path(const std::string& directory, const std::string& path);

@@ -97,6 +97,13 @@ TEST(CliInputs, ValuesThatCannotBeRightNameTheirFileLineAndField) {
            "emma_cli_never_written",
        "scenario_task_windows_overlap.yaml:13:7: field 'task.fixed_poses[1]': waypoints 8..12 overlap the "
        "window at line 9 (waypoints 5..10)"},
+      // Found by fuzzing (docs/fuzzing.md): a joint loop, and a list as a key (was exit 3, a yaml-cpp error).
+      {"info " + kBad + "manifest_urdf_joint_loop.yaml",
+       "manifest_urdf_joint_loop.yaml:4:9: field 'robot.urdf': joint 'spin' closes a loop: link 'spare' is "
+       "its own ancestor"},
+      {"eval --suite " + kBad + "suite_key_not_a_name.yaml -o " + ::testing::TempDir() +
+           "emma_cli_never_written",
+       "suite_key_not_a_name.yaml:7:7: field 'entries[0]': a key must be a name, found a list"},
   };
   for (const auto& [args, message] : cases) expect_error(run(args), 1, message, args);
   EXPECT_NE(run("info " + kBad + "manifest_urdf_inverted_limits.yaml").err.find("inverted_limits.urdf)"),

@@ -247,5 +247,28 @@ TEST(RobotModel, ChainErrorsNameTheField) {
   EXPECT_THROW(RobotModel::from_urdf_string("<robot name='x'><link name='a'>", "a", "a", "a"), ModelError);
 }
 
+// Joints that do not form a tree are refused before urdfdom links them into a cycle it never frees.
+TEST(RobotModel, JointLoopsAndTwoParentJointsAreRefused) {
+  const auto message_of = [](const std::string& joints) {
+    try {
+      RobotModel::from_urdf_string(
+          "<robot name='x'><link name='a'/><link name='b'/><link name='c'/>" + joints + "</robot>", "a", "a",
+          "c");
+    } catch (const ModelError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string ab =
+      "<joint name='ab' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/>"
+      "<limit lower='-1' upper='1' velocity='1' effort='1'/></joint>";
+  EXPECT_EQ(message_of(ab + "<joint name='bc' type='fixed'><parent link='b'/><child link='c'/></joint>"
+                            "<joint name='ac' type='fixed'><parent link='a'/><child link='c'/></joint>"),
+            "link 'c' is the child of two joints, 'bc' and 'ac'; URDF links form a tree");
+  EXPECT_EQ(message_of(ab + "<joint name='bc' type='fixed'><parent link='b'/><child link='c'/></joint>"
+                            "<joint name='cb' type='fixed'><parent link='c'/><child link='a'/></joint>"),
+            "joint 'cb' closes a loop: link 'a' is its own ancestor; URDF links form a tree");
+}
+
 }  // namespace
 }  // namespace emma
