@@ -92,7 +92,7 @@ Manifest load_manifest(const std::string& path) {
   const yaml::Field urdf = robot.child("urdf");
   m.urdf = yaml::resolve_path(m.directory, non_empty_string(urdf));
   m.urdf_where = urdf.where();
-  if (!std::filesystem::is_regular_file(m.urdf)) urdf.fail("URDF file '" + m.urdf + "' does not exist");
+  if (!yaml::is_file(m.urdf)) urdf.fail("URDF file '" + m.urdf + "' does not exist");
   const auto link = [&](const char* key, std::string& value, SourceLocation& where) {
     const yaml::Field f = robot.child(key);
     value = non_empty_string(f);

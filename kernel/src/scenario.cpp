@@ -274,7 +274,7 @@ Scenario load_scenario(const std::string& path) {
   const yaml::Field robot = root.child("robot");
   s.robot_manifest = yaml::resolve_path(s.directory, robot.as_string());
   s.robot_where = robot.where();
-  if (!std::filesystem::is_regular_file(s.robot_manifest)) {
+  if (!yaml::is_file(s.robot_manifest)) {
     robot.fail("robot manifest '" + s.robot_manifest + "' does not exist");
   }
   if (root.has("seed")) s.seed = root.child("seed").as_uint64();

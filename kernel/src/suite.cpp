@@ -9,7 +9,7 @@ namespace {
 
 std::string existing_file(const yaml::Field& f, const std::string& directory, const char* what) {
   const std::string path = yaml::resolve_path(directory, f.as_string());
-  if (!std::filesystem::is_regular_file(path)) f.fail(std::string(what) + " '" + path + "' does not exist");
+  if (!yaml::is_file(path)) f.fail(std::string(what) + " '" + path + "' does not exist");
   return path;
 }
 
@@ -101,7 +101,7 @@ Suite load_suite(const std::string& path) {
 }
 
 std::string suite_path(const std::string& name, const std::string& suites_directory) {
-  if (std::filesystem::is_regular_file(name)) return name;
+  if (yaml::is_file(name)) return name;
   return suites_directory + "/" + name + ".yaml";
 }
 

@@ -13,20 +13,24 @@
 namespace emma {
 namespace {
 
-// Fails at `field` when the cells (counts per axis) exceed the budget (MB) or an int, before anything is
-// allocated; `what` is "the grid" or "the terrain", `extent` what to shrink.
+// Fails at `field` when the cells (counts per axis) exceed an int or, with `taken` MB already spent, the
+// budget (MB), before anything is allocated; `what` is "the grid" or "the terrain", `extent` what to shrink.
+// Returns the MB they take.
 template <int N>
-void check_budget(const yaml::Field& field, const char* what, const char* extent,
-                  const Eigen::Matrix<double, N, 1>& counts, double bytes_per_cell, double budget) {
+double check_budget(const yaml::Field& field, const char* what, const char* extent,
+                    const Eigen::Matrix<double, N, 1>& counts, double bytes_per_cell, double budget,
+                    double taken) {
   const double cells = counts.prod();
   const double megabytes = cells * bytes_per_cell / (1024.0 * 1024.0);
   if (!(counts.maxCoeff() <= std::numeric_limits<int>::max()))
     field.fail(std::string(what) + " would have " + yaml::count_text(counts.maxCoeff()) +
                " cells along one axis, more than an int holds; coarsen the resolution or shrink " + extent);
-  if (!(megabytes <= budget))
+  if (!(taken + megabytes <= budget))
     field.fail(std::string(what) + " would take " + yaml::count_text(megabytes) + " MB (" +
                yaml::count_text(cells) + " cells), over memory_budget_mb " + yaml::count_text(budget) +
+               (taken > 0.0 ? " less the grid's " + yaml::count_text(taken) + " MB" : std::string()) +
                "; coarsen the resolution or shrink " + extent);
+  return megabytes;
 }
 
 WorldShape parse_shape(const yaml::Field& f) {
@@ -193,7 +197,8 @@ std::vector<double> read_height_file(const yaml::Field& field, const std::string
   return heights;
 }
 
-Terrain parse_terrain(const yaml::Field& f, const std::string& directory, double budget) {
+// `budget` and `grid_mb`: the world's memory budget and what its grid takes of it (MB).
+Terrain parse_terrain(const yaml::Field& f, const std::string& directory, double budget, double grid_mb) {
   f.check_keys({"origin", "size", "resolution", "base_height", "features", "file", "max_height"});
   Terrain t;
   t.resolution = yaml::read_positive(f.child("resolution"), "resolution");
@@ -212,7 +217,7 @@ Terrain parse_terrain(const yaml::Field& f, const std::string& directory, double
   if (!(size.x() > 0.0 && size.y() > 0.0)) f.child("size").fail("terrain size must be > 0 m");
   // A height is 8 bytes; checked in doubles first, as the counts may not fit an int.
   const Eigen::Vector2d counts = (size / t.resolution).array().ceil() + 1.0;
-  check_budget(f.child("resolution"), "the terrain", "its size", counts, 8.0, budget);
+  check_budget(f.child("resolution"), "the terrain", "its size", counts, 8.0, budget, grid_mb);
   t.nx = static_cast<int>(std::ceil(size.x() / t.resolution)) + 1;
   t.ny = static_cast<int>(std::ceil(size.y() / t.resolution)) + 1;
   const double base = f.has("base_height") ? f.child("base_height").as_double() : 0.0;
@@ -279,14 +284,14 @@ std::shared_ptr<const World> parse_world(const yaml::Field& f, const std::string
   const double budget = f.has("memory_budget_mb")
                             ? yaml::read_positive(f.child("memory_budget_mb"), "memory_budget_mb")
                             : 2048.0;
-  check_budget(resolution, "the grid", "the bounds", cells, 5.0, budget);
+  const double grid_mb = check_budget(resolution, "the grid", "the bounds", cells, 5.0, budget, 0.0);
   if (f.has("obstacles")) {
     const yaml::Field obstacles = f.child("obstacles");
     obstacles.expect_sequence();
     for (std::size_t i = 0; i < obstacles.node.size(); ++i)
       w->shapes.push_back(parse_shape(obstacles.element(i)));
   }
-  if (f.has("terrain")) w->terrain = parse_terrain(f.child("terrain"), directory, budget);
+  if (f.has("terrain")) w->terrain = parse_terrain(f.child("terrain"), directory, budget, grid_mb);
   if (f.has("octomap")) {
     const yaml::Field file = f.child("octomap");
     w->octomap_file = yaml::resolve_path(directory, file.as_string());

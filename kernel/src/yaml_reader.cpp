@@ -195,6 +195,11 @@ std::string count_text(double v) {
   return text;
 }
 
+bool is_file(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec);
+}
+
 std::string resolve_path(const std::string& directory, const std::string& path) {
   const std::filesystem::path p(path);
   if (p.is_absolute() || directory.empty()) return p.lexically_normal().string();

@@ -55,6 +55,9 @@ std::string closest_match(const std::string& word, const std::vector<std::string
 // A count or size for a message: whole below 1e15, else e-notation (1e92 would overflow a long long).
 std::string count_text(double v);
 
+// Whether `path` names a regular file; never throws (std::filesystem's test throws on a name too long).
+bool is_file(const std::string& path);
+
 // Resolves `path` against `directory` unless it is absolute.
 std::string resolve_path(const std::string& directory, const std::string& path);
 

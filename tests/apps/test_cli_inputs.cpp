@@ -97,13 +97,21 @@ TEST(CliInputs, ValuesThatCannotBeRightNameTheirFileLineAndField) {
            "emma_cli_never_written",
        "scenario_task_windows_overlap.yaml:13:7: field 'task.fixed_poses[1]': waypoints 8..12 overlap the "
        "window at line 9 (waypoints 5..10)"},
-      // Found by fuzzing (docs/fuzzing.md): a joint loop, and a list as a key (was exit 3, a yaml-cpp error).
+      // Found by fuzzing (docs/fuzzing.md): a joint loop (leaked), a list as a key and a file name too long
+      // (exit 3: yaml-cpp's, std::filesystem's exception), bounds past a long long (undefined behaviour).
       {"info " + kBad + "manifest_urdf_joint_loop.yaml",
        "manifest_urdf_joint_loop.yaml:4:9: field 'robot.urdf': joint 'spin' closes a loop: link 'spare' is "
        "its own ancestor"},
       {"eval --suite " + kBad + "suite_key_not_a_name.yaml -o " + ::testing::TempDir() +
            "emma_cli_never_written",
        "suite_key_not_a_name.yaml:7:7: field 'entries[0]': a key must be a name, found a list"},
+      {"plan " + kUr5e + " " + kBad + "scenario_world_huge_bounds.yaml -o " + ::testing::TempDir() +
+           "emma_cli_never_written",
+       "scenario_world_huge_bounds.yaml:5:15: field 'world.resolution': the grid would have 1.6e+93 cells "
+       "along one axis"},
+      {"plan " + kUr5e + " " + kBad + "scenario_robot_name_too_long.yaml -o " + ::testing::TempDir() +
+           "emma_cli_never_written",
+       "scenario_robot_name_too_long.yaml:3:8: field 'robot': robot manifest '"},
   };
   for (const auto& [args, message] : cases) expect_error(run(args), 1, message, args);
   EXPECT_NE(run("info " + kBad + "manifest_urdf_inverted_limits.yaml").err.find("inverted_limits.urdf)"),

@@ -9,7 +9,7 @@ set -euo pipefail
 corpus="$1"
 build="$2"
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
-yaml_files=$(find robots scenarios tests/data -name '*.yaml' | sort)
+mapfile -t yaml_files < <(find robots scenarios tests/data -name '*.yaml' | sort)
 
 seed() {  # seed <target> <files...>
   local target="$1"
@@ -18,14 +18,18 @@ seed() {  # seed <target> <files...>
   for f in "$@"; do cp "$f" "$corpus/$target/seed_$(echo "$f" | tr '/' '_')"; done
 }
 
+seed_matching() {  # seed_matching <target> <extended regex a line of the YAML file matches>
+  local files
+  mapfile -t files < <(grep -lE "$2" "${yaml_files[@]}")
+  seed "$1" "${files[@]}"
+}
+
 # A manifest's robot: is a map, a scenario's a path; a suite has methods:.
-# shellcheck disable=SC2086
-seed fuzz_manifest $(grep -lE '^robot:[[:space:]]*(#.*)?$' $yaml_files)
-# shellcheck disable=SC2086
-seed fuzz_scenario $(grep -lE '^robot:[[:space:]]*[^[:space:]#]' $yaml_files)
-# shellcheck disable=SC2086
-seed fuzz_suite $(grep -l '^methods:' $yaml_files)
-seed fuzz_urdf $(find robots tests/data -name '*.urdf' | sort)
+seed_matching fuzz_manifest '^robot:[[:space:]]*(#.*)?$'
+seed_matching fuzz_scenario '^robot:[[:space:]]*[^[:space:]#]'
+seed_matching fuzz_suite '^methods:'
+mapfile -t urdfs < <(find robots tests/data -name '*.urdf' | sort)
+seed fuzz_urdf "${urdfs[@]}"
 
 mkdir -p "$corpus/fuzz_poses_csv"
 printf 'x,y,z,roll,pitch,yaw\n0.9,0.1,0.9,3.0,0.1,0.2\n' >"$corpus/fuzz_poses_csv/seed_six_columns.csv"
