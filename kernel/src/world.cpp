@@ -10,16 +10,25 @@
 namespace emma {
 namespace {
 
+// The cells a[k]..b[k] along each axis whose centres may lie in [lo, hi], clipped to the grid in doubles
+// before the cast: a shape or an OctoMap leaf far outside the grid would overflow an int.
+void index_box(const OccupancyGrid& g, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int a[3],
+               int b[3]) {
+  const int n[3] = {g.nx, g.ny, g.nz};
+  for (int k = 0; k < 3; ++k) {
+    const double first = std::floor((lo[k] - g.origin[k]) / g.resolution - 0.5);
+    const double last = std::ceil((hi[k] - g.origin[k]) / g.resolution - 0.5);
+    a[k] = first >= 0.0 ? static_cast<int>(std::min(first, static_cast<double>(n[k]))) : 0;
+    b[k] = last <= n[k] - 1.0 ? static_cast<int>(std::max(last, -1.0)) : n[k] - 1;
+  }
+}
+
 // Calls f(ix, iy, iz) for every cell whose centre may lie in [lo, hi] (the index range, clipped to the grid).
 template <class F>
 void for_cells_in_box(const OccupancyGrid& g, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                       const F& f) {
   int a[3], b[3];
-  const int n[3] = {g.nx, g.ny, g.nz};
-  for (int k = 0; k < 3; ++k) {
-    a[k] = std::max(0, static_cast<int>(std::floor((lo[k] - g.origin[k]) / g.resolution - 0.5)));
-    b[k] = std::min(n[k] - 1, static_cast<int>(std::ceil((hi[k] - g.origin[k]) / g.resolution - 0.5)));
-  }
+  index_box(g, lo, hi, a, b);
   for (int iz = a[2]; iz <= b[2]; ++iz)
     for (int iy = a[1]; iy <= b[1]; ++iy)
       for (int ix = a[0]; ix <= b[0]; ++ix) f(ix, iy, iz);
@@ -101,11 +110,7 @@ void for_rows_within(const OccupancyGrid& g, const WorldShape& s, double margin,
   Eigen::Vector3d lo = g.origin, hi = g.origin + g.resolution * Eigen::Vector3d(g.nx, g.ny, g.nz);
   shape_box(s, margin, lo, hi);
   int a[3], b[3];
-  const int n[3] = {g.nx, g.ny, g.nz};
-  for (int k = 0; k < 3; ++k) {
-    a[k] = std::max(0, static_cast<int>(std::floor((lo[k] - g.origin[k]) / g.resolution - 0.5)));
-    b[k] = std::min(n[k] - 1, static_cast<int>(std::ceil((hi[k] - g.origin[k]) / g.resolution - 0.5)));
-  }
+  index_box(g, lo, hi, a, b);
   const Eigen::Isometry3d shape_T_world = s.pose.inverse();
   const Eigen::Vector3d e = shape_T_world.linear() * Eigen::Vector3d(g.resolution, 0, 0);
   for (int iz = a[2]; iz <= b[2]; ++iz)
@@ -203,8 +208,9 @@ OccupancyGrid rasterize(const World& w, HugeVector<std::uint16_t>* shape_of_cell
       for (int ix = 0; ix < g.nx; ++ix) {
         const Eigen::Vector3d c = g.centre(ix, iy, 0);
         const double h = w.terrain.height(c.x(), c.y());
-        const int top =
-            std::min(g.nz - 1, static_cast<int>(std::floor((h - g.origin.z()) / g.resolution - 0.5)));
+        // Clipped in doubles: a height far above the grid would overflow the int.
+        const double top_cell = std::floor((h - g.origin.z()) / g.resolution - 0.5);
+        const int top = top_cell < g.nz - 1 ? static_cast<int>(std::max(top_cell, -1.0)) : g.nz - 1;
         for (int iz = 0; iz <= top; ++iz) g.cells[g.index(ix, iy, iz)] = OccupancyGrid::kOccupied;
       }
     }

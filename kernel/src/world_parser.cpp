@@ -115,7 +115,8 @@ double feature_height(const Feature& f, const Eigen::Vector2d& p) {
 std::vector<double> read_height_file(const yaml::Field& field, const std::string& path, double max_height,
                                      int& nx, int& ny) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) field.fail("cannot open terrain file '" + path + "'");
+  // A device (/dev/zero, a FIFO) opens too, and would be read forever.
+  if (!in || !yaml::is_file(path)) field.fail("cannot open terrain file '" + path + "'");
   std::vector<double> heights;
   const bool pgm = path.size() > 4 && path.compare(path.size() - 4, 4, ".pgm") == 0;
   if (!pgm) {
@@ -296,7 +297,8 @@ std::shared_ptr<const World> parse_world(const yaml::Field& f, const std::string
     const yaml::Field file = f.child("octomap");
     w->octomap_file = yaml::resolve_path(directory, file.as_string());
     std::ifstream probe(w->octomap_file);
-    if (!probe) file.fail("cannot open OctoMap file '" + w->octomap_file + "'");
+    if (!probe || !yaml::is_file(w->octomap_file))
+      file.fail("cannot open OctoMap file '" + w->octomap_file + "'");
     std::shared_ptr<octomap::OcTree> tree;
     if (w->octomap_file.size() > 3 && w->octomap_file.compare(w->octomap_file.size() - 3, 3, ".bt") == 0) {
       tree = std::make_shared<octomap::OcTree>(w->resolution);
