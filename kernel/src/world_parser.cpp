@@ -252,12 +252,25 @@ Terrain parse_terrain(const yaml::Field& f, const std::string& directory, double
     }
   }
   t.heights.assign(static_cast<std::size_t>(t.nx) * t.ny, base);
-  for (int iy = 0; iy < t.ny; ++iy) {
-    for (int ix = 0; ix < t.nx; ++ix) {
-      const Eigen::Vector2d p = t.origin + t.resolution * Eigen::Vector2d(ix, iy);
-      double& h = t.heights[static_cast<std::size_t>(iy) * t.nx + ix];
-      for (const Feature& feature : features) h += feature_height(feature, p);
-    }
+  // Each feature visits only the cells of its box (a disc's square, a ramp's ends widened by its width),
+  // where it is not 0: a large terrain with a few small features costs its size once, not once per feature.
+  const auto cells = [&](double lo, double hi, double origin, int n, int& first, int& last) {
+    const double a = std::ceil((lo - origin) / t.resolution), b = std::floor((hi - origin) / t.resolution);
+    first = a > 0.0 ? static_cast<int>(std::min(a, static_cast<double>(n))) : 0;
+    last = b < n - 1.0 ? static_cast<int>(std::max(b, -1.0)) : n - 1;
+  };
+  for (const Feature& feature : features) {
+    const Eigen::Vector2d reach = Eigen::Vector2d::Constant(
+        feature.type == Feature::Type::kRamp ? feature.radius_or_width / 2 : feature.radius_or_width);
+    const Eigen::Vector2d far_end = feature.type == Feature::Type::kRamp ? feature.b : feature.a;
+    const Eigen::Vector2d lo = feature.a.cwiseMin(far_end) - reach, hi = feature.a.cwiseMax(far_end) + reach;
+    int x0, x1, y0, y1;
+    cells(lo.x(), hi.x(), t.origin.x(), t.nx, x0, x1);
+    cells(lo.y(), hi.y(), t.origin.y(), t.ny, y0, y1);
+    for (int iy = y0; iy <= y1; ++iy)
+      for (int ix = x0; ix <= x1; ++ix)
+        t.heights[static_cast<std::size_t>(iy) * t.nx + ix] +=
+            feature_height(feature, t.origin + t.resolution * Eigen::Vector2d(ix, iy));
   }
   return t;
 }

@@ -35,9 +35,9 @@ for target in "${targets[@]}"; do
   touch "$marker"
   start=$SECONDS
   status=0
-  # -timeout: one input taking 10 s is a hang. -rss_limit_mb: a world may take its default memory_budget_mb
-  # (2048) while it loads; beyond 3 GB a parser is out of bounds.
-  "$build/bin/$target" "$build/corpus/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=3072 \
+  # A world may take its default memory_budget_mb (2048) while it loads: 2 GB of terrain takes 13 s under
+  # the sanitizers. Beyond 30 s an input hangs, beyond 3 GB a parser is out of bounds.
+  "$build/bin/$target" "$build/corpus/$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=3072 \
     -artifact_prefix="$build/findings/$target-" -print_final_stats=1 >"$log" 2>&1 || status=$?
   rm -rf "$TMPDIR"
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
