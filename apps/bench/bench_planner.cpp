@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "ee_polyline.hpp"
 #include "emma/kernel/planner.hpp"
 #include "emma/kernel/scenario.hpp"
 
@@ -67,13 +68,7 @@ Deviation ee_deviation(const emma::Path& path, const emma::Path& previous) {
   Deviation out;
   double sum = 0.0;
   for (const emma::Waypoint& w : path) {
-    const Eigen::Vector3d p = w.ee.translation();
-    double nearest = HUGE_VAL;
-    for (std::size_t i = 0; i + 1 < previous.size(); ++i) {
-      const Eigen::Vector3d a = previous[i].ee.translation(), d = previous[i + 1].ee.translation() - a;
-      const double f = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-      nearest = std::min(nearest, (a + f * d - p).norm());
-    }
+    const double nearest = emma::bench::nearest_on_ee_polyline(w.ee.translation(), previous).distance;
     out.largest = std::max(out.largest, nearest);
     if (w.flags & emma::kWaypointHeld) out.largest_held = std::max(out.largest_held, nearest);
     sum += nearest;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "ee_polyline.hpp"
 #include "emma/kernel/metrics.hpp"
 #include "emma/kernel/planner.hpp"
 #include "emma/kernel/scenario.hpp"
@@ -192,17 +193,8 @@ TEST(Execution, ObstacleAwareGraspingFlipsTheElbowAndHoldsTheGrasp) {
 double ee_moved_beyond(const Path& path, const Path& previous, double after) {
   double largest = 0.0;
   for (const Waypoint& w : path) {
-    const Eigen::Vector3d p = w.ee.translation();
-    double nearest = HUGE_VAL, at = 0.0;
-    for (std::size_t i = 0; i + 1 < previous.size(); ++i) {
-      const Eigen::Vector3d a = previous[i].ee.translation(), d = previous[i + 1].ee.translation() - a;
-      const double f = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-      if ((a + f * d - p).norm() < nearest) {
-        nearest = (a + f * d - p).norm();
-        at = previous[i].t + f * (previous[i + 1].t - previous[i].t);
-      }
-    }
-    if (at > after) largest = std::max(largest, nearest);
+    const bench::NearestOnPath nearest = bench::nearest_on_ee_polyline(w.ee.translation(), previous);
+    if (nearest.t > after) largest = std::max(largest, nearest.distance);
   }
   return largest;
 }
