@@ -2,9 +2,13 @@ find_package(Threads REQUIRED)
 find_package(TBB REQUIRED CONFIG)
 add_library(emma_kernel SHARED
   src/collision_validator.cpp
+  src/collision_world.cpp
   src/errors.cpp
   src/execution.cpp
   src/execution_channels.cpp
+  src/execution_fault_log.cpp
+  src/execution_measurement.cpp
+  src/execution_servo_watch.cpp
   src/execution_faults.cpp
   src/execution_references.cpp
   src/execution_replan.cpp
@@ -22,9 +26,11 @@ add_library(emma_kernel SHARED
   src/plan_checks.cpp
   src/plugin_loader.cpp
   src/reference.cpp
+  src/run_collisions.cpp
   src/robot.cpp
   src/robot_model.cpp
   src/scenario.cpp
+  src/scenario_faults.cpp
   src/suite.cpp
   src/urdf_joint_tree.cpp
   src/world.cpp

@@ -29,6 +29,18 @@ void write_path_rows(std::ostream& out, const std::string& prefix, const Path& p
   }
 }
 
+const char* loop_mode_name(LoopMode mode) {
+  switch (mode) {
+    case LoopMode::kTrack:
+      return "track";
+    case LoopMode::kBridge:
+      return "bridge";
+    case LoopMode::kRest:
+      return "rest";
+  }
+  return "?";
+}
+
 }  // namespace
 
 void write_path_csv(const std::string& file, const Path& path) {
@@ -60,7 +72,7 @@ void write_trajectory_csv(const std::string& file, const RunResult& run, int str
     const int dof = run.samples.empty() ? 0 : static_cast<int>(run.samples.front().q.size());
     for (int j = 1; j <= dof; ++j) out << ",q" << j;
     for (int j = 1; j <= dof; ++j) out << ",qdot_cmd" << j;
-    out << ",v_cmd,omega_cmd,fixed\n";
+    out << ",v_cmd,omega_cmd,fixed,loop,fault\n";
     const auto pose = [&out](const Eigen::Isometry3d& x) {
       const Eigen::Vector3d p = x.translation();
       const Eigen::Vector3d rpy = rotation_to_rpy(x.linear());  // R = Rz(yaw) Ry(pitch) Rx(roll)
@@ -75,7 +87,8 @@ void write_trajectory_csv(const std::string& file, const RunResult& run, int str
       pose(s.chassis);
       for (int j = 0; j < dof; ++j) out << fmt::format(",{:.7f}", s.q[j]);
       for (int j = 0; j < dof; ++j) out << fmt::format(",{:.7f}", s.qdot_command[j]);
-      out << fmt::format(",{:.6f},{:.6f},{}\n", s.v_command, s.omega_command, s.fixed ? 1 : 0);
+      out << fmt::format(",{:.6f},{:.6f},{},{},{}\n", s.v_command, s.omega_command, s.fixed ? 1 : 0,
+                         loop_mode_name(s.mode), s.fault >= 0 ? run.faults[s.fault].kind : "");
     }
   });
 }
@@ -97,7 +110,11 @@ Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionS
                    {"orientation_tolerance_rad", e.orientation_tolerance},
                    {"reference", e.swing ? "swing" : reference},
                    {"replan_drift_m", e.replan_drift},
-                   {"replan_interval_s", e.replan_interval}};
+                   {"replan_interval_s", e.replan_interval},
+                   {"measurement_timeout_s", e.measurement_timeout},
+                   {"servo_window_s", e.servo_window},
+                   {"servo_error_threshold_rad", e.servo_error_threshold},
+                   {"servo_error_time_s", e.servo_error_time}};
   j["success"] = m.success;
   j["failures"] = m.failures;
   j["run"] = {
@@ -114,6 +131,17 @@ Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionS
                        {"accepted", r.accepted},
                        {"reason", r.reason}});
   j["replans"] = replans;
+  Json injected = Json::array();
+  for (const InjectedFault& f : e.faults)
+    injected.push_back({{"kind", fault_kind_name(f.kind)}, {"at_s", f.at}, {"duration_s", f.duration}});
+  Json faults = Json::array();
+  for (const FaultEvent& f : run.faults)
+    faults.push_back({{"kind", f.kind},
+                      {"detected_t_s", f.t},
+                      {"detected_tick", f.tick},
+                      {"end_t_s", f.end_t < 0.0 ? Json(nullptr) : Json(f.end_t)},
+                      {"action", f.action}});
+  j["faults"] = {{"injected", injected}, {"detected", faults}};
   j["timing_s"] = {{"base_solve_mean", run.base_timing.mean},
                    {"base_solve_max", run.base_timing.max},
                    {"base_solves", run.base_timing.ticks},
@@ -146,7 +174,8 @@ Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionS
                        {"clearances_respected", m.clearances_respected},
                        {"first_violation_t_s", or_null(m.first_collision_t)},
                        {"first_violation", m.first_collision},
-                       {"min_clearance_m", parts}};
+                       {"min_clearance_m", parts},
+                       {"states_checked", m.collision_states_checked}};
   } else {
     j["collisions"] = nullptr;  // no world: nothing to collide with was checked
   }

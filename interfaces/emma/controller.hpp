@@ -51,8 +51,9 @@ class EMMA_INTERFACE Controller : public Plugin {
   virtual Status switch_reference(const PathView& reference, Workspace& workspace) const {
     return reset(reference, workspace);
   }
-  virtual Status tick(const ControllerInput& input, ControllerOutput& output,
-                      Workspace& workspace) const noexcept = 0;
+  // Should not throw (an in-tree controller's is noexcept); the execution loop catches what escapes, at
+  // this boundary, and brings the robot to rest.
+  virtual Status tick(const ControllerInput& input, ControllerOutput& output, Workspace& workspace) const = 0;
 };
 
 }  // namespace emma

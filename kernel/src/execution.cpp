@@ -6,9 +6,11 @@
 #include <fmt/format.h>
 
 #include "execution_channels.hpp"
+#include "execution_fault_log.hpp"
 #include "execution_faults.hpp"
+#include "execution_measurement.hpp"
 #include "execution_replan.hpp"
-#include "twist_estimator.hpp"
+#include "execution_servo_watch.hpp"
 
 namespace emma {
 namespace {
@@ -23,19 +25,19 @@ int plant_steps_per_tick(const Plant& plant, double control_rate) {
   return substeps;
 }
 
-// Why the run stopped at a controller's fatal status, with what was wrong with the measurement, if anything.
-std::string stop_reason(const loop::Controllers& controllers, const loop::TickStatus& status, Status reported,
-                        double t, bool pose_ok, bool joints_ok) {
+// Why a controller stopped the run, with what was wrong with the measurement, if anything.
+std::string stop_reason(const loop::Controllers& controllers, const loop::TickStatus& status, bool pose_ok,
+                        bool joints_ok) {
   const std::string sensor = !pose_ok     ? "the base pose measurement is NaN/Inf"
                              : !joints_ok ? "a joint encoder reads NaN/Inf"
                                           : "";
-  return fmt::format("controller '{}' returned {} at t = {:.3f} s{}; arm and chassis commanded to rest",
-                     loop::is_fatal(status.arm) ? controllers.arm_name() : controllers.base_name(),
-                     to_string(reported), t, sensor.empty() ? "" : " (" + sensor + ")");
+  return fmt::format("controller '{}' returned {}{}", controllers.stopped_by(status),
+                     to_string(loop::is_fatal(status.arm) ? status.arm : status.base),
+                     sensor.empty() ? "" : " (" + sensor + ")");
 }
 
 void log_sample(const RobotModel& model, const PlantState& state, const ReferenceSample& ref,
-                const PlantCommand& command, double t, RunResult& result) {
+                const PlantCommand& command, double t, LoopMode mode, int fault, RunResult& result) {
   RunSample& s = result.samples.emplace_back();
   s.t = t;
   s.ee = model.ee_pose_world(state.world_T_chassis, state.q);
@@ -46,6 +48,18 @@ void log_sample(const RobotModel& model, const PlantState& state, const Referenc
   s.v_command = command.v;
   s.omega_command = command.omega;
   s.fixed = ref.fixed;
+  s.mode = mode;
+  s.fault = fault;
+}
+
+// A stop at tick t: status and reason into `result`, the fault into the log.
+void stop_run(RunResult& result, loop::FaultLog& log, Status status, const char* kind, double t, long tick,
+              const std::string& why, bool at_rest = true) {
+  const char* then = at_rest ? "arm and chassis commanded to rest this tick, run stopped" : "run stopped";
+  result.status = status;
+  result.stop_time = t;
+  result.stop_reason = fmt::format("{} at t = {:.3f} s; {}", why, t, then);
+  log.stop(kind, t, tick, fmt::format("{}; {}", why, then));
 }
 
 }  // namespace
@@ -70,6 +84,12 @@ void check_execution(const ExecutionSettings& settings, const Robot& robot) {
   };
   check_chassis(settings.arm_controller, settings.base_controller, settings.arm_where,
                 "execution.arm_controller");
+  for (std::size_t k = 0; k < settings.faults.size(); ++k) {
+    const InjectedFault& f = settings.faults[k];
+    if (f.kind == InjectedFault::Kind::kServoStuck && f.joint >= robot.model().dof())
+      throw ConfigError(f.where, fmt::format("execution.faults[{}].joint", k),
+                        fmt::format("joint {} is not one of the arm's {} joints", f.joint + 1, robot.model().dof()));
+  }
   for (std::size_t k = 0; k < settings.variants.size(); ++k) {
     const ExecutionVariant& v = settings.variants[k];
     if (v.base_controller != "none")
@@ -94,7 +114,9 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
   const double dt = substeps * plant.time_step();
   loop::ReferenceTrack track(reference, settings.settle);
   loop::Replanner replanner(replanning, settings, model);
-  const loop::InjectedFaults faults(settings);
+  loop::InjectedFaults faults(settings, dt, model.dof());
+  loop::MeasurementBridge bridge(settings, dt);
+  loop::ServoWatch servos(settings, dt, model.dof());
 
   const std::unique_ptr<Workspace> plant_ws = plant.make_workspace(seed);
   PlantState state;
@@ -106,10 +128,12 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
 
   RunResult result;
   result.samples.reserve(static_cast<std::size_t>(std::floor(track.duration / dt + 1e-9)) + 1);
+  loop::FaultLog log(result);
   PlantMeasurement measured;
+  loop::SensorDelivery delivery;
   ControllerInput input;
-  PlantCommand command;
-  TwistEstimator estimator(static_cast<int>(std::lround(settings.twist_window / dt)), dt);
+  PlantCommand command, plant_input;
+  command.qdot.setZero(model.dof());
   const auto wall_start = std::chrono::steady_clock::now();
   double next_progress = 1.0;
 
@@ -117,37 +141,58 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
     const double t = k * dt;
     if (t > track.duration + 1e-9) break;
     plant.measure(*plant_ws, measured);
-    faults.on_measurement(t, measured);
-    const bool pose_ok = measured.world_T_chassis.matrix().allFinite();
-    const bool joints_ok = measured.q.allFinite() && measured.qdot.allFinite();
-    if (pose_ok) estimator.add(measured.world_T_chassis);
-    input.t = t;
-    input.world_T_chassis = measured.world_T_chassis;
-    input.chassis_twist =
-        measured.has_twist && !settings.twist_from_poses ? measured.chassis_twist : estimator.twist();
-    input.q = measured.q;
-    input.qdot = measured.qdot;
-
+    faults.deliver(t, measured, delivery);
+    const loop::MeasurementStatus m = bridge.update(t, delivery, command.qdot, input);
+    log.measurements(m, t, k);
+    double servo_error = 0.0;
+    const int stuck = servos.update(input.q, command.qdot, m.joints_age <= 0.0, servo_error);
     track.cursor.sample(track.path, t, track.sample);
-    if (!replanner.maybe_replan(input, pose_ok && joints_ok, track, controllers, dt, result)) break;
 
-    const loop::TickStatus status = controllers.tick(input, command, result);
-    faults.on_command(t, command);
-    if (status.stop()) {  // the arm and the chassis are at rest this tick, and the run ends here
-      result.status = loop::is_fatal(status.arm) ? status.arm : status.base;
-      result.stop_time = t;
-      result.stop_reason = stop_reason(controllers, status, result.status, t, pose_ok, joints_ok);
+    bool stop = true;  // this tick the arm and the chassis are commanded to rest, and the run ends here
+    if (std::max(m.pose_age, m.joints_age) > settings.measurement_timeout + 1e-9) {
+      stop_run(result, log, Status::kInvalidInput, "measurement_timeout", t, k,
+               fmt::format("no fresh {} for {:.3f} s (measurement_timeout_s {})",
+                           m.joints_age > m.pose_age ? "measurement" : "base pose",
+                           std::max(m.pose_age, m.joints_age), settings.measurement_timeout));
+    } else if (stuck >= 0) {
+      stop_run(result, log, Status::kDiverged, "servo_fault", t, k,
+               fmt::format("joint {} does not follow its command: {:.3f} rad off the commanded travel over "
+                           "{} s for {} s",
+                           stuck + 1, servo_error, settings.servo_window, settings.servo_error_time));
+    } else {
+      if (!m.bridged() &&
+          !replanner.maybe_replan(input, m.pose_ok && m.joints_ok, track, controllers, dt, result)) {
+        log.stop("replan_rejected", t, k, result.stop_reason + "; run stopped");
+        break;
+      }
+      const loop::TickStatus status = controllers.tick(input, command, result);
+      faults.on_command(t, command);
+      stop = status.stop();
+      if (stop && !status.thrown.empty())
+        stop_run(result, log, Status::kInternalError, "controller_exception", t, k,
+                 fmt::format("controller '{}' threw: {}", controllers.stopped_by(status), status.thrown));
+      else if (stop)
+        stop_run(result, log, loop::is_fatal(status.arm) ? status.arm : status.base, "controller_stop", t, k,
+                 stop_reason(controllers, status, m.pose_ok, m.joints_ok));
+    }
+    if (stop) {
+      command.qdot.setZero(model.dof());
+      command.v = command.omega = 0.0;
     }
     plant.state(*plant_ws, state);
-    log_sample(model, state, track.sample, command, t, result);
-    if (status.stop()) break;
+    log_sample(model, state, track.sample, command, t,
+               stop          ? LoopMode::kRest
+               : m.bridged() ? LoopMode::kBridge
+                             : LoopMode::kTrack,
+               log.active(), result);
+    if (stop) break;
 
+    faults.to_plant(t, command, plant_input);
     for (int i = 0; i < substeps; ++i) {
-      const Status step = plant.step(command, *plant_ws);
+      const Status step = plant.step(plant_input, *plant_ws);
       if (step != Status::kOk) {
-        result.status = step;
-        result.stop_time = t;
-        result.stop_reason = fmt::format("the plant returned {} at t = {:.3f} s", to_string(step), t);
+        stop_run(result, log, step, "plant_stop", t, k, fmt::format("the plant returned {}", to_string(step)),
+                 false);
         break;
       }
     }

@@ -22,6 +22,19 @@ void accumulate(ControllerTiming& timing, double seconds) {
   timing.max = std::max(timing.max, seconds);
 }
 
+// A controller's tick with what it throws caught: kInternalError, the first message into `thrown`.
+Status guarded_tick(const Controller& c, const ControllerInput& in, ControllerOutput& out, Workspace& ws,
+                    std::string& thrown) {
+  try {
+    return c.tick(in, out, ws);
+  } catch (const std::exception& e) {
+    if (thrown.empty()) thrown = e.what();
+  } catch (...) {
+    if (thrown.empty()) thrown = "an exception that is not a std::exception";
+  }
+  return Status::kInternalError;
+}
+
 }  // namespace
 
 std::string instance_problem(const Robot& robot, const std::string& name, PluginKind kind,
@@ -81,14 +94,14 @@ TickStatus Controllers::tick(const ControllerInput& input, PlantCommand& command
   TickStatus status;
   command.v = command.omega = 0.0;
   if (base_) {
-    status.base = base_->tick(input, base_out_, *base_ws_);
+    status.base = guarded_tick(*base_, input, base_out_, *base_ws_, status.thrown);
     accumulate(result.base_timing, base_out_.solve_seconds);
     if (!is_fatal(status.base)) {
       command.v = base_out_.v;
       command.omega = base_out_.omega;
     }
   }
-  status.arm = arm_.tick(input, arm_out_, *arm_ws_);
+  status.arm = guarded_tick(arm_, input, arm_out_, *arm_ws_, status.thrown);
   accumulate(result.arm_timing, arm_out_.solve_seconds);
   if (status.arm == Status::kNotConverged) ++result.ik_warnings;
   command.qdot = arm_out_.qdot_command;

@@ -25,9 +25,10 @@ inline bool is_fatal(Status s) {
   return s != Status::kOk && s != Status::kNotConverged;
 }
 
-// The statuses of one tick's controllers.
+// The statuses of one tick's controllers; a controller that threw is kInternalError, with what it threw.
 struct TickStatus {
   Status base = Status::kOk, arm = Status::kOk;
+  std::string thrown;  // what() of the exception, empty when none
   bool stop() const { return is_fatal(base) || is_fatal(arm); }
 };
 
@@ -44,11 +45,16 @@ class Controllers {
   // Ticks both controllers on `input` and merges their outputs into `command`: (v, omega) from the base
   // controller, or from a whole-body arm controller; the joints from the arm controller. A channel whose
   // controller failed is left at rest; a fatal status brings everything to rest. Accumulates the timings
-  // and the IK warnings into `result`.
+  // and the IK warnings into `result`. An exception out of a controller's tick is caught here, at the plugin
+  // boundary: a fatal status.
   TickStatus tick(const ControllerInput& input, PlantCommand& command, RunResult& result);
 
   const std::string& base_name() const { return base_name_; }
   const std::string& arm_name() const { return arm_name_; }
+  // The name of the controller whose fatal status `status` reports.
+  const std::string& stopped_by(const TickStatus& status) const {
+    return is_fatal(status.arm) ? arm_name_ : base_name_;
+  }
 
  private:
   const Controller* base_;  // null: "none"

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "emma/kernel/math/so3.hpp"
+#include "run_collisions.hpp"
 
 namespace emma {
 namespace {
@@ -141,24 +142,18 @@ RunMetrics compute_metrics(const RunResult& run, const ExecutionSettings& settin
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = i + 1; j < p.size(); ++j) m.p_max = std::max(m.p_max, (p[i] - p[j]).norm());
 
-  // FCL on the executed states.
+  // FCL on the executed states: at collision_check_rate, and at every tick a motion bound cannot clear.
   if (validator != nullptr) {
     const int stride = std::max(1, static_cast<int>(std::lround(1.0 / (settings.collision_check_rate * dt))));
-    std::vector<Eigen::Isometry3d> chassis;
-    std::vector<JointVector> q;
-    std::vector<double> t;
-    for (std::size_t i = 0; i < s.size(); i += stride) {
-      chassis.push_back(s[i].chassis);
-      q.push_back(s[i].q);
-      t.push_back(s[i].t);
-    }
-    const PathValidation v = validator->validate_states(chassis, q);
+    const RunValidation checked = validate_every_tick(*validator, s, stride);
+    const PathValidation& v = checked.validation;
     m.validated = true;
+    m.collision_states_checked = checked.states_checked;
     m.collision_free = v.collision_free;
     m.clearances_respected = v.clearances_respected;
     m.min_clearance = v.min_clearance;
     if (v.first_collision >= 0) {
-      m.first_collision_t = t[v.first_collision];
+      m.first_collision_t = s[v.first_collision].t;
       m.first_collision = v.first_collision_reason;
     }
   }

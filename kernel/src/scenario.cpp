@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "emma/kernel/log.hpp"
+#include "scenario_faults.hpp"
 #include "world_parser.hpp"
 #include "yaml_reader.hpp"
 
@@ -144,6 +145,11 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
                 "variants",
                 "sensor_fault",
                 "chassis_stall",
+                "faults",
+                "measurement_timeout_s",
+                "servo_window_s",
+                "servo_error_threshold_rad",
+                "servo_error_time_s",
                 "replan_drift_m",
                 "replan_interval_s"});
   auto e = std::make_shared<ExecutionSettings>();
@@ -231,27 +237,7 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
       e->variants.push_back(std::move(variant));
     }
   }
-  if (f.has("sensor_fault")) {
-    const yaml::Field s = f.child("sensor_fault");
-    s.expect_map();
-    s.check_keys({"signal", "at_s"});
-    const std::string signal = s.child("signal").as_string();
-    if (signal == "base_pose")
-      e->fault.signal = SensorFault::Signal::kBasePose;
-    else if (signal == "joints")
-      e->fault.signal = SensorFault::Signal::kJoints;
-    else
-      s.child("signal").fail("signal must be base_pose or joints");
-    e->fault.at = s.child("at_s").as_double();
-  }
-  if (f.has("chassis_stall")) {
-    const yaml::Field s = f.child("chassis_stall");
-    s.expect_map();
-    s.check_keys({"at_s", "duration_s"});
-    e->stall.at = s.child("at_s").as_double();
-    if (!(e->stall.at >= 0.0)) s.child("at_s").fail("at_s must be >= 0");
-    e->stall.duration = yaml::read_positive(s.child("duration_s"), "duration_s");
-  }
+  parse_faults(f, *e);
   if (f.has("replan_drift_m")) {
     e->replan_drift = f.child("replan_drift_m").as_double();
     if (!(e->replan_drift >= 0.0)) f.child("replan_drift_m").fail("replan_drift_m must be >= 0 (0: never)");

@@ -24,6 +24,8 @@ class TwistEstimator {
     count_ = std::min(count_ + 1, poses_.size());
   }
 
+  void clear() { next_ = count_ = 0; }
+
   Twist twist() const {
     Twist out = Twist::Zero();
     if (count_ < 2) return out;

@@ -108,9 +108,12 @@ TEST(Execution, SensorNanStopsTheArmWithinOneTickAndKeepsTheLog) {
   const std::unique_ptr<Robot> robot = load_robot(scenario);
   ExecutionSettings settings = *scenario.execution;
   const Path reference = swing_reference_path(*robot, settings.swing_reference);
-  for (const SensorFault::Signal signal : {SensorFault::Signal::kBasePose, SensorFault::Signal::kJoints}) {
-    settings.fault.signal = signal;
-    settings.fault.at = 2.0;
+  for (const InjectedFault::Signal signal :
+       {InjectedFault::Signal::kBasePose, InjectedFault::Signal::kJoints}) {
+    InjectedFault fault;
+    fault.signal = signal;
+    fault.at = 2.0;
+    settings.faults = {fault};
     const RunResult run = run_closed_loop(*robot, reference, settings, "f3b", scenario.seed);
     EXPECT_EQ(run.status, Status::kDiverged);
     EXPECT_NEAR(run.stop_time, 2.0, 1.5e-3);  // the first tick that sees the fault
@@ -118,8 +121,9 @@ TEST(Execution, SensorNanStopsTheArmWithinOneTickAndKeepsTheLog) {
     EXPECT_NEAR(run.samples.back().t, run.stop_time, 1e-12);  // logged up to and including that tick
     EXPECT_EQ(run.samples.back().qdot_command.norm(), 0.0);
     EXPECT_EQ(run.samples.back().v_command, 0.0);
-    EXPECT_NE(run.stop_reason.find(signal == SensorFault::Signal::kBasePose ? "base pose" : "joint encoder"),
-              std::string::npos)
+    EXPECT_NE(
+        run.stop_reason.find(signal == InjectedFault::Signal::kBasePose ? "base pose" : "joint encoder"),
+        std::string::npos)
         << run.stop_reason;
     for (const RunSample& s : run.samples) ASSERT_TRUE(s.ee.matrix().allFinite());
   }
@@ -218,7 +222,7 @@ TEST(Execution, ReplanningOnDriftRecoversFromAChassisStall) {
         << "t = " << e.t;
     if (e.accepted) previous = &e.path;
     EXPECT_GT(e.drift, r.settings.replan_drift);
-    EXPECT_GE(e.t, r.settings.stall.at) << "no drift before the stall";
+    EXPECT_GE(e.t, r.settings.faults.at(0).at) << "no drift before the stall";
     // The controllers track the new reference from the replan's tick on, and it starts at the robot.
     while (k < r.run.samples.size() && r.run.samples[k].t < e.t - 1e-9) ++k;
     ASSERT_LT(k, r.run.samples.size());

@@ -40,7 +40,7 @@ struct CollisionReport {
 struct PathValidation {
   bool collision_free = true;
   bool clearances_respected = true;  // every part at least its Table I clearance from the world
-  int first_violation = -1;          // waypoint index of the first collision or clearance shortfall, -1 if none
+  int first_violation = -1;  // waypoint index of the first collision or clearance shortfall, -1 if none
   std::string first_violation_reason;
   int first_collision = -1;  // waypoint index of the first contact, -1 if none (a shortfall is not one)
   std::string first_collision_reason;
@@ -69,6 +69,13 @@ class EMMA_API CollisionValidator {
   // indices reported are theirs.
   PathValidation validate_states(const std::vector<Eigen::Isometry3d>& chassis,
                                  const std::vector<JointVector>& q) const;
+  // check() at each state with each part's distances exact only below `below[part]` (a part farther from
+  // everything reports that bound) and no per-link rows: cheap where the bound is small.
+  std::vector<CollisionReport> check_states(const std::vector<Eigen::Isometry3d>& chassis,
+                                            const std::vector<JointVector>& q,
+                                            const std::array<double, 3>& below) const;
+  const Clearances& clearances() const;
+  const RobotModel& model() const;
 
  private:
   struct Impl;

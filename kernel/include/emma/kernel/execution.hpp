@@ -45,19 +45,25 @@ struct ExecutionVariant {
   SourceLocation where;
 };
 
-// A sensor fault injected on purpose, to show the controllers stop safely.
-struct SensorFault {
-  enum class Signal { kNone, kBasePose, kJoints };
-  Signal signal = Signal::kNone;
-  double at = 0.0;  // s
+// A fault injected on purpose (execution.faults; docs/closed_loop.md, "Faults"), to show what the loop does.
+struct InjectedFault {
+  enum class Kind {
+    kSensorNan,         // a NaN in the base pose or the first encoder from `at` on
+    kChassisStall,      // the chassis drive held at rest over [at, at + duration): blocked tracks, a pause
+    kMocapDropout,      // no base pose from motion capture over [at, at + duration)
+    kMeasurementBurst,  // every measurement of [at, at + duration) held back, then delivered at once
+    kServoStuck,        // arm joint `joint` stops following its command from `at` on
+  };
+  enum class Signal { kBasePose, kJoints };
+  Kind kind = Kind::kSensorNan;
+  double at = 0.0;                    // s
+  double duration = 0.0;              // s; stall, dropout and burst only
+  Signal signal = Signal::kBasePose;  // sensor NaN only
+  int joint = 0;                      // servo only, 0-based
+  SourceLocation where;
 };
 
-// A disturbance injected on purpose, to make the chassis drift from its reference: its drive is held at
-// rest (tracks blocked, an operator's pause) over [at, at + duration) while the arm controller runs on.
-struct ChassisStall {
-  double at = -1.0;       // s; < 0: none
-  double duration = 0.0;  // s
-};
+EMMA_API const char* fault_kind_name(InjectedFault::Kind kind);
 
 struct ExecutionSettings {
   std::string plant = "plant";  // Plant instance of the manifest
@@ -78,14 +84,29 @@ struct ExecutionSettings {
   bool swing = false;                   // reference: swing (below) instead of the planned path
   SwingReference swing_reference;
   std::vector<ExecutionVariant> variants;  // empty: one run with arm_controller
-  SensorFault fault;
-  ChassisStall stall;
+  std::vector<InjectedFault> faults;
+  // What the loop does about a measurement that does not come (docs/closed_loop.md, "Faults"): it bridges the
+  // gap (the base pose carried on with the measured twist, the joints with the command) up to this age, and
+  // then stops.
+  double measurement_timeout = 0.5;  // s
+  // A servo fault is a joint whose travel over servo_window differs from its command's by more than
+  // servo_error_threshold and is less than half of it, for servo_error_time in a row.
+  double servo_window = 0.2;            // s
+  double servo_error_threshold = 0.02;  // rad
+  double servo_error_time = 0.25;       // s
   // Replanning mid-run (Planner::replan, the warm start): when the measured chassis is farther than
   // replan_drift from the reference's base position, at most once per replan_interval, while the reference
   // has not ended. 0: never. Runs without a task (the swing) never replan.
   double replan_drift = 0.0;                                 // m
   double replan_interval = 1.0;                              // s
   SourceLocation where, plant_where, base_where, arm_where;  // of the section and of the instance names
+};
+
+// What the loop did at a tick.
+enum class LoopMode : std::uint8_t {
+  kTrack,   // measured, controllers ticked
+  kBridge,  // a measurement is missing or late: its last value carried on, controllers ticked
+  kRest,    // arm and chassis commanded to rest: the run stops here
 };
 
 // One control tick of a run, as logged.
@@ -98,6 +119,18 @@ struct RunSample {
   JointVector qdot_command;
   double v_command = 0.0, omega_command = 0.0;
   bool fixed = false;  // the reference is in a fixed-pose window (Eq. 13)
+  LoopMode mode = LoopMode::kTrack;
+  int fault = -1;  // index into RunResult::faults of the fault the loop is handling at this tick, -1 none
+};
+
+// A fault as the loop saw it: what it detected, when, and what it did about it.
+struct FaultEvent {
+  std::string kind;     // stale_base_pose, stale_measurements, measurement_timeout, servo_fault,
+                        // controller_exception, controller_stop
+  double t = 0.0;       // s, the tick it was detected
+  long tick = 0;        // that tick's index
+  double end_t = -1.0;  // s, the tick measurements were fresh again; -1: not over when the run ended
+  std::string action;   // what the loop did
 };
 
 struct ControllerTiming {
@@ -125,6 +158,7 @@ struct RunResult {
   long ik_warnings = 0;         // arm ticks that kept the last q_des (kNotConverged)
   ControllerTiming base_timing, arm_timing;
   std::vector<ReplanEvent> replans;
+  std::vector<FaultEvent> faults;
   double wall_seconds = 0.0;
 };
 

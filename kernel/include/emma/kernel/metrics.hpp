@@ -39,8 +39,10 @@ struct RunMetrics {
   double orientation_error_mean = 0.0, orientation_error_max = 0.0;                      // rad
   // Over the ticks whose reference lies in a fixed-pose window (Eq. 13); -1 when there are none.
   double fixed_position_error_max = -1.0, fixed_orientation_error_max = -1.0;
-  // FCL on the executed states at collision_check_rate.
+  // FCL on the executed states, every control tick (collision_check_rate, then where a motion bound cannot
+  // clear the ticks between).
   bool validated = false;
+  long collision_states_checked = 0;  // FCL checks it took
   bool collision_free = true;
   bool clearances_respected = true;
   double first_collision_t = -1.0;
