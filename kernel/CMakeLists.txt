@@ -7,6 +7,9 @@ add_library(emma_kernel SHARED
   src/collision_world.cpp
   src/execution.cpp
   src/execution_channels.cpp
+  src/execution_fault_log.cpp
+  src/execution_measurement.cpp
+  src/execution_servo_watch.cpp
   src/execution_faults.cpp
   src/execution_references.cpp
   src/execution_replan.cpp
@@ -20,9 +23,11 @@ add_library(emma_kernel SHARED
   src/path_timing.cpp
   src/plan_checks.cpp
   src/plugin_loader.cpp
+  src/run_collisions.cpp
   src/robot.cpp
   src/run_limits.cpp
   src/scenario.cpp
+  src/scenario_faults.cpp
   src/suite.cpp
   src/world_parser.cpp
   src/yaml_reader.cpp)

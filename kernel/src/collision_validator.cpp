@@ -30,6 +30,7 @@ namespace {
 
 using Object = fcl::CollisionObjectd;
 using collision_detail::Obstacle;
+using collision_detail::occupancy_octree;
 using collision_detail::RobotShape;
 using collision_detail::occupancy_octree;
 using collision_detail::to_fcl;
@@ -251,6 +252,26 @@ void CollisionValidator::Impl::check(const Eigen::Isometry3d& world_T_chassis, c
       lc.nearest_obstacle = dq.nearest != nullptr ? obstacle_name(dq.nearest) : "";
     }
   }
+}
+
+std::vector<CollisionReport> CollisionValidator::check_states(const std::vector<Eigen::Isometry3d>& chassis,
+                                                              const std::vector<JointVector>& q,
+                                                              const std::array<double, 3>& below) const {
+  std::vector<CollisionReport> reports(chassis.size());
+  constexpr int kStretch = 32;
+  parallel_chunks(static_cast<int>(chassis.size()), kStretch, [&](int begin, int end) {
+    Impl::Scratch scratch = impl_->make_scratch();
+    for (int i = begin; i < end; ++i) impl_->check(chassis[i], q[i], below, false, scratch, reports[i]);
+  });
+  return reports;
+}
+
+const Clearances& CollisionValidator::clearances() const {
+  return impl_->clearances;
+}
+
+const RobotModel& CollisionValidator::model() const {
+  return impl_->model;
 }
 
 PathValidation CollisionValidator::validate(const Path& path) const {
