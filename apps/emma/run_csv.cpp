@@ -9,6 +9,12 @@
 #include "emma/sdk/errors.hpp"
 
 namespace emma::cli {
+namespace {
+
+// trajectory.csv's text columns (the loop's mode and the fault in force): kept as NaN, not parsed.
+bool is_text_column(const std::string& name) { return name == "loop" || name == "fault"; }
+
+}  // namespace
 
 int CsvTable::column(const std::string& name) const {
   const auto it = std::find(columns.begin(), columns.end(), name);
@@ -36,12 +42,19 @@ CsvTable read_csv(const std::string& file) {
       char* end = nullptr;
       const double v = std::strtod(cell.c_str(), &end);
       const int column = static_cast<int>(row.size());
+      if (column < static_cast<int>(t.columns.size()) && is_text_column(t.columns[column])) {
+        row.push_back(std::nan(""));
+        continue;
+      }
       if (end == cell.c_str() || *end != '\0' || !std::isfinite(v))
         throw ConfigError({file, line_number, column + 1},
                           column < static_cast<int>(t.columns.size()) ? t.columns[column] : "",
                           "not a finite number: '" + cell + "'");
       row.push_back(v);
     }
+    // An empty last cell (no fault in force) leaves no field after the last comma.
+    if (line.back() == ',' && row.size() + 1 == t.columns.size() && is_text_column(t.columns.back()))
+      row.push_back(std::nan(""));
     if (row.size() != t.columns.size())
       throw ConfigError(
           {file, line_number, 0}, "",
