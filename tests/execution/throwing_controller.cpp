@@ -5,14 +5,14 @@
 #include <string>
 
 #include "emma/controller.hpp"
+#include "emma/param_spec.hpp"
 #include "emma/plugin_export.hpp"
 
 namespace {
 
 const emma::ParamSpec kParams[] = {
-    {"inner", emma::ParamType::kString, "f3b", -HUGE_VAL, HUGE_VAL, 0, nullptr, "",
-     "controller it forwards to"},
-    {"throw_at_s", emma::ParamType::kDouble, "1.0", 0.0, HUGE_VAL, 0, nullptr, "s", "first tick that throws"},
+    emma::string_param("inner", "f3b", "controller it forwards to"),
+    emma::real_param("throw_at_s", "1.0", "s", "first tick that throws").at_least(0.0),
 };
 
 class ThrowingController final : public emma::Controller {
@@ -42,8 +42,8 @@ class ThrowingController final : public emma::Controller {
 };
 
 const emma::PluginDescriptor kPlugins[] = {
-    emma::describe<ThrowingController>(emma::PluginKind::kController, "throwing_controller",
-                                       "test: forwards to a controller, then throws", kParams)};
+    emma::describe<ThrowingController>("throwing_controller", "test: forwards to a controller, then throws",
+                                       kParams)};
 
 }  // namespace
 
