@@ -78,24 +78,49 @@ TEST(RunCollisions, AGrazeBetweenTwoCheckedTicksIsACollision) {
   EXPECT_FALSE(m.success);
 }
 
-// A robot that stands still cannot come nearer anything between two checks: only the checked ticks cost FCL.
+// The EE's clearance at the tick-25 pose with the post `offset` beyond the EE along `outward`.
+double ee_clearance(const Sweep& s, double offset) {
+  const World world = post_at(s.ee_halfway + offset * s.outward);
+  const CollisionValidator validator(s.robot->model(), world, s.robot->manifest().clearances);
+  const RunSample& x = s.run.samples[25];
+  return validator.check(x.chassis, x.q).part_clearance[static_cast<int>(BodyPart::kEndEffector)];
+}
+
+// A robot that stands still cannot come nearer anything between two checks: only the checked ticks cost FCL,
+// even with the post just beyond the EE's Table I clearance, where any motion bound above zero would send
+// the ticks between to FCL.
 TEST(RunCollisions, ARobotStandingStillIsCheckedOnlyAtTheSampledTicks) {
   Sweep s = sweep();
   for (RunSample& x : s.run.samples) x.q = s.run.samples[25].q;
-  const World world = post_at(s.ee_halfway + 0.15 * s.outward);
+  // The gripper points along `outward`: its clearance grows as the post moves out. Put it 1 cm beyond.
+  const double required = s.robot->manifest().clearances.end_effector, far = 0.3;
+  const double offset = far + required + 0.01 - ee_clearance(s, far);
+  const double clearance = ee_clearance(s, offset);
+  ASSERT_GT(clearance, required) << "the post must stand outside the EE's clearance";
+  ASSERT_LT(clearance, required + 0.02) << "the post must stand near the EE";
+  const World world = post_at(s.ee_halfway + offset * s.outward);
   const CollisionValidator validator(s.robot->model(), world, s.robot->manifest().clearances);
   ExecutionSettings settings;
   settings.collision_check_rate = 20.0;
   const RunMetrics m = compute_metrics(s.run, settings, &validator);
   EXPECT_TRUE(m.collision_free);
+  EXPECT_TRUE(m.clearances_respected);
+  EXPECT_NEAR(m.min_clearance[static_cast<int>(BodyPart::kEndEffector)], clearance, 1e-9);
   EXPECT_EQ(m.collision_states_checked, 2 * 3);  // ticks 0, 50 and 100, exactly and then bounded
 }
 
-// Near an obstacle the ticks between the checks are checked themselves: the minimum is every tick's.
+// Near an obstacle the ticks between the checks are checked themselves: the minimum is every tick's. The
+// post stands outside the EE's clearance at the checked ticks and inside it at tick 25, between them.
 TEST(RunCollisions, TheMinimumClearanceIsEveryTicksMinimum) {
   const Sweep s = sweep();
-  const World world = post_at(s.ee_halfway + 0.15 * s.outward);  // beside the EE's arc, outside
+  const World world = post_at(s.ee_halfway + 0.2 * s.outward);  // beside the EE's arc, outside
   const CollisionValidator validator(s.robot->model(), world, s.robot->manifest().clearances);
+  const double required = s.robot->manifest().clearances.end_effector;
+  for (const int k : {0, 50, 100})
+    ASSERT_GT(validator.check(s.run.samples[k].chassis, s.run.samples[k].q)
+                  .part_clearance[static_cast<int>(BodyPart::kEndEffector)],
+              required)
+        << "tick " << k;
   ExecutionSettings settings;
   settings.collision_check_rate = 20.0;
   const RunMetrics m = compute_metrics(s.run, settings, &validator);
@@ -106,6 +131,9 @@ TEST(RunCollisions, TheMinimumClearanceIsEveryTicksMinimum) {
     for (int p = 0; p < 3; ++p) every_tick[p] = std::min(every_tick[p], r.part_clearance[p]);
   }
   for (int p = 0; p < 3; ++p) EXPECT_NEAR(m.min_clearance[p], every_tick[p], 1e-9) << p;
+  EXPECT_LT(every_tick[static_cast<int>(BodyPart::kEndEffector)], required);
+  EXPECT_FALSE(m.clearances_respected);
+  EXPECT_TRUE(m.collision_free);
 }
 
 }  // namespace run_collisions_test
