@@ -32,113 +32,25 @@
 #include <chrono>
 #include <cmath>
 
-#include "chain_qp.hpp"
+#include "base_mpc_workspace.hpp"
 #include "emma/controller.hpp"
-#include "emma/param_spec.hpp"
 #include "emma/plugin_common/solve_schedule.hpp"
 #include "emma/plugin_export.hpp"
-#include "emma/sdk/reference.hpp"
+#include "emma/sdk/robot_model.hpp"
 #include "prediction_model.hpp"
-#include "slip_estimator.hpp"
 
 namespace emma {
 namespace {
 
-constexpr int kMaxHorizon = 50;
-constexpr int kMaxInputs = 2 * kMaxHorizon;
-
-const char* const kLagStateChoices[] = {"command", "twist", nullptr};
-
-const ParamSpec kParams[] = {
-    int_param("horizon", "20", "steps", "prediction horizon N").range(1, kMaxHorizon),
-    real_param("dt", "0.1", "s", "prediction step; the horizon spans N dt").range(1e-3, 1.0),
-    real_param("rate_hz", "50", "Hz", "re-solve rate; ticks in between step through the last solution")
-        .range(0.1, 1e4),
-    real_param("v_max", "0.6", "m/s", "hardware limit |v|").range(1e-3, 10.0),
-    real_param("omega_max", "0.8", "rad/s", "hardware limit |omega|").range(1e-3, 10.0),
-    real_param("linear_acceleration_max", "0.5", "m/s^2", "largest change rate of the commanded v")
-        .at_least(1e-3),
-    real_param("angular_acceleration_max", "1.0", "rad/s^2", "largest change rate of the commanded omega")
-        .at_least(1e-3),
-    real_param(
-        "velocity_time_constant", "0.25", "s",
-        "first-order lag of the chassis forward speed to its command in the prediction model; 0 = none")
-        .range(0.0, 10.0),
-    real_param("yaw_rate_time_constant", "0.3", "s",
-               "first-order lag of the chassis yaw rate to its command in the prediction model; 0 = none")
-        .range(0.0, 10.0),
-    string_param("lag_state", "command",
-                 "where the lag states start each solve: the model's response to the commands sent, or the "
-                 "measured twist")
-        .choices(kLagStateChoices),
-    real_param("slip_adaptation_time", "3.0", "s",
-               "forgetting time of the online estimate of the ground's speed and yaw-rate gains (track slip, "
-               "ICR skid); 0 = gains fixed at 1")
-        .range(0.0, 1000.0),
-    real_param("weight_along_track", "20", "1/m^2", "position error along the reference heading, per step")
-        .at_least(0.0),
-    real_param("weight_cross_track", "200", "1/m^2", "position error across the reference heading, per step")
-        .at_least(0.0),
-    real_param("weight_heading", "20", "1/rad^2", "heading error, per step").at_least(0.0),
-    real_param("terminal_factor", "10", "", "multiplies the tracking weights at the horizon's last step")
-        .at_least(0.0),
-    real_param(
-        "weight_v", "1", "s^2/m^2",
-        "command v away from the reference command (the path's forward speed led by the lag), per step")
-        .at_least(1e-9),
-    real_param("weight_omega", "1", "s^2/rad^2",
-               "command omega away from the reference command (the path's yaw rate led by the lag), per step")
-        .at_least(1e-9),
-    real_param("weight_dv", "10", "s^2/m^2",
-               "change of the commanded v between steps, beyond the reference command's")
-        .at_least(0.0),
-    real_param("weight_domega", "5", "s^2/rad^2",
-               "change of the commanded omega between steps, beyond the reference command's")
-        .at_least(0.0),
-    int_param("max_qp_iterations", "200", "",
-              "active-set iteration budget per solve (kNotConverged when reached)")
-        .range(1, 100000),
-};
-
-using Qp = base_mpc::ChainQp<kMaxInputs>;
-
-using Sensitivity = Eigen::Matrix<double, 5, Eigen::Dynamic, Eigen::ColMajor, 5, kMaxInputs>;
-using Rows3 = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxInputs>;
-
-struct MpcWorkspace final : Workspace {
-  PathView reference;
-  bool has_reference = false;
-  ReferenceCursor cursor_now;  // at the tick's time: the horizon's cursor starts from it
-  ReferenceCursor cursor;
-  ReferenceSample sample;
-
-  bool has_solution = false;
-  double solve_time = 0.0;    // s, input.t of the last solve
-  double u[kMaxInputs] = {};  // the last solution [v0, omega0, v1, omega1, ...]
-  std::int8_t bound_side[kMaxInputs] = {}, rate_side[kMaxInputs] = {};  // its active set
-  bool has_command = false;     // false until the first command after reset
-  double last_command[2] = {};  // v, omega
-  double lag_state[2] = {};     // the model's v_actual, omega_actual at lag_time, driven by the commands sent
-  double lag_time = 0.0;
-  base_mpc::SlipEstimator slip;  // the hull's actual over commanded speed and yaw rate
-
-  Pose2 reference_pose[kMaxHorizon + 1];          // at the start of step k = 0..N (k = N: the horizon's end)
-  Pose2 grid_pose[kMaxHorizon + 5];               // index j + 2: at t + j dt, j = -2..N+2
-  double grid_velocity[kMaxHorizon + 4][2] = {};  // index j + 2: over [t + j dt, t + (j + 1) dt]
-  double reference_command[kMaxHorizon + 1][2] = {};  // index k + 1: for step k = -1..N-1
-  Sensitivity s, s_next;
-  Rows3 rows;
-  Qp qp;
-};
-
-bool finite(const ControllerInput& in) {
-  return std::isfinite(in.t) && in.world_T_chassis.matrix().allFinite() && in.chassis_twist.allFinite();
-}
+using base_mpc::kMaxInputs;
+using base_mpc::MpcWorkspace;
+using Qp = base_mpc::Qp;
 
 class BaseMpc final : public Controller {
  public:
   explicit BaseMpc(const PluginContext& c)
-      : horizon_(static_cast<int>(c.parameters().get_int("horizon"))),
+      : dof_(c.robot() != nullptr ? c.robot()->dof() : -1),
+        horizon_(static_cast<int>(c.parameters().get_int("horizon"))),
         dt_(c.parameters().get_double("dt")),
         period_(1.0 / c.parameters().get_double("rate_hz")),
         v_max_(c.parameters().get_double("v_max")),
@@ -193,7 +105,10 @@ class BaseMpc final : public Controller {
     auto& ws = static_cast<MpcWorkspace&>(workspace);
     output.channels = kChannelBase;
     output.solve_seconds = 0.0;
-    if (!ws.has_reference || !finite(input)) {
+    // The sensor guard of every controller (emma/controller.hpp), the encoders included: the chassis MPC
+    // reads none of them, but a NaN joint reading means the robot's state is unknown.
+    const int dof = dof_ >= 0 ? dof_ : static_cast<int>(input.q.size());
+    if (!ws.has_reference || !input_is_finite(input, dof)) {
       // Stop, and plan afresh from the measured state once the input is sane again.
       output.v = output.omega = 0.0;
       ws.has_solution = false;
@@ -434,6 +349,7 @@ class BaseMpc final : public Controller {
     return result == Qp::Result::kOptimal ? Status::kOk : Status::kNotConverged;
   }
 
+  int dof_;  // the manifest's arm, or -1 without a robot: the encoders' size is not checked
   int horizon_;
   double dt_;
   double period_;
@@ -459,7 +375,7 @@ class BaseMpc final : public Controller {
 const PluginDescriptor kPlugins[] = {describe<BaseMpc>(
     "base_mpc",
     "MPC on the unicycle model with velocity lag: tracks the planned base path within v_max / omega_max",
-    kParams)};
+    base_mpc::kParams)};
 
 }  // namespace
 }  // namespace emma

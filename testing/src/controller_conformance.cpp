@@ -134,7 +134,7 @@ int dof_of(const Bench& b) { return b.loaded.instance ? b.loaded.robot->model().
 }
 
 // After ten good ticks, a NaN in each sensor in turn: a status other than kOk and a finite command. The arm's
-// encoders count for a controller that drives the arm; a base controller may ignore them.
+// encoders count for a base controller too (emma/controller.hpp: every controller guards every sensor).
 ::testing::AssertionResult nan_input_is_an_error(const ConformanceCase& c) {
   Bench b(c);
   const auto ran = run(c, b, 10, nullptr, [](int, Status, const ControllerOutput&) {
@@ -144,7 +144,6 @@ int dof_of(const Bench& b) { return b.loaded.instance ? b.loaded.robot->model().
   const char* names[] = {"t", "q", "qdot", "chassis pose", "chassis twist"};
   const Loop loop(b);
   for (int sensor = 0; sensor < 5; ++sensor) {
-    if ((sensor == 1 || sensor == 2) && !(b.controller().channels() & kChannelArm)) continue;
     ControllerInput in = loop.input(10 * c.tick);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     if (sensor == 0) in.t = nan;

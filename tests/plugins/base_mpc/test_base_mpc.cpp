@@ -64,6 +64,7 @@ struct Chassis {
     in.t = t;
     in.world_T_chassis = to_isometry(pose);
     in.chassis_twist << v * std::cos(pose.yaw), v * std::sin(pose.yaw), 0.0, 0.0, 0.0, omega;
+    in.q = in.qdot = JointVector::Zero(6);  // the UR5e's encoders: checked by the MPC, not read
     return in;
   }
 };
