@@ -114,6 +114,7 @@ void run_run(const RunOptions& o) {
     }
     ExecutionSettings run_settings = settings;
     run_settings.base_controller = variant.base_controller;
+    if (variant.faults) run_settings.faults = *variant.faults;
     const std::string label = variant.name.empty() ? scenario.name : variant.name;
     // Progress on a terminal only (a log file would fill with carriage returns).
     const bool tty = isatty(STDERR_FILENO) != 0;

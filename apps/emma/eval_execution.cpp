@@ -128,6 +128,7 @@ void run_group(const std::vector<Prepared>& prepared, const std::vector<SuiteRun
       const std::unique_ptr<Robot> robot = load_robot(s);
       in.robot = robot.get();
       in.settings.base_controller = variant.base_controller;
+      in.settings.faults = variant.faults ? *variant.faults : p.settings.faults;
       in.arm = variant.arm_controller;
       in.variant = variant.name;
       out[i] = run_one(p, r, in, dir, format, progress, worker);

@@ -114,8 +114,9 @@ Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionS
                    {"replan_interval_s", e.replan_interval},
                    {"measurement_timeout_s", e.measurement_timeout},
                    {"servo_window_s", e.servo_window},
-                   {"servo_error_threshold_rad", e.servo_error_threshold},
-                   {"servo_error_time_s", e.servo_error_time}};
+                   {"servo_command_rad", e.servo_command},
+                   {"servo_still_rad", e.servo_still},
+                   {"servo_still_time_s", e.servo_still_time}};
   j["success"] = m.success;
   j["failures"] = m.failures;
   j["run"] = {
@@ -133,8 +134,16 @@ Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionS
                        {"reason", r.reason}});
   j["replans"] = replans;
   Json injected = Json::array();
-  for (const InjectedFault& f : e.faults)
-    injected.push_back({{"kind", fault_kind_name(f.kind)}, {"at_s", f.at}, {"duration_s", f.duration}});
+  using Kind = InjectedFault::Kind;
+  for (const InjectedFault& f : e.faults) {
+    Json entry = {{"kind", fault_kind_name(f.kind)}, {"at_s", f.at}};
+    if (f.kind == Kind::kChassisStall || f.kind == Kind::kMocapDropout || f.kind == Kind::kMeasurementBurst)
+      entry["duration_s"] = f.duration;
+    if (f.kind == Kind::kSensorNan)
+      entry["signal"] = f.signal == InjectedFault::Signal::kJoints ? "joints" : "base_pose";
+    if (f.kind == Kind::kServoStuck) entry["joint"] = f.joint + 1;
+    injected.push_back(entry);
+  }
   Json faults = Json::array();
   for (const FaultEvent& f : run.faults)
     faults.push_back({{"kind", f.kind},
@@ -142,7 +151,13 @@ Json metrics_json(const Scenario& scenario, std::uint64_t seed, const ExecutionS
                       {"detected_tick", f.tick},
                       {"end_t_s", f.end_t < 0.0 ? Json(nullptr) : Json(f.end_t)},
                       {"action", f.action}});
-  j["faults"] = {{"injected", injected}, {"detected", faults}};
+  const ServoStill& still = run.servo_still;
+  j["faults"] = {{"injected", injected},
+                 {"detected", faults},
+                 {"servo_watch",
+                  {{"longest_still_s", still.seconds},
+                   {"joint", still.joint >= 0 ? Json(still.joint + 1) : Json(nullptr)},
+                   {"t_s", still.joint >= 0 ? Json(still.t) : Json(nullptr)}}}};
   j["timing_s"] = {{"base_solve_mean", run.base_timing.mean},
                    {"base_solve_max", run.base_timing.max},
                    {"base_solves", run.base_timing.ticks},

@@ -84,12 +84,16 @@ void check_execution(const ExecutionSettings& settings, const Robot& robot) {
   };
   check_chassis(settings.arm_controller, settings.base_controller, settings.arm_where,
                 "execution.arm_controller");
-  for (std::size_t k = 0; k < settings.faults.size(); ++k) {
-    const InjectedFault& f = settings.faults[k];
-    if (f.kind == InjectedFault::Kind::kServoStuck && f.joint >= robot.model().dof())
-      throw ConfigError(f.where, fmt::format("execution.faults[{}].joint", k),
-                        fmt::format("joint {} is not one of the arm's {} joints", f.joint + 1, robot.model().dof()));
-  }
+  const auto check_faults = [&](const std::vector<InjectedFault>& faults, const std::string& field) {
+    for (std::size_t k = 0; k < faults.size(); ++k) {
+      const InjectedFault& f = faults[k];
+      if (f.kind == InjectedFault::Kind::kServoStuck && f.joint >= robot.model().dof())
+        throw ConfigError(
+            f.where, fmt::format("{}[{}].joint", field, k),
+            fmt::format("joint {} is not one of the arm's {} joints", f.joint + 1, robot.model().dof()));
+    }
+  };
+  check_faults(settings.faults, "execution.faults");
   for (std::size_t k = 0; k < settings.variants.size(); ++k) {
     const ExecutionVariant& v = settings.variants[k];
     if (v.base_controller != "none")
@@ -98,6 +102,7 @@ void check_execution(const ExecutionSettings& settings, const Robot& robot) {
     check(v.arm_controller, PluginKind::kController, kChannelArm, v.where,
           fmt::format("execution.variants[{}].arm_controller", k));
     check_chassis(v.arm_controller, v.base_controller, v.where, fmt::format("execution.variants[{}]", k));
+    if (v.faults) check_faults(*v.faults, fmt::format("execution.variants[{}].faults", k));
   }
 }
 
@@ -116,7 +121,7 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
   loop::Replanner replanner(replanning, settings, model);
   loop::InjectedFaults faults(settings, dt, model.dof());
   loop::MeasurementBridge bridge(settings, dt);
-  loop::ServoWatch servos(settings, dt, model.dof());
+  loop::ServoWatch servos(settings, model, dt);
 
   const std::unique_ptr<Workspace> plant_ws = plant.make_workspace(seed);
   PlantState state;
@@ -144,8 +149,8 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
     faults.deliver(t, measured, delivery);
     const loop::MeasurementStatus m = bridge.update(t, delivery, command.qdot, input);
     log.measurements(m, t, k);
-    double servo_error = 0.0;
-    const int stuck = servos.update(input.q, command.qdot, m.joints_age <= 0.0, servo_error);
+    double servo_commanded = 0.0;
+    const int stuck = servos.update(t, input.q, command.qdot, m.joints_age <= 0.0, servo_commanded);
     track.cursor.sample(track.path, t, track.sample);
 
     bool stop = true;  // this tick the arm and the chassis are commanded to rest, and the run ends here
@@ -155,10 +160,12 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
                            m.joints_age > m.pose_age ? "measurement" : "base pose",
                            std::max(m.pose_age, m.joints_age), settings.measurement_timeout));
     } else if (stuck >= 0) {
-      stop_run(result, log, Status::kDiverged, "servo_fault", t, k,
-               fmt::format("joint {} does not follow its command: {:.3f} rad off the commanded travel over "
-                           "{} s for {} s",
-                           stuck + 1, servo_error, settings.servo_window, settings.servo_error_time));
+      stop_run(
+          result, log, Status::kDiverged, "servo_fault", t, k,
+          fmt::format("joint {} does not follow its command: it stood (spread below {} rad) for {} s while "
+                      "commanded {:.3f} rad over {} s",
+                      stuck + 1, settings.servo_still, settings.servo_still_time, servo_commanded,
+                      settings.servo_window));
     } else {
       if (!m.bridged() &&
           !replanner.maybe_replan(input, m.pose_ok && m.joints_ok, track, controllers, dt, result)) {
@@ -202,6 +209,7 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
       next_progress += 1.0;
     }
   }
+  result.servo_still = servos.longest();
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

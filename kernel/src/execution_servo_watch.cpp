@@ -5,46 +5,65 @@
 
 namespace emma::loop {
 
-ServoWatch::ServoWatch(const ExecutionSettings& settings, double dt, int dof)
+ServoWatch::ServoWatch(const ExecutionSettings& settings, const RobotModel& model, double dt)
     : dt_(dt),
-      threshold_(settings.servo_error_threshold),
+      command_threshold_(settings.servo_command),
+      still_threshold_(settings.servo_still),
       window_(std::max(1, static_cast<int>(std::lround(settings.servo_window / dt)))),
-      patience_(std::max(1, static_cast<int>(std::lround(settings.servo_error_time / dt)))),
-      q_(static_cast<std::size_t>(window_ + 1), JointVector::Zero(dof)),
-      commanded_(static_cast<std::size_t>(window_ + 1), JointVector::Zero(dof)),
-      commanded_sum_(JointVector::Zero(dof)),
-      above_(static_cast<std::size_t>(dof), 0) {}
+      patience_(std::max(1, static_cast<int>(std::lround(settings.servo_still_time / dt)))),
+      lower_(model.lower_limits()),
+      upper_(model.upper_limits()),
+      speed_limit_(model.velocity_limits()),
+      q_(static_cast<std::size_t>(window_ + 1), JointVector::Zero(model.dof())),
+      step_(static_cast<std::size_t>(window_ + 1), JointVector::Zero(model.dof())),
+      commanded_sum_(JointVector::Zero(model.dof())),
+      still_(static_cast<std::size_t>(model.dof()), 0) {
+  for (int j = 0; j < speed_limit_.size(); ++j)  // 0: the URDF gives none
+    if (!(speed_limit_[j] > 0.0)) speed_limit_[j] = HUGE_VAL;
+}
 
-int ServoWatch::update(const JointVector& q, const JointVector& last_command, bool fresh, double& error) {
+int ServoWatch::update(double t, const JointVector& q, const JointVector& last_command, bool fresh,
+                       double& commanded) {
   if (!fresh || !q.allFinite() || !last_command.allFinite()) {
     clear();
     return -1;
   }
-  const int size = window_ + 1;
+  const int size = window_ + 1, dof = static_cast<int>(q.size());
   if (count_ == 0) {
-    commanded_sum_.setZero(q.size());
-    std::fill(above_.begin(), above_.end(), 0);
+    commanded_sum_.setZero();
+    std::fill(still_.begin(), still_.end(), 0);
   }
-  // commanded_[i] moved the joints from q_[i - 1] to q_[i]; the window holds window_ such steps, so the
-  // step into the entry that becomes the oldest leaves it.
-  if (count_ == size) commanded_sum_ -= commanded_[(next_ + 1) % size] * dt_;
+  // The step the last command asked of each joint from the previous reading: what the servo can do (its
+  // speed limit; nothing beyond a position limit the joint stands at).
+  const JointVector& previous = q_[(next_ + size - 1) % size];
+  JointVector& step = step_[next_];
+  for (int j = 0; j < dof; ++j) {
+    double v = std::clamp(last_command[j], -speed_limit_[j], speed_limit_[j]);
+    if ((v > 0.0 && previous[j] >= upper_[j] - still_threshold_) ||
+        (v < 0.0 && previous[j] <= lower_[j] + still_threshold_))
+      v = 0.0;
+    step[j] = count_ > 0 ? v * dt_ : 0.0;
+  }
+  // The window holds window_ steps: the one into the entry that becomes the oldest leaves it.
+  if (count_ == size) commanded_sum_ -= step_[(next_ + 1) % size];
+  commanded_sum_ += step;
   q_[next_] = q;
-  commanded_[next_] = last_command;
-  if (count_ > 0) commanded_sum_ += last_command * dt_;
   next_ = (next_ + 1) % size;
   count_ = std::min(count_ + 1, size);
   if (count_ < size) return -1;
-  const JointVector& start = q_[next_ % size];  // the oldest now
   int failed = -1;
-  for (int j = 0; j < q.size(); ++j) {
-    // Not following: off by the threshold, and less than half the commanded travel made (a healthy joint
-    // lags a fast command, and its speed shaping a sharp one, but makes most of the way).
-    const double travel = q[j] - start[j], e = commanded_sum_[j] - travel;
-    const bool lost = std::abs(e) > threshold_ && std::abs(travel) < 0.5 * std::abs(commanded_sum_[j]);
-    above_[j] = lost ? above_[j] + 1 : 0;
-    if (above_[j] >= patience_ && failed < 0) {
+  for (int j = 0; j < dof; ++j) {
+    double low = q[j], high = q[j];
+    for (const JointVector& reading : q_) {
+      low = std::min(low, reading[j]);
+      high = std::max(high, reading[j]);
+    }
+    const bool standing = std::abs(commanded_sum_[j]) > command_threshold_ && high - low < still_threshold_;
+    still_[j] = standing ? still_[j] + 1 : 0;
+    if (still_[j] * dt_ > longest_.seconds) longest_ = {still_[j] * dt_, j, t};
+    if (still_[j] >= patience_ && failed < 0) {
       failed = j;
-      error = e;
+      commanded = commanded_sum_[j];
     }
   }
   return failed;

@@ -151,8 +151,9 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
                 "faults",
                 "measurement_timeout_s",
                 "servo_window_s",
-                "servo_error_threshold_rad",
-                "servo_error_time_s",
+                "servo_command_rad",
+                "servo_still_rad",
+                "servo_still_time_s",
                 "replan_drift_m",
                 "replan_interval_s"});
   auto e = std::make_shared<ExecutionSettings>();
@@ -218,7 +219,7 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
     for (std::size_t k = 0; k < list.node.size(); ++k) {
       const yaml::Field v = list.element(k);
       v.expect_map();
-      v.check_keys({"name", "arm_controller", "base_controller", "params"});
+      v.check_keys({"name", "arm_controller", "base_controller", "params", "faults"});
       ExecutionVariant variant;
       variant.where = v.has("arm_controller") ? v.child("arm_controller").where() : v.where();
       variant.name = v.child("name").as_string();
@@ -235,6 +236,7 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
           variant.overrides.push_back(RawParameter{key, YAML::Dump(kv.second), value.path, value.where()});
         }
       }
+      if (v.has("faults")) variant.faults = parse_fault_list(v.child("faults"));
       for (const ExecutionVariant& other : e->variants)
         if (other.name == variant.name) v.child("name").fail("variant name '" + variant.name + "' repeats");
       e->variants.push_back(std::move(variant));

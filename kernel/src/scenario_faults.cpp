@@ -59,12 +59,15 @@ InjectedFault read_fault(const yaml::Field& f) {
 
 }  // namespace
 
+std::vector<InjectedFault> parse_fault_list(const yaml::Field& list) {
+  list.expect_sequence();
+  std::vector<InjectedFault> faults;
+  for (std::size_t k = 0; k < list.node.size(); ++k) faults.push_back(read_fault(list.element(k)));
+  return faults;
+}
+
 void parse_faults(const yaml::Field& f, ExecutionSettings& e) {
-  if (f.has("faults")) {
-    const yaml::Field list = f.child("faults");
-    list.expect_sequence();
-    for (std::size_t k = 0; k < list.node.size(); ++k) e.faults.push_back(read_fault(list.element(k)));
-  }
+  if (f.has("faults")) e.faults = parse_fault_list(f.child("faults"));
   if (f.has("sensor_fault")) {  // = faults: [{kind: sensor_nan, ...}]
     const yaml::Field s = f.child("sensor_fault");
     s.expect_map();
@@ -92,8 +95,9 @@ void parse_faults(const yaml::Field& f, ExecutionSettings& e) {
   };
   positive("measurement_timeout_s", e.measurement_timeout);
   positive("servo_window_s", e.servo_window);
-  positive("servo_error_threshold_rad", e.servo_error_threshold);
-  positive("servo_error_time_s", e.servo_error_time);
+  positive("servo_command_rad", e.servo_command);
+  positive("servo_still_rad", e.servo_still);
+  positive("servo_still_time_s", e.servo_still_time);
 }
 
 }  // namespace emma

@@ -4,13 +4,14 @@ set(EMMA_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/plugins)
 emma_add_plugin(throwing_controller SOURCES throwing_controller.cpp)
 set_target_properties(throwing_controller PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EMMA_TEST_PLUGIN_DIR})
 
-add_executable(test_execution test_execution.cpp test_run_collisions.cpp test_faults.cpp test_fault_parsing.cpp)
+add_executable(test_execution test_execution.cpp test_run_collisions.cpp test_faults.cpp test_fault_parsing.cpp
+                              test_servo_watch.cpp ${PROJECT_SOURCE_DIR}/kernel/src/execution_servo_watch.cpp)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 target_link_libraries(test_execution PRIVATE emma_kernel emma_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(test_execution PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   EMMA_TEST_PLUGIN_DIR="${EMMA_TEST_PLUGIN_DIR}"
                                                   EMMA_BINARY="$<TARGET_FILE:emma>")
-target_include_directories(test_execution PRIVATE ${PROJECT_SOURCE_DIR}/apps/bench)
+target_include_directories(test_execution PRIVATE ${PROJECT_SOURCE_DIR}/apps/bench ${PROJECT_SOURCE_DIR}/kernel/src)
 add_dependencies(test_execution ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver
                  nullspace_interpolator f3b_controller tracked_plant base_mpc throwing_controller emma)
 gtest_discover_tests(test_execution DISCOVERY_TIMEOUT 60)

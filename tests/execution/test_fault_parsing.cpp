@@ -69,5 +69,50 @@ TEST(FaultParsing, EmmaRunWritesWhatTheLoopDidAboutEachFault) {
   std::filesystem::remove_all(dir);
 }
 
+// The paper's IV-B with one fault per variant (docs/closed_loop.md's fault table): a variant's faults stand
+// in place of the section's, and `emma run --variant` on the stuck shoulder stops the robot within the
+// servo watch's window and patience of the joint sticking, with the injected joint in metrics.json.
+TEST(FaultParsing, AVariantsFaultsStandInPlaceOfTheSections) {
+  const Scenario s = load_scenario(kSource + "/scenarios/experiments/faults_during_grasping.yaml");
+  ASSERT_TRUE(s.execution);
+  EXPECT_TRUE(s.execution->faults.empty());
+  const std::vector<ExecutionVariant>& v = s.execution->variants;
+  ASSERT_EQ(v.size(), 9u);
+  ASSERT_TRUE(v[0].faults);
+  EXPECT_TRUE(v[0].faults->empty());  // healthy
+  ASSERT_TRUE(v[5].faults);
+  ASSERT_EQ(v[5].faults->size(), 1u);
+  EXPECT_EQ(v[5].faults->front().kind, InjectedFault::Kind::kServoStuck);
+  EXPECT_EQ(v[5].faults->front().joint, 0);
+  EXPECT_DOUBLE_EQ(v[5].faults->front().at, 28.5);
+}
+
+TEST(FaultParsing, AStuckShoulderDuringTheGraspApproachStopsTheRobotWithinTheWatchsWindow) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "emma_fault_variant").string();
+  std::filesystem::remove_all(dir);
+  const std::string command =
+      std::string(EMMA_BINARY) + " run " + kSource + "/robots/raigor_ur5e/manifest.yaml " + kSource +
+      "/scenarios/experiments/faults_during_grasping.yaml --variant servo_stuck_shoulder -o " + dir +
+      " > /dev/null";
+  EXPECT_NE(std::system(command.c_str()), 0) << "the run stops at the servo fault";
+  std::ifstream json(dir + "/servo_stuck_shoulder/metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(json);
+  ASSERT_EQ(m["faults"]["injected"].size(), 1u);
+  EXPECT_EQ(m["faults"]["injected"][0]["kind"], "servo_stuck");
+  EXPECT_EQ(m["faults"]["injected"][0]["joint"], 1);
+  const nlohmann::json& seen = m["faults"]["detected"];
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0]["kind"], "servo_fault");
+  const long after = seen[0]["detected_tick"].get<long>() - 28500;  // 1 kHz
+  const double window = m["settings"]["servo_window_s"], patience = m["settings"]["servo_still_time_s"];
+  EXPECT_GE(after, std::lround((window + patience) * 1000.0) - 1);  // the joint must stand that long
+  EXPECT_LE(after, std::lround((window + patience) * 1000.0) + 100);
+  EXPECT_EQ(m["faults"]["servo_watch"]["joint"], 1);
+  const std::vector<std::string> lines = read_lines(dir + "/servo_stuck_shoulder/trajectory.csv");
+  EXPECT_EQ(static_cast<long>(lines.size()), seen[0]["detected_tick"].get<long>() + 2);
+  EXPECT_EQ(lines.back().substr(lines.back().size() - 17), ",rest,servo_fault");
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace fault_parsing_test
 }  // namespace emma

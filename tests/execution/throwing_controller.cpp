@@ -41,9 +41,8 @@ class ThrowingController final : public emma::Controller {
   double throw_at_;
 };
 
-const emma::PluginDescriptor kPlugins[] = {
-    emma::describe<ThrowingController>("throwing_controller", "test: forwards to a controller, then throws",
-                                       kParams)};
+const emma::PluginDescriptor kPlugins[] = {emma::describe<ThrowingController>(
+    "throwing_controller", "test: forwards to a controller, then throws", kParams)};
 
 }  // namespace
 

@@ -15,7 +15,8 @@ namespace base_mpc_sensors_test {
 constexpr double kTick = 1e-3;  // s
 
 struct Mpc {
-  std::unique_ptr<Robot> robot = Robot::load(std::string(EMMA_SOURCE_DIR) + "/robots/raigor_ur5e/manifest.yaml");
+  std::unique_ptr<Robot> robot =
+      Robot::load(std::string(EMMA_SOURCE_DIR) + "/robots/raigor_ur5e/manifest.yaml");
   const Controller* controller = robot->find<Controller>("base_mpc");
   std::unique_ptr<Workspace> workspace = controller->make_workspace();
   Path path;
@@ -45,11 +46,13 @@ TEST(BaseMpcSensors, ABadEncoderReadingStopsTheChassisUntilTheReadingsAreSane) {
   ASSERT_EQ(mpc.controller->reset(view(mpc.path), *mpc.workspace), Status::kOk);
   const int dof = mpc.robot->model().dof();
   ControllerOutput out;
-  for (int k = 0; k < 100; ++k) ASSERT_EQ(mpc.controller->tick(behind(k * kTick, dof), out, *mpc.workspace), Status::kOk);
+  for (int k = 0; k < 100; ++k)
+    ASSERT_EQ(mpc.controller->tick(behind(k * kTick, dof), out, *mpc.workspace), Status::kOk);
   ASSERT_GT(out.v, 0.1);
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const char* what[] = {"a NaN encoder", "a NaN joint velocity", "an Inf encoder", "encoders of one joint too few"};
+  const char* what[] = {"a NaN encoder", "a NaN joint velocity", "an Inf encoder",
+                        "encoders of one joint too few"};
   for (int bad = 0; bad < 4; ++bad) {
     ControllerInput in = behind(0.1, dof);
     if (bad == 0) in.q[2] = nan;

@@ -6,17 +6,18 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "emma/controller.hpp"
-#include "emma/sdk/errors.hpp"
-#include "emma/sdk/export.hpp"
 #include "emma/kernel/parameters.hpp"
 #include "emma/kernel/robot.hpp"
 #include "emma/path.hpp"
 #include "emma/plant.hpp"
+#include "emma/sdk/errors.hpp"
+#include "emma/sdk/export.hpp"
 
 namespace emma {
 
@@ -34,17 +35,6 @@ struct SwingReference {
   double step = 0.01;               // s between reference waypoints
 };
 
-// One configuration of a multi-run scenario (the ablation's F3B-P3, FB-P1, ...): which arm controller (and
-// base controller, "none" for a whole-body one that drives the chassis itself), with which parameter
-// overrides of the arm controller on top of the manifest's.
-struct ExecutionVariant {
-  std::string name;
-  std::string arm_controller;
-  std::string base_controller = "base_mpc";
-  std::vector<RawParameter> overrides;  // parameters of that controller instance
-  SourceLocation where;
-};
-
 // A fault injected on purpose (execution.faults; docs/closed_loop.md, "Faults"), to show what the loop does.
 struct InjectedFault {
   enum class Kind {
@@ -60,6 +50,18 @@ struct InjectedFault {
   double duration = 0.0;              // s; stall, dropout and burst only
   Signal signal = Signal::kBasePose;  // sensor NaN only
   int joint = 0;                      // servo only, 0-based
+  SourceLocation where;
+};
+
+// One configuration of a multi-run scenario (the ablation's F3B-P3, FB-P1, ...): which arm controller (and
+// base controller, "none" for a whole-body one that drives the chassis itself), with which parameter
+// overrides of the arm controller on top of the manifest's, and which faults.
+struct ExecutionVariant {
+  std::string name;
+  std::string arm_controller;
+  std::string base_controller = "base_mpc";
+  std::vector<RawParameter> overrides;               // parameters of that controller instance
+  std::optional<std::vector<InjectedFault>> faults;  // in place of the section's, when given
   SourceLocation where;
 };
 
@@ -89,11 +91,13 @@ struct ExecutionSettings {
   // gap (the base pose carried on with the measured twist, the joints with the command) up to this age, and
   // then stops.
   double measurement_timeout = 0.5;  // s
-  // A servo fault is a joint whose travel over servo_window differs from its command's by more than
-  // servo_error_threshold and is less than half of it, for servo_error_time in a row.
-  double servo_window = 0.2;            // s
-  double servo_error_threshold = 0.02;  // rad
-  double servo_error_time = 0.25;       // s
+  // A servo fault is a joint that stands while commanded to move: over servo_window its commands ask for
+  // more than servo_command of travel while its readings spread less than servo_still, for servo_still_time
+  // in a row (docs/closed_loop.md, "Faults": the numbers from the paper suite's runs).
+  double servo_window = 0.2;      // s
+  double servo_command = 0.03;    // rad
+  double servo_still = 0.002;     // rad
+  double servo_still_time = 0.1;  // s
   // Replanning mid-run (Planner::replan, the warm start): when the measured chassis is farther than
   // replan_drift from the reference's base position, at most once per replan_interval, while the reference
   // has not ended. 0: never. Runs without a task (the swing) never replan.
@@ -150,6 +154,14 @@ struct ReplanEvent {
   Path path;           // the reference from then on, timed on the run's clock, if accepted; else empty
 };
 
+// The longest a joint of a run stood while commanded to move (the servo watch's margin: a fault at
+// ExecutionSettings::servo_still_time).
+struct ServoStill {
+  double seconds = 0.0;
+  int joint = -1;  // 0-based, -1: none
+  double t = 0.0;  // s, the tick it lasted to
+};
+
 struct RunResult {
   std::vector<RunSample> samples;
   Status status = Status::kOk;  // kOk: ran to the end; otherwise why it stopped
@@ -159,6 +171,7 @@ struct RunResult {
   ControllerTiming base_timing, arm_timing;
   std::vector<ReplanEvent> replans;
   std::vector<FaultEvent> faults;
+  ServoStill servo_still;
   double wall_seconds = 0.0;
 };
 
