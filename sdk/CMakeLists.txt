@@ -10,6 +10,7 @@ add_library(emma_sdk SHARED
   src/math/parallel.cpp
   src/reference.cpp
   src/robot_model.cpp
+  src/urdf_reader.cpp
   src/urdf_joint_tree.cpp
   src/world.cpp)
 add_library(emma::sdk ALIAS emma_sdk)

@@ -1,40 +1,15 @@
-// Plugin base_mpc (Controller): the chassis follows the optimised base path X*_base with a model predictive
-// controller (paper Sec. III-D: "the mobile base executes the path-tracking task using a model predictive
-// controller to follow the optimized base path").
-//
-// Formulation, one real-time iteration of sequential quadratic programming per solve:
-//  * Prediction model: the unicycle x' = v cos(yaw), y' = v sin(yaw), yaw' = omega behind the first-order
-//    velocity lag of a heavy tracked hull (the ICR skid-steer model), v_actual' = (v_command - v_actual) /
-//    tau_v and likewise omega with tau_omega; state s = [x, y, yaw, v_actual, omega_actual], input u = [v,
-//    omega] commands. Discretised with the command held over each step: the lag exactly, the pose with the
-//    step's mean velocity at the heading of the step's middle. tau = 0 makes the command the velocity.
-//  * Time grid: the first step lasts until the next solve replaces its command (1 / rate_hz, at most dt), the
-//    other N - 1 are dt long; between solves the controller plays the solved sequence on that grid.
-//  * Linearisation about the nominal inputs (the previous solution moved to the new grid): the nonlinear
-//    roll-out gives the nominal states and its sensitivities dS/dU condense the states out, so the QP has the
-//    2N commands as its only variables.
-//  * Cost, at the end of each step k = 1..N: the position error split into along-track and cross-track parts
-//    in the reference's frame, the wrapped heading error (a terminal factor at k = N); the command's distance
-//    to the reference command (the reference velocity led by the lag, so tracking the path exactly costs
-//    nothing); the command's change from one step to the next beyond the reference command's change, starting
-//    from the command being executed (smoothness for the heavy hull).
-//  * Constraints: |v| <= v_max, |omega| <= omega_max (hardware limits) and the command's change within the
-//    acceleration limits. ChainQp solves the box-and-rate QP by a warm-started primal active set, so even an
-//    iterate cut off by the iteration budget is within the limits.
-// The lag states start from the model's response to the commands already sent (lag_state: command) rather
-// than from the measured twist, which a runner differentiates from noisy, delayed motion capture; `twist`
-// uses input.chassis_twist instead. A skid-steered hull moves slower and turns less than commanded (track
-// slip, the ICR model of Martinez et al. 2005): the model's ground gains k_v, k_omega (hull motion over
-// lagged command) are estimated online from the measured motion (slip_adaptation_time; slip_estimator.hpp), which gives
-// offset-free tracking on steady slip. After the reference's end the reference stands at its last pose
-// (ReferenceCursor), so the MPC brings the chassis to rest there.
+// Plugin base_mpc (Controller, chassis): the chassis follows the optimised base path X*_base with a model
+// predictive controller (paper Sec. III-D), one real-time iteration of SQP per solve on the unicycle behind
+// the hull's first-order velocity lags, condensed to a QP over the 2N commands and solved by ChainQp, with an
+// online slip estimate (slip_estimator.hpp). README.md beside this file gives the model, the cost, the
+// constraints and the parameters.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
+#include "base_mpc_params.hpp"
 #include "chain_qp.hpp"
 #include "emma/controller.hpp"
-#include "emma/param_spec.hpp"
 #include "emma/plugin_common/solve_schedule.hpp"
 #include "emma/plugin_export.hpp"
 #include "emma/sdk/reference.hpp"
@@ -44,61 +19,8 @@
 namespace emma {
 namespace {
 
-constexpr int kMaxHorizon = 50;
-constexpr int kMaxInputs = 2 * kMaxHorizon;
-
-const char* const kLagStateChoices[] = {"command", "twist", nullptr};
-
-const ParamSpec kParams[] = {
-    int_param("horizon", "20", "steps", "prediction horizon N").range(1, kMaxHorizon),
-    real_param("dt", "0.1", "s", "prediction step; the horizon spans N dt").range(1e-3, 1.0),
-    real_param("rate_hz", "50", "Hz", "re-solve rate; ticks in between step through the last solution")
-        .range(0.1, 1e4),
-    real_param("v_max", "0.6", "m/s", "hardware limit |v|").range(1e-3, 10.0),
-    real_param("omega_max", "0.8", "rad/s", "hardware limit |omega|").range(1e-3, 10.0),
-    real_param("linear_acceleration_max", "0.5", "m/s^2", "largest change rate of the commanded v")
-        .at_least(1e-3),
-    real_param("angular_acceleration_max", "1.0", "rad/s^2", "largest change rate of the commanded omega")
-        .at_least(1e-3),
-    real_param(
-        "velocity_time_constant", "0.25", "s",
-        "first-order lag of the chassis forward speed to its command in the prediction model; 0 = none")
-        .range(0.0, 10.0),
-    real_param("yaw_rate_time_constant", "0.3", "s",
-               "first-order lag of the chassis yaw rate to its command in the prediction model; 0 = none")
-        .range(0.0, 10.0),
-    string_param("lag_state", "command",
-                 "where the lag states start each solve: the model's response to the commands sent, or the "
-                 "measured twist")
-        .choices(kLagStateChoices),
-    real_param("slip_adaptation_time", "3.0", "s",
-               "forgetting time of the online estimate of the ground's speed and yaw-rate gains (track slip, "
-               "ICR skid); 0 = gains fixed at 1")
-        .range(0.0, 1000.0),
-    real_param("weight_along_track", "20", "1/m^2", "position error along the reference heading, per step")
-        .at_least(0.0),
-    real_param("weight_cross_track", "200", "1/m^2", "position error across the reference heading, per step")
-        .at_least(0.0),
-    real_param("weight_heading", "20", "1/rad^2", "heading error, per step").at_least(0.0),
-    real_param("terminal_factor", "10", "", "multiplies the tracking weights at the horizon's last step")
-        .at_least(0.0),
-    real_param(
-        "weight_v", "1", "s^2/m^2",
-        "command v away from the reference command (the path's forward speed led by the lag), per step")
-        .at_least(1e-9),
-    real_param("weight_omega", "1", "s^2/rad^2",
-               "command omega away from the reference command (the path's yaw rate led by the lag), per step")
-        .at_least(1e-9),
-    real_param("weight_dv", "10", "s^2/m^2",
-               "change of the commanded v between steps, beyond the reference command's")
-        .at_least(0.0),
-    real_param("weight_domega", "5", "s^2/rad^2",
-               "change of the commanded omega between steps, beyond the reference command's")
-        .at_least(0.0),
-    int_param("max_qp_iterations", "200", "",
-              "active-set iteration budget per solve (kNotConverged when reached)")
-        .range(1, 100000),
-};
+using base_mpc::kMaxHorizon;
+using base_mpc::kMaxInputs;
 
 using Qp = base_mpc::ChainQp<kMaxInputs>;
 
@@ -459,7 +381,7 @@ class BaseMpc final : public Controller {
 const PluginDescriptor kPlugins[] = {describe<BaseMpc>(
     "base_mpc",
     "MPC on the unicycle model with velocity lag: tracks the planned base path within v_max / omega_max",
-    kParams)};
+    base_mpc::kParams)};
 
 }  // namespace
 }  // namespace emma

@@ -33,7 +33,7 @@ inline Double2 bits_or(Double2 a, Long2 b) noexcept {
 inline Long2 sign_of(Double2 x) noexcept {
   return reinterpret_cast<Long2>(x) & (Long2{} + std::numeric_limits<std::int64_t>::min());
 }
-// esdf.cpp's quantise() (round half away from zero), two lanes at once.
+// field_cell.hpp's quantise() (round half away from zero), two lanes at once.
 inline Long2 quantise2(Double2 steps) noexcept {
   return __builtin_convertvector(steps + bits_or(Double2{} + 0.5, sign_of(steps)), Long2);  // truncates
 }

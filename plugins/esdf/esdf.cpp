@@ -1,24 +1,7 @@
 // Plugin esdf (DistanceField): the world's Euclidean signed distance field on a dense grid, built once at
-// creation with an exact linear-time transform (edt.hpp), queried by trilinear interpolation.
-//
-// Values live at cell centres: a free cell holds (sqrt(D_out) - 1/2) * resolution, an occupied one
-// -(sqrt(D_in) - 1/2) * resolution, where D_out / D_in are the squared centre distances (in cells) to the
-// nearest occupied / free cell; so the field crosses zero on the faces between free and occupied cells.
-// That voxel field's gradient points at the nearest occupied cell, which on a tilted or curved surface can
-// sit 3-4 cells off the true nearest point (up to ~27 deg of error a few voxels out), and an obstacle thinner
-// than a cell occupies none. So the rasteriser labels each occupied cell with its primitive, and each free
-// cell touching one (within half a cell's diagonal) with the nearest; the transform carries the labels to
-// every cell (a feature transform), and a cell then holds its primitive's exact analytic distance and
-// gradient, one evaluation per cell (two where labels meet), wherever that agrees with the voxel field to
-// within its error (where it does not, something else is nearer: a touching obstacle, terrain). Terrain and
-// OctoMap occupancy have no analytic surface and stay voxel-exact, with the gradient from central differences
-// over the neighbours (which averages the staircase ripple). Free cells are then lowered by the trilinear
-// blend's convexity bound, so the field does not read more clearance than there is. The gradient is stored
-// per cell and interpolated like the distance.
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
+// creation with an exact linear-time transform (edt.hpp), exact analytic distances near primitive obstacles,
+// queried by trilinear interpolation of 8-byte cells (field_cell.hpp). README.md beside this file gives the
+// method, its choices and the parameters.
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -35,6 +18,7 @@
 #include "emma/sdk/log.hpp"
 #include "emma/sdk/math/parallel.hpp"
 #include "emma/sdk/world.hpp"
+#include "field_cell.hpp"
 
 namespace emma {
 namespace {
@@ -59,51 +43,17 @@ const ParamSpec kParams[] = {
         .range(0.0, 1e6),
 };
 
-// One cell, 8 bytes: the distance in steps of max_distance / 32767 and the gradient's direction in 1/32767
-// steps, together so a query reads one cache line per corner pair, converts a cell to four floats in three
-// SSE2 instructions, and the 9.6 M-cell map takes 77 MB.
-struct Cell {
-  std::int16_t d, gx, gy, gz;
-};
-static_assert(sizeof(Cell) == 8, "one cell is 8 bytes");
-
 // The build's mask of cells: solid (occupied), free, or free and touching a primitive (kTouchingCell).
 enum : std::uint8_t { kFree = 0, kSolid = 1, kTouched = 2 };
 
-// Four floats in one SSE register (GCC / Clang vector extensions).
-using Float4 = float __attribute__((vector_size(16)));
-
-// Cells c[0] and c[1] (neighbours along x) as four floats each: one 16-byte load and five SSE2 instructions.
-inline void load_pair(const Cell* c, Float4& first, Float4& second) noexcept {
-#if defined(__SSE2__)
-  const __m128i both = _mm_loadu_si128(reinterpret_cast<const __m128i*>(c));
-  first = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(both, both), 16));
-  second = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpackhi_epi16(both, both), 16));
-#else
-  first = Float4{float(c[0].d), float(c[0].gx), float(c[0].gy), float(c[0].gz)};
-  second = Float4{float(c[1].d), float(c[1].gx), float(c[1].gy), float(c[1].gz)};
-#endif
-}
-
-// 1 / sqrt(x) for x > 0 to ~1e-7: the estimate instruction and one Newton step, a third of sqrt + divide.
-inline float inverse_sqrt(float x) noexcept {
-#if defined(__SSE2__)
-  const float y = _mm_cvtss_f32(_mm_rsqrt_ss(_mm_set_ss(x)));
-  return y * (1.5f - 0.5f * x * y * y);
-#else
-  return 1.0f / std::sqrt(x);
-#endif
-}
-
+using esdf::Axis;
 using esdf::BoxLanes;
+using esdf::Cell;
 using esdf::Double2;
+using esdf::Float4;
 using esdf::Long2;
+using esdf::quantise;
 using esdf::quantise2;
-
-// Rounds to the nearest int16 step (by hand: std::lround is a libm call).
-inline std::int16_t quantise(double steps) {
-  return static_cast<std::int16_t>(static_cast<int>(steps + std::copysign(0.5, steps)));  // no branch
-}
 
 class Esdf final : public DistanceField {
  public:
@@ -127,9 +77,9 @@ class Esdf final : public DistanceField {
     resolution_ = grid.resolution;
     inverse_resolution_ = 1.0 / resolution_;
     step_y_ = ny_ > 1 ? static_cast<std::size_t>(nx_) : 0;
-    axis_[0] = make_axis(nx_);
-    axis_[1] = make_axis(ny_);
-    axis_[2] = make_axis(nz_);
+    axis_[0] = esdf::make_axis(nx_);
+    axis_[1] = esdf::make_axis(ny_);
+    axis_[2] = esdf::make_axis(nz_);
     step_z_ = nz_ > 1 ? static_cast<std::size_t>(nx_) * ny_ : 0;
     const bool unknown_occupied = c.parameters().get_string("unknown_space") == "occupied";
     for (std::size_t i = 0; i < grid.cells.size(); ++i) {  // in place: the mask of kFree, kSolid, kTouched
@@ -383,17 +333,17 @@ class Esdf final : public DistanceField {
     }
     int ix, iy, iz;
     float tx, ty, tz;
-    corner(ux, axis_[0], ix, tx);
-    corner(uy, axis_[1], iy, ty);
-    corner(uz, axis_[2], iz, tz);
+    esdf::corner(ux, axis_[0], ix, tx);
+    esdf::corner(uy, axis_[1], iy, ty);
+    esdf::corner(uz, axis_[2], iz, tz);
     // x neighbours are adjacent in memory: a one-cell-wide map is padded (see build) so the pair load works.
     const Cell* c = &cells_[cell_index(ix, iy, iz)];
     const std::size_t sy = step_y_, sz = step_z_;
     Float4 c000, c100, c010, c110, c001, c101, c011, c111;
-    load_pair(c, c000, c100);
-    load_pair(c + sy, c010, c110);
-    load_pair(c + sz, c001, c101);
-    load_pair(c + sy + sz, c011, c111);
+    esdf::load_pair(c, c000, c100);
+    esdf::load_pair(c + sy, c010, c110);
+    esdf::load_pair(c + sz, c001, c101);
+    esdf::load_pair(c + sy + sz, c011, c111);
     if (nx_ == 1) c100 = c000, c110 = c010, c101 = c001, c111 = c011;
     const auto lerp = [](Float4 a, Float4 b, float t) { return a + (b - a) * t; };
     const Float4 v = lerp(lerp(lerp(c000, c100, tx), lerp(c010, c110, tx), ty),
@@ -401,27 +351,13 @@ class Esdf final : public DistanceField {
     if constexpr (kGradient) {
       const float norm2 = v[1] * v[1] + v[2] * v[2] + v[3] * v[3];
       if (norm2 > 1e-6f) {  // in steps of 1/32767
-        const float inverse = inverse_sqrt(norm2);
+        const float inverse = esdf::inverse_sqrt(norm2);
         gradient = Eigen::Vector3d(v[1] * inverse, v[2] * inverse, v[3] * inverse);
       } else {
         gradient.setZero();
       }
     }
     return v[0] * distance_step_;
-  }
-
-  // Per axis, the span of the cell centres (u - 0.5 in [0, last]) and the highest lower corner index.
-  struct Axis {
-    double last = 0.0;
-    int top = 0;
-  };
-  static Axis make_axis(int n) { return {static_cast<double>(std::max(n - 1, 0)), std::max(n - 2, 0)}; }
-
-  // Lower corner index and fraction along one axis (u in [0, n]), clamped to the centres' span.
-  static void corner(double u, const Axis& a, int& i, float& t) {
-    const double c = std::clamp(u - 0.5, 0.0, a.last);
-    i = std::min(static_cast<int>(c), a.top);
-    t = static_cast<float>(c - i);  // 0 on a one-cell axis (c = 0)
   }
 
   double outside_distance_;

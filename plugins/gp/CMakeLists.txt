@@ -1,2 +1,2 @@
-emma_add_plugin(gp_controller SOURCES gp_controller.cpp LIBRARIES emma_plugin_common)
+emma_add_plugin(gp_controller SOURCES gp_controller.cpp gp_qp.cpp LIBRARIES emma_plugin_common)
 emma_install_plugin(gp_controller)

@@ -1,47 +1,28 @@
 // Plugin mujoco_plant (Plant): the same robot as tracked_plant, its dynamics simulated by MuJoCo 2.2 from an
-// MJCF written at load from the robot's URDF model and the scenario's world (mjcf_writer.hpp); README.md
-// beside this file says what is modelled and why.
-//
-// Chassis. MuJoCo has no tracks: the hull's x, y, yaw follow the commanded (v, omega) through the lag, slip
-// and ICR model tracked_plant uses (plugins/common/include/emma/plugin_common/track_drive.hpp), prescribed on three heavy planar joints
-// by the force that gives them the model's acceleration, so the arm feels the hull's accelerations; heave,
-// pitch and roll are free, the hull carried by a compliant foundation under each track on the terrain
-// (track_support.hpp), the ground under it raised by tracked_plant's cleat vibration
-// (plugins/common/include/emma/plugin_common/cleat_vibration.hpp).
-//
-// Arm. Each joint's speed command is shaped as the UR controller does (plugins/common/include/emma/plugin_common/joint_servo.hpp, as
-// tracked_plant: dead time, first-order lag, acceleration and speed limits) into a reference speed qdot_ref,
-// integrated into q_ref, and the joint's servo gives
+// MJCF written at load from the robot's URDF model and the scenario's world (mjcf_writer.hpp): the hull's x,
+// y, yaw prescribed by tracked_plant's drive on heavy planar joints, heave, pitch and roll on a compliant
+// foundation (track_support.hpp), the arm's shaped speed commands tracked by torque-limited servos
 //     tau = kp (q_ref - q) + kd (qdot_ref - qdot) + bias(q, qdot),
-// limited to the URDF effort, bias being MuJoCo's gravity and velocity-product torque (the UR controller's
-// model-based feedforward). Gains and armature: the manifests, from mujoco_menagerie's UR5e and UR10e.
+// and tracked_plant's sensors and Plant plumbing (plugins/common). README.md beside this file says what is
+// modelled and why, and lists the parameters.
 //
-// Sensors: plugins/common/include/emma/plugin_common/plant_sensors.hpp, as tracked_plant. One mjModel per instance (immutable after
-// construction), copied with an mjData into each workspace (a run's own, whose contact switch step() sets):
-// step() allocates nothing and touches no global state.
+// One mjModel per instance (immutable after construction), copied with an mjData into each workspace (a
+// run's own, whose contact switch step() sets): step() allocates nothing and touches no global state.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "emma/plugin_common/cleat_vibration.hpp"
 #include "contact_gate.hpp"
-#include "emma/plugin_common/delay_line.hpp"
-#include "emma/sdk/math/so3.hpp"
-#include "emma/sdk/robot_model.hpp"
-#include "emma/sdk/world.hpp"
-#include "emma/plant.hpp"
+#include "emma/plugin_common/simulated_plant.hpp"
 #include "emma/plugin_export.hpp"
-#include "emma/plugin_common/joint_servo.hpp"
+#include "emma/sdk/world.hpp"
 #include "mjcf_writer.hpp"
 #include "mujoco_model.hpp"
 #include "mujoco_plant_params.hpp"
-#include "emma/plugin_common/plant_sensors.hpp"
-#include "emma/plugin_common/track_drive.hpp"
 #include "track_support.hpp"
 
 namespace emma {
@@ -50,37 +31,19 @@ namespace {
 using mujoco_plant::DataPtr;
 using mujoco_plant::ModelPtr;
 
-class MujocoWorkspace final : public Workspace {
+class MujocoWorkspace final : public SimulatedPlantWorkspace {
  public:
-  std::uint64_t seed = 0;
   ModelPtr model;  // the instance's, copied: step() switches its contact detection on and off
   DataPtr data;
-  TrackDriveState drive;
-  DelayLine<JointVector> commands;
-  SensorState sensors;
-  CleatState vibration;
-  JointVector q_ref, qdot_ref, q, qdot;  // the servos' references; the joints
-  std::vector<double> depth;             // each support point's depth in the ground at the last step
-  long long steps = 0;
-  double t0 = 0.0;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  Twist twist = Twist::Zero();
+  JointVector q_ref, qdot_ref;  // the servos' references
+  std::vector<double> depth;    // each support point's depth in the ground at the last step
 };
 
-class MujocoPlant final : public Plant {
+class MujocoPlant final : public SimulatedPlant {
  public:
-  explicit MujocoPlant(const PluginContext& c)
-      : robot_(c.robot()),
-        dt_(1.0 / c.parameters().get_double("rate_hz")),
-        drive_(c.parameters(), dt_, "mujoco_plant"),
-        sensors_(c.parameters(), dt_),
-        servo_(c.parameters(), dt_, c.robot() != nullptr ? c.robot()->velocity_limits() : JointVector()),
-        vibration_(c.parameters()) {
-    if (robot_ == nullptr)
-      throw std::runtime_error("mujoco_plant needs the robot model (load it through a manifest)");
+  explicit MujocoPlant(const PluginContext& c) : SimulatedPlant(c, "mujoco_plant") {
     const ParameterSet& p = c.parameters();
     const int n = robot_->dof();
-    if (n > kMaxDof) throw std::runtime_error("mujoco_plant: the arm has more than kMaxDof joints");
     const mujoco_plant::MjcfSettings settings = mujoco_plant::mjcf_settings(p, *robot_, dt_);
     model_ = mujoco_plant::compile_model(mujoco_plant::write_mjcf(*robot_, c.world(), settings), c.world());
     for (int i = 0; i < n; ++i) {
@@ -115,20 +78,13 @@ class MujocoPlant final : public Plant {
                      p.get_double("ground_damping_ratio"), terrain);
   }
 
-  double time_step() const noexcept override { return dt_; }
-
   std::unique_ptr<Workspace> make_workspace(std::uint64_t seed) const override {
     auto ws = std::make_unique<MujocoWorkspace>();
-    ws->seed = seed;
+    const PlantState initial = prepare(*ws, seed);
     ws->model.reset(mj_copyModel(nullptr, model_.get()));
     if (ws->model) ws->data.reset(mj_makeData(ws->model.get()));
     if (!ws->data) throw std::runtime_error("mujoco_plant: MuJoCo could not allocate its data");
-    sensors_.make(ws->sensors);
     ws->depth.assign(support_->points(), 0.0);
-    ws->commands.assign(servo_.delay_steps(), JointVector::Zero(robot_->dof()));
-    PlantState initial;
-    initial.q =
-        JointVector::Zero(robot_->dof()).cwiseMax(robot_->lower_limits()).cwiseMin(robot_->upper_limits());
     if (reset(initial, *ws) != Status::kOk)
       throw std::runtime_error("mujoco_plant: the model does not settle");
     return ws;
@@ -137,17 +93,11 @@ class MujocoPlant final : public Plant {
   Status reset(const PlantState& initial, Workspace& workspace) const noexcept override {
     auto& ws = static_cast<MujocoWorkspace&>(workspace);
     const int n = robot_->dof();
-    if (initial.q.size() != n || !initial.q.allFinite()) return Status::kInvalidInput;
-    if (initial.qdot.size() != 0 && (initial.qdot.size() != n || !initial.qdot.allFinite()))
-      return Status::kInvalidInput;
-    if (!initial.world_T_chassis.matrix().allFinite() || !std::isfinite(initial.t))
-      return Status::kInvalidInput;
+    if (!valid(initial)) return Status::kInvalidInput;
     mjData* d = ws.data.get();
     mjModel* m = ws.model.get();
     mj_resetData(m, d);
-    const Eigen::Vector3d p = initial.world_T_chassis.translation();
-    TrackDrive::reset(ws.drive, p.x(), p.y(), rotation_to_rpy(initial.world_T_chassis.linear()).z());
-    vibration_.reset(ws.vibration, ws.seed);  // its own stream; the sensors' is seeded below
+    start_drive(ws, initial.world_T_chassis);
     d->qpos[0] = ws.drive.x;
     d->qpos[1] = ws.drive.y;
     d->qpos[2] = ws.drive.yaw;
@@ -176,21 +126,15 @@ class MujocoPlant final : public Plant {
     }
     d->qvel[0] = d->qvel[1] = d->qvel[2] = 0.0;
     if (!healthy(ws)) return Status::kDiverged;
-    ws.steps = 0;
-    ws.t0 = initial.t;
     read_state(ws);
-    ws.twist.setZero();
-    sensors_.reset(ws.sensors, ws.seed, ws.pose);
-    sensors_.update(ws.sensors, time(ws), ws.twist, ws.q, ws.qdot);
+    start_clock(ws, initial.t);
     return Status::kOk;
   }
 
   Status step(const PlantCommand& command, Workspace& workspace) const noexcept override {
     auto& ws = static_cast<MujocoWorkspace&>(workspace);
     const int n = robot_->dof();
-    if (!std::isfinite(command.v) || !std::isfinite(command.omega) || command.qdot.size() != n ||
-        !command.qdot.allFinite())
-      return Status::kInvalidInput;
+    if (!valid(command)) return Status::kInvalidInput;
     mjData* d = ws.data.get();
 
     // The chassis: the drive model's next x, y, yaw on the hull's present tilt, reached in one step by the
@@ -230,34 +174,13 @@ class MujocoPlant final : public Plant {
     }
     if (!healthy(ws)) return Status::kDiverged;
 
-    ++ws.steps;
     const Eigen::Isometry3d previous = ws.pose;
     read_state(ws);
-    // World-frame twist of the chassis origin, differenced from the poses as tracked_plant does.
-    ws.twist.head<3>() = (ws.pose.translation() - previous.translation()) / dt_;
-    ws.twist.tail<3>() = so3::log(ws.pose.linear() * previous.linear().transpose()) / dt_;
-    sensors_.record(ws.sensors, ws.pose);
-    sensors_.update(ws.sensors, time(ws), ws.twist, ws.q, ws.qdot);
+    finish_step(ws, previous);
     return Status::kOk;
   }
 
-  void state(const Workspace& workspace, PlantState& out) const noexcept override {
-    const auto& ws = static_cast<const MujocoWorkspace&>(workspace);
-    out.t = time(ws);
-    out.world_T_chassis = ws.pose;
-    out.chassis_twist = ws.twist;
-    out.q = ws.q;
-    out.qdot = ws.qdot;
-  }
-
-  void measure(const Workspace& workspace, PlantMeasurement& out) const noexcept override {
-    out = static_cast<const MujocoWorkspace&>(workspace).sensors.measurement;
-  }
-
  private:
-  double time(const MujocoWorkspace& ws) const noexcept {
-    return ws.t0 + static_cast<double>(ws.steps) * dt_;
-  }
 
   // The servo law tau = kp (q_ref - q) + kd' (qdot_ref - qdot) + bias within the torque limit, as joint
   // forces. kd' = kd / (1 + dt kd / M_ii), M_ii the joint's inertia (armature included) at the last step,
@@ -319,10 +242,6 @@ class MujocoPlant final : public Plant {
                         Eigen::Vector3d(d->qpos[5], d->qpos[4], d->qpos[2]));
   }
 
-  const RobotModel* robot_;
-  double dt_;
-  TrackDrive drive_;
-  PlantSensors sensors_;
   ModelPtr model_;
   std::optional<mujoco_plant::TrackSupport> support_;  // built once the model's mass is known
   std::optional<mujoco_plant::ContactGate> gate_;
@@ -330,8 +249,6 @@ class MujocoPlant final : public Plant {
   int slosh_joint_ = -1;  // the first slosh hinge, -1 without a slosh pendulum
   std::vector<double> stiffness_, damping_;
   double slosh_damping_ = 0.0;
-  JointSpeedShaping servo_;
-  CleatVibration vibration_;
   double lead_limit_[kMaxDof] = {}, torque_limit_[kMaxDof] = {};
   std::size_t settle_steps_ = 0;
   bool feedforward_ = true;

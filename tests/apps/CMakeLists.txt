@@ -8,6 +8,13 @@ add_dependencies(test_cli emma esdf ur_ik dls_ik tube_envelope emma_costs lm_spa
                  gp_controller f3b_controller tracked_plant base_mpc)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
 
+# plan, run and eval through the CLI.
+add_executable(test_cli_pipeline test_cli_pipeline.cpp)
+target_link_libraries(test_cli_pipeline PRIVATE emma_kernel emma_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli_pipeline PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMMA_BINARY="$<TARGET_FILE:emma>")
+add_dependencies(test_cli_pipeline test_cli)  # the plugins test_cli waits for
+gtest_discover_tests(test_cli_pipeline DISCOVERY_TIMEOUT 60)
+
 # Hostile inputs: refused up front with the option or file, line and field named.
 add_executable(test_cli_inputs test_cli_inputs.cpp)
 target_link_libraries(test_cli_inputs PRIVATE emma_warnings GTest::gtest_main nlohmann_json::nlohmann_json)

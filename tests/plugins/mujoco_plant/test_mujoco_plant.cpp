@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "plant_sim.hpp"
 #include "emma/kernel/robot.hpp"
 #include "emma/sdk/world.hpp"
 #include "emma/plant.hpp"
@@ -33,33 +34,7 @@ JointVector posture() {
   return q;
 }
 
-struct Sim {
-  std::unique_ptr<Robot> robot;
-  const Plant* plant = nullptr;
-  std::unique_ptr<Workspace> ws;
-  PlantCommand command;
-  PlantState state;
-  PlantMeasurement measurement;
-
-  Status step() {
-    const Status s = plant->step(command, *ws);
-    plant->state(*ws, state);
-    plant->measure(*ws, measurement);
-    return s;
-  }
-  void run(double seconds) {
-    const int n = static_cast<int>(std::lround(seconds / plant->time_step()));
-    for (int k = 0; k < n; ++k) ASSERT_EQ(step(), Status::kOk);
-  }
-  void reset(const Pose2& base, const JointVector& q) {
-    PlantState initial;
-    initial.world_T_chassis = to_isometry(base);
-    initial.q = q;
-    ASSERT_EQ(plant->reset(initial, *ws), Status::kOk);
-    plant->state(*ws, state);
-    plant->measure(*ws, measurement);
-  }
-};
+using Sim = test_support::PlantSim;
 
 // `instance` of the manifest (enabled), its parameters with `params` on top, in `world`.
 Sim load(const Params& params = {}, const World* world = nullptr, std::uint64_t seed = 1,

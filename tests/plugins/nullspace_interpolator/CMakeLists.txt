@@ -1,4 +1,5 @@
-add_executable(test_nullspace_interpolator test_nullspace_interpolator.cpp)
+add_executable(test_nullspace_interpolator test_nullspace_interpolator.cpp test_nullspace_projection.cpp
+                                           test_nullspace_elbow_flip.cpp)
 target_link_libraries(test_nullspace_interpolator PRIVATE emma_kernel emma_warnings GTest::gtest_main)
 # The header-only kinematics of the plugin (J_g^b, Eq. 18-21), checked here by finite differences.
 target_include_directories(test_nullspace_interpolator PRIVATE ${PROJECT_SOURCE_DIR}/plugins/nullspace_interpolator)

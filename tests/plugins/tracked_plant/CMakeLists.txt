@@ -1,5 +1,7 @@
-add_executable(test_tracked_plant test_tracked_plant.cpp)
+add_executable(test_tracked_plant test_tracked_plant.cpp test_tracked_plant_ground.cpp
+                                  test_tracked_plant_arm_sensors.cpp)
 target_link_libraries(test_tracked_plant PRIVATE emma_kernel emma_warnings GTest::gtest_main)
+target_include_directories(test_tracked_plant PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(test_tracked_plant PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       EMMA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 # Most tests load the plant alone; TheFullRobotManifestsLoadIt loads every plugin of the robot manifests.
