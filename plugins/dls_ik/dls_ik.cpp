@@ -1,5 +1,6 @@
 // Plugin dls_ik (IkSolver): seeded damped-least-squares (Levenberg-Marquardt) IK for any arm chain of the
 // RobotModel, within the joint limits. Allocation-free: fixed-capacity matrices up to kMaxDof joints.
+// README.md beside this file: the method and the parameters.
 #include <cmath>
 #include <stdexcept>
 

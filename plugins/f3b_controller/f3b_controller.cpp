@@ -1,32 +1,8 @@
 // Plugin f3b (Controller, arm channel): the feedforward-feedback arm controller of the paper's isolated
-// holistic control (Sec. III-D, Eq. 22-26). Each tick:
-//  * q_des: iterative IK (an IkSolver of the manifest, dls_ik by default) of the reference EE pose seen from
-//    the measured SE(3) chassis pose, seeded by the planned joints q*_r (Sec. III-D);
-//  * u_fb: PID on q_err = q_des - q (Eq. 25; Kp, Kd of Table I, Ki 0 by default);
-//  * u_ff: the compensation of the EE velocity the chassis induces (Eq. 22-23), shaped by Eq. (26)'s N0
-//    (`n0_reading`, below), plus the joint image of the reference's own EE velocity;
-//  * qdot = u_fb + u_ff (Eq. 24), scaled down as a whole to the joint speed limits.
-// With `feedforward: false` it is the FB controller of the ablation (Sec. V-C): u_fb alone.
-//
-// Choices where the paper is silent (docs/paper_notes.md, items 10-11):
-//  * Sign: v_ind is the EE velocity the base causes; the arm cancels it, so u_ff carries -qdot_ind.
-//  * Eq. (26) names N0 (Table I, "DFF gain") but not its place; two readings are selectable (docs/eq26.md
-//    gives the evidence between them):
-//      lead: u_ff = -qdot_ind + N0 * d(qdot_ind)/dt, a lead of |N0| s on the full compensation for N0 < 0
-//            (the derivative is a filtered difference, derivative_time_constant);
-//      gain: u_ff = N0 * qdot_ind, N0 the 0-th coefficient of the derivatives D^n_y, with Eq. (23)'s
-//            sign: N0 = -1 cancels the induced motion, -0.3 a third of it, 0 none.
-//  * The measured chassis twist passes a first-order filter (twist_time_constant) before Eq. (22): it goes
-//    straight to the joints, and so would its sensor noise.
-//  * The paper feeds forward only the base-induced velocity; on a moving reference (EE travelling with the
-//    chassis) that alone would cancel the very motion the plan asks for and leave the feedback to drag the EE
-//    along. So the relative twist is mapped: qdot_ff = J^-1 R^T (v_ref - v_ind). Where the EE is held
-//    (Eq. 13 windows, the ablation) v_ref = 0 and this is the paper's Eq. (23) exactly.
-//  * J^-1 is the damped right pseudo-inverse J^T (J J^T + lambda^2 I)^-1 (exact away from singularities),
-//    its damping raised near a singularity (singular_damping, singular_threshold): without it the elbow flip
-//    of obstacle-aware grasping (through full extension, where J^+ grows as 1 / s) turned the chassis
-//    twist's noise into joint commands of +-1.4 rad/s that held the arm at the straight elbow until the
-//    divergence guard stopped the run.
+// holistic control (Sec. III-D, Eq. 22-26): q_des by IK of the reference EE pose from the measured chassis
+// pose, PID on q_err (Eq. 25) plus the feedforward of the base-induced EE velocity shaped by Eq. (26)'s N0
+// (Eq. 22-24). README.md beside this file gives the readings chosen where the paper is silent and the
+// parameters.
 #include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>

@@ -4,7 +4,7 @@
 // update, which changes f, so they repeat until one no longer pays.
 //
 // The C API rather than nlopt.hpp: nothing may throw out of solve(), and the objective is called from C code
-// that an exception must never cross.
+// that an exception must never cross. README.md beside this file: the parameters.
 #include <nlopt.h>
 
 #include <algorithm>

@@ -1,39 +1,8 @@
 // Plugin nullspace_interpolator (Interpolator): Algorithm 2, joint-configuration interpolation with the EE
 // held on its SE(3) interpolation and the joint-induced base motion kept in the XOY plane by the null-space
-// projection of Eq. (18)-(21).
-//
-// Choices where the paper cannot be coded literally (each also noted at the code):
-//  * Trigger: the paper's Line 2 (|‖J_b^e(q_i)‖_F - ‖J_b^e(q_i+1)‖_F| > delta_J) and, in addition, a joint
-//    jump max_j |q_i+1,j - q_i,j| > max_joint_step. The latter is our reading of "continuous interpolation
-//    updates of the paths until a smooth transition across the segment is achieved" (after Eq. 21): a
-//    branch switch at similar Jacobian norms is exactly the abrupt change the section is about.
-//  * Passes: the refinement repeats over the whole path until no segment triggers or max_passes is reached
-//    (then the report says kNotConverged).
-//  * Insertion: n = steps poses strictly between x_i and x_i+1 at s = a/(n+1). The paper's loop
-//    (a = 0..n, x_new = x_i+a (+) (x_i+1 - x_i)/n) would insert n+1 poses, the last one beyond x_i+1.
-//  * Joint step: dq~ = (q_i+1 - q_current)/(remaining segments) instead of the fixed (q_i+1 - q_i)/n of
-//    Line 3: the projection removes part of every step, so fixed steps would not arrive at q_i+1.
-//  * Planar correction: Eq. (18) only zeroes the *joint-induced* base motion; when the EE pose itself moves
-//    between x_i and x_i+1 (or at second order in dq) the base still leaves the plane. After the projected
-//    step a few Gauss-Newton steps along sJ^+ (orthogonal to the null space, so they do not undo it) bring
-//    z, roll, pitch of world_T_chassis back to zero, so every inserted waypoint satisfies
-//    EE = base (+) FK(q) exactly. correction_iterations = 0 gives the paper's first-order step alone.
-//  * Sideways motion (not in the paper, `nonholonomic`, on by default): Eq. (18) keeps the joint-induced
-//    base motion on the plane but lets the base slide sideways, which a tracked chassis cannot do; the
-//    planner's base path is drivable (cost base_nonholonomic) and an inserted waypoint must not undo that.
-//    A fourth row, the chassis' sideways displacement from the previous waypoint (lateral_residual), joins
-//    sJ in the projection and the planar correction, so the inserted base poses step only forwards/backwards
-//    and turn. Some reconfigurations need the base to slide (an elbow flip with the EE held, where the
-//    two remaining base freedoms do not connect the branches): a segment the sideways row makes unreachable
-//    is refined again without it, and counted in segments_sliding, so the user sees where the base path
-//    cannot be driven exactly. `nonholonomic: false` gives Eq. (18) as printed everywhere.
-//  * Dead ends: the projected stepping is a descent on |q - q_i+1| restricted to the configurations that hold
-//    the EE with a planar base. When q_i+1 cannot be reached on that set from q_i (e.g. an elbow target
-//    shifted by 2 pi, whose joint path must fold the elbow through pi, which needs the wrist within
-//    |l2 - l3| of the shoulder while a level chassis keeps it higher or lower), the steps die out at the
-//    point of the set nearest q_i+1 and every further pass inserts waypoints ever closer to it while the last
-//    jump stays. A segment whose last gap shrinks by less than half of what the stepping aims at is therefore
-//    reported kUnreachable and left as it was, and a failed segment is not retried by later passes.
+// projection of Eq. (18)-(21) (nullspace_projection.hpp). README.md beside this file gives the choices where
+// the paper cannot be coded literally (trigger, insertion, planar correction, sideways motion, dead ends) and
+// the parameters.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>

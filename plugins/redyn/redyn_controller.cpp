@@ -1,38 +1,8 @@
-// Plugin redyn (Controller, chassis and arm): the ReDyn baseline of the paper (Sec. V): Limerick et al.'s
-// reactive mobile manipulation on Haviland's holistic reactive QP controller (HRQP, as in the Robotics
-// Toolbox), for a tracked base. Each tick one QP over x = [qdot (arm joints); v; omega], the tracked chassis
-// as two virtual joints (forward speed and yaw rate: it cannot move sideways), and the 6-D slack delta:
-//
-//   min 0.5 x' W x + 0.5 delta' S delta + c' x
-//   s.t. J_wb x + delta = nu                                    (EE velocity servo, Haviland Eq. 6-7)
-//        joint-limit velocity dampers, joint speed limits      (Haviland's damper: influence, stop angles)
-//        d_dot >= -xi (d - d_s) / (d_i - d_s) at the EE point and at the hull's points (NEO's distance
-//          damper on the scenario's DistanceField: EE and base only, no arm collision model, as the paper
-//          describes ReDyn), |v| <= v_max, |omega| <= omega_max, per-tick acceleration limits.
-//
-//  * J_wb: the arm's world-frame geometric Jacobian beside the EE twist a unit v (along the hull's x axis)
-//    and a unit omega (about its z axis) cause, at the measured (tilted) chassis pose.
-//  * nu = twist_ref + diag(k_p, k_r) [p_ref - p; Log(R_ref R')]: the reference's own EE twist fed forward
-//    (Limerick's dynamic trajectory tracking: the reference moves) plus Haviland's proportional servo.
-//  * c = -lambda_m grad_q m(q): Yoshikawa manipulability m = sqrt(det(J_a J_a')) of the arm's Jacobian,
-//    gradient by forward differences, maximised in the redundancy (the arm and the chassis give 8 DOF for 6).
-//  * The slack is eliminated, delta = nu - J_wb x: the same optimum with 8 variables instead of 14 and no
-//    equality rows; S is the slack's weight.
-//  * The chassis: Haviland's term that turns the base to face the EE assumes an arm reaching forward; the
-//    paper's plans carry the EE beside the hull, where it would turn the hull off its path. In its place, as
-//    Limerick's on-the-move base control gives the base its own goal, the base is drawn to the reference's
-//    base path (the planned one that the base MPC tracks for EMMa) by a soft term on (v, omega) towards a
-//    unicycle tracking law (Kanayama et al. 1990), weighted below the EE task; base_tracking_weight 0 drops
-//    it (then only the EE task and the manipulability term move the chassis).
-//  * error_scaling: Haviland's 1/e weights (the slack's weight and the chassis' velocity weights over e, the
-//    L1 norm of the position error in the EE frame, floored). The base tracking term scales with them, so
-//    near the target the chassis keeps to its path rather than coming to rest as a reaching base would.
-//
-// Solved by DenseQp (emma/sdk/math/dense_qp.hpp), a dual active-set method that needs no feasible start. When
-// the constraints are inconsistent (a point inside its stop distance that the speed limits cannot pull out in
-// time, or two dampers against each other) the tick retries with the dampers asking only "no closer" and
-// without the acceleration limits, then with the bounds alone; such ticks report kNotConverged. A NaN/Inf
-// input or an EE further than max_position_error from its reference stops chassis and arm (kDiverged).
+// Plugin redyn (Controller, chassis and arm): the ReDyn baseline of the paper (Sec. V), Limerick et al.'s
+// reactive mobile manipulation on Haviland's holistic reactive QP controller, for a tracked base: each tick
+// one QP over the arm's joint speeds and the chassis' v and omega, with an EE velocity servo, manipulability,
+// joint-limit and distance dampers, solved by DenseQp. README.md beside this file gives the QP, the choices
+// and the parameters.
 #include <chrono>
 #include <cmath>
 #include <stdexcept>

@@ -1,7 +1,7 @@
 // Plugin tube_envelope (CollisionEnvelope): the robot as tubes around its centre line (paper Sec. III-B,
 // Fig. 4). m points spaced evenly by arc length along the polyline through the centre-line links (base -
 // shoulder - elbow - wrist - EE), each with the radius of its segment; one EE point; points around the
-// chassis footprint; and the elbow midline n_k.
+// chassis footprint; and the elbow midline n_k. README.md beside this file: the parameters.
 #include <cmath>
 #include <stdexcept>
 

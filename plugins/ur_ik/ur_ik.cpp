@@ -1,5 +1,6 @@
 // Plugin ur_ik (IkSolver): closed-form IK of UR-family arms, every branch inside the joint limits, each
-// checked (and if needed refined) against the DH forward kinematics.
+// checked (and if needed refined) against the DH forward kinematics. README.md beside this file: the branch
+// labels, the choices and the parameters.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
