@@ -89,3 +89,10 @@ if(NOT EMMA_SANITIZE)
   add_dependencies(test_cli_limits test_cli)  # the plugins test_cli waits for
   gtest_discover_tests(test_cli_limits DISCOVERY_TIMEOUT 60)
 endif()
+
+# Every plugin README's parameter table against the schema `emma info` prints.
+add_executable(test_plugin_readmes test_plugin_readmes.cpp)
+target_link_libraries(test_plugin_readmes PRIVATE emma_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(test_plugin_readmes PRIVATE EMMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" EMMA_BINARY="$<TARGET_FILE:emma>")
+add_dependencies(test_plugin_readmes test_cli)  # the plugins test_cli waits for
+gtest_discover_tests(test_plugin_readmes DISCOVERY_TIMEOUT 60)
