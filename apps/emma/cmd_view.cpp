@@ -2,7 +2,6 @@
 // a run folder of `emma run` or `emma eval` in 3D. The robot and the world come from the run's manifest and
 // scenario as metrics.json names them (--manifest, --scenario to point elsewhere).
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -27,16 +26,8 @@ struct ViewOptions {
 // The manifest and scenario metrics.json names, unless given: the scenario's file, and the manifest the run
 // used (or, for a run folder without it, the scenario's robot).
 void find_sources(const std::string& run_dir, std::string& manifest, std::string& scenario) {
-  const std::string file = run_dir + "/metrics.json";
-  std::ifstream in(file);
-  if (!in)
-    throw ConfigError({file, 0, 0}, "", "missing: not a run folder written by `emma run` or `emma eval`");
-  Json metrics;
-  try {
-    metrics = Json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw ConfigError({file, 0, 0}, "", std::string("not JSON: ") + e.what());
-  }
+  const std::string file = run_folder_file(run_dir, "metrics.json");
+  const Json metrics = read_json(file);
   if (scenario.empty()) {
     scenario = metrics.value("/scenario/file"_json_pointer, std::string());
     if (scenario.empty()) throw ConfigError({file, 0, 0}, "scenario.file", "missing (give --scenario)");

@@ -38,6 +38,8 @@ Json shape_json(const char* type, const Eigen::Vector3d& size, const Eigen::Isom
           {"pose", pose7(pose)}};
 }
 
+}  // namespace
+
 Json read_json(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw ConfigError({file, 0, 0}, "", "cannot read the file");
@@ -48,12 +50,27 @@ Json read_json(const std::string& file) {
   }
 }
 
-std::string required_file(const std::string& run_dir, const std::string& name) {
+std::string run_folder_file(const std::string& run_dir, const std::string& name) {
   const std::string file = run_dir + "/" + name;
-  if (!std::filesystem::is_regular_file(file))
-    throw ConfigError({file, 0, 0}, "", "missing: not a run folder written by `emma run` or `emma eval`");
-  return file;
+  if (std::filesystem::is_regular_file(file)) return file;
+  std::vector<std::string> runs;  // the run folders below, as `emma eval` and variants lay them out
+  std::error_code ignored;
+  for (auto it = std::filesystem::recursive_directory_iterator(run_dir, ignored);
+       it != std::filesystem::recursive_directory_iterator() && it.depth() < 4; it.increment(ignored))
+    if (it->is_directory(ignored) && std::filesystem::is_regular_file(it->path() / name))
+      runs.push_back(std::filesystem::relative(it->path(), run_dir).string());
+  std::sort(runs.begin(), runs.end());
+  std::string message = "missing: not a run folder written by `emma run` or `emma eval`";
+  if (!runs.empty()) {
+    message += "; it holds " + std::to_string(runs.size()) + " run folder(s), view one, e.g. `emma view " +
+               (std::filesystem::path(run_dir) / runs.front()).string() + "`:";
+    for (std::size_t i = 0; i < runs.size() && i < 8; ++i) message += " " + runs[i];
+    if (runs.size() > 8) message += " ...";
+  }
+  throw ConfigError({file, 0, 0}, "", message);
 }
+
+namespace {
 
 // Each link with collision geometry, its part (base, arm, EE) and its primitives in the link frame.
 Json robot_json(const RobotModel& model, const CollisionValidator* validator, std::vector<int>& shown) {
@@ -140,7 +157,7 @@ void path_points(const CsvTable& t, std::size_t begin, std::size_t end, const Wo
 }
 
 Json paths_json(const std::string& run_dir, const World* world) {
-  const CsvTable planned = read_csv(required_file(run_dir, "path.csv"));
+  const CsvTable planned = read_csv(run_folder_file(run_dir, "path.csv"));
   Json j = {{"planned_ee", Json::array()},    {"planned_base", Json::array()},
             {"planned_fixed", Json::array()}, {"executed_ee", Json::array()},
             {"executed_base", Json::array()}, {"replans", Json::array()}};
@@ -178,8 +195,8 @@ std::string html_escaped(const std::string& text) {
 }  // namespace
 
 std::string view_html(const std::string& run_dir, const ViewSources& sources) {
-  const Json metrics = read_json(required_file(run_dir, "metrics.json"));
-  const CsvTable trajectory = read_csv(required_file(run_dir, "trajectory.csv"));
+  const Json metrics = read_json(run_folder_file(run_dir, "metrics.json"));
+  const CsvTable trajectory = read_csv(run_folder_file(run_dir, "trajectory.csv"));
   if (trajectory.rows.empty()) throw ConfigError({trajectory.file, 2, 0}, "", "no samples");
   const RobotModel& model = *sources.model;
   std::unique_ptr<CollisionValidator> validator;

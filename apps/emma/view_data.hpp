@@ -11,6 +11,7 @@
 #include "emma/kernel/manifest.hpp"
 #include "emma/sdk/robot_model.hpp"
 #include "emma/sdk/world.hpp"
+#include "json_output.hpp"
 
 namespace emma::cli {
 
@@ -24,6 +25,13 @@ struct ViewSources {
 // At most this many frames, at least this far apart (s): a 60 s run at 100 Hz shows 1500.
 inline constexpr int kViewMaxFrames = 2000;
 inline constexpr double kViewFrameSpacing = 0.04;
+
+// `run_dir`/`name`, a file every run folder holds; throws ConfigError when it is missing, naming the run
+// folders below `run_dir` when it holds some (an ablation's variants, a method's trials).
+std::string run_folder_file(const std::string& run_dir, const std::string& name);
+
+// The JSON in `file`; throws ConfigError when it cannot be read or parsed.
+Json read_json(const std::string& file);
 
 // The view's HTML for the run in `run_dir`; throws ConfigError naming a file that is missing or malformed.
 // The same files give the same bytes.

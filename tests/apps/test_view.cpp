@@ -242,6 +242,12 @@ TEST(View, MissingOrBrokenRunFilesAreNamed) {
   r = run("view " + dir + " --manifest " + scratch.path + "/none.yaml");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("none.yaml' is not a file"), std::string::npos) << r.err;
+
+  // A folder of runs (an ablation's variants, eval's runs/) names the run folders below it.
+  r = run("view " + scratch.path);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("holds 1 run folder(s), view one, e.g. `emma view " + dir + "`: run"), std::string::npos)
+      << r.err;
 }
 
 }  // namespace
