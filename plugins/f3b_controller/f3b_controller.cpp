@@ -163,14 +163,20 @@ class F3b final : public Controller {
     };
     // Where the chassis is off its planned pose, the solution nearest q*_r can be another IK branch than the
     // arm's (an elbow flip through full extension). Then, or when there is none, solve again from the last
-    // q_des and keep the branch the arm is on; failing both, the last q_des stays and the tick says so.
+    // q_des and keep the branch the arm is on. Failing both (the reference out of reach from the measured
+    // base, as at full extension with the chassis behind its plan), q_des is the plan's own q*_r while the
+    // arm is on its branch, so the EE stays off by the chassis' error rather than stopping; else the last
+    // q_des stays. Either way the tick says not converged.
     bool solved = solve_from(r.q);
     JointVector q_des = w.solutions.items[0].q;
     if ((!solved || (q_des - in.q).cwiseAbs().maxCoeff() > branch_jump_) && solve_from(w.q_des)) {
       q_des = w.solutions.items[0].q;
       solved = true;
     }
-    if (solved) w.q_des = q_des;
+    if (solved)
+      w.q_des = q_des;
+    else if ((r.q - in.q).cwiseAbs().maxCoeff() <= branch_jump_)
+      w.q_des = r.q;
 
     // Feedback, Eq. (25): PID on q_err with the filtered error rate.
     const double dt = w.started ? in.t - w.last_t : 0.0;

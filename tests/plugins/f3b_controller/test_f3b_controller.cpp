@@ -216,6 +216,34 @@ TEST(F3b, SwitchingTheReferenceKeepsItsFeedbackState) {
   EXPECT_GT((next[2] - next[0]).norm(), 1e-3) << "reset starts over: the test would not see a lost state";
 }
 
+TEST(F3b, AReferenceOutOfReachFollowsThePlannedJoints) {
+  // The reference EE 2 m beyond reach of the measured chassis (as a chassis behind its plan leaves an arm
+  // planned at full extension): no IK solution, so q_des is the plan's q*_r, which moves, not a frozen one.
+  Fixture f;
+  const auto* f3b = f.robot->find<Controller>("f3b");
+  Path path(2);
+  for (int i = 0; i < 2; ++i) {
+    path[i].t = 2.0 * i;
+    path[i].q = f.q0;
+    path[i].q[0] += 0.4 * i;
+    path[i].ee = f.model.ee_pose_world(Eigen::Isometry3d::Identity(), path[i].q);
+  }
+  std::unique_ptr<Workspace> ws = f3b->make_workspace();
+  ASSERT_EQ(f3b->reset(view(path), *ws), Status::kOk);
+  ControllerInput in;
+  ControllerOutput out;
+  in.world_T_chassis = Eigen::Isometry3d(Eigen::Translation3d(-2.0, 0.0, 0.0));
+  in.chassis_twist = Twist::Zero();
+  in.qdot = JointVector::Zero(6);
+  in.q = f.q0;
+  for (int k = 0; k * kDt <= 1.0; ++k) {
+    in.t = k * kDt;
+    EXPECT_EQ(f3b->tick(in, out, *ws), Status::kNotConverged) << "t = " << in.t;
+    in.q += kDt * out.qdot_command;
+  }
+  EXPECT_NEAR(in.q[0], f.q0[0] + 0.2, 0.03);  // half-way along the plan's 0.4 rad, lagging as PID lags
+}
+
 TEST(F3b, NanInAnySensorStopsTheArmThisTick) {
   Fixture f;
   const auto* f3b = f.robot->find<Controller>("f3b");
