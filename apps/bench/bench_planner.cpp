@@ -45,6 +45,9 @@ void report(benchmark::State& state, const emma::PlanResult& r) {
   state.counters["timing_ms"] = 1e3 * t.timing;
   state.counters["validation_ms"] = 1e3 * t.validation;
   state.counters["feasible"] = r.feasible;
+  state.counters["final_cost"] = r.solver.final_cost;
+  state.counters["gradient_norm"] = r.solver.gradient_norm;
+  state.SetLabel(r.solver.stop_reason);
 }
 
 void BM_Plan(benchmark::State& state, const std::string& name) {

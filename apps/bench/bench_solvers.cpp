@@ -4,22 +4,10 @@
 //
 // Counters: iterations (lm_sparse: LM steps, accepted or rejected; Ceres: the same, its iterations after the
 // initial point; nlopt: objective + gradient evaluations), final_cost as sum |r|^2 (emma/solver.hpp; Ceres'
-// own cost is half that), and rel_diff_vs_lm = (final_cost - lm's) / lm's at the same N.
+// own cost is half that), and rel_diff_vs_lm = (final_cost - lm's) / lm's at the same N, lm's being that of
+// lm_sparse with its second-order model (BM_LmSparseSecondOrder), the lowest.
 //
-// Ceres wrapping (exact): one parameter block per waypoint holds the waypoint itself, 15 ambient numbers
-// [EE position (3) | EE rotation matrix, column-major (9) | base x, y, yaw (3)]. The Manifold's Plus is
-// emma::retract on that state, so Ceres' iterates follow the same arithmetic as lm_sparse's
-// (R <- Exp(d) R, world frame, no re-orthonormalisation). Its PlusJacobian at delta = 0 is the true one,
-// blockdiag(I3, [ [e_k]x R ]_k, I3). The CostFunction evaluates the PathProblem's residual block at the
-// state in its parameter blocks and gives as ambient Jacobian J_t * PlusJacobian^+, J_t being the problem's
-// 9-D tangent Jacobian: the rotation columns of PlusJacobian are orthogonal with norm^2 2, so the
-// pseudo-inverse is PlusJacobian^T / 2 there, and Ceres' product J_ambient * PlusJacobian is J_t again (to
-// roundoff; it is also the derivative of r at the orthogonal projection of a nearby 3x3 matrix). Held
-// components are held in Ceres too: fully held waypoints are constant blocks, partly held ones (Eq. 13)
-// get a manifold whose tangent is the free components only. The Eq. (15) multiplier update that lm_sparse
-// runs at every accepted state runs in an EvaluationCallback whenever Ceres asks for Jacobians, which it
-// does only at accepted states; the cost it then reads is the one under the new multipliers, as in
-// lm_sparse.
+// The Ceres wrapping is in ceres_path_problem.hpp.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -35,7 +23,7 @@
 #include "path_problems.hpp"
 
 #ifdef EMMA_WITH_CERES
-#include <ceres/ceres.h>
+#include "ceres_path_problem.hpp"
 #endif
 
 namespace {
@@ -48,6 +36,23 @@ constexpr double kDt = 0.3;
 const emma::Robot& robot() {
   static const std::unique_ptr<emma::Robot> r =
       emma::Robot::load(EMMA_SOURCE_DIR "/robots/raigor_ur5e/manifest.yaml");
+  return *r;
+}
+
+// The same manifest with lm_sparse's second-order model on (`second_order: always`) and NLopt run until its
+// relative changes fall below 1e-12: the backends that reach the lowest cost, for comparing at equal cost.
+const emma::Robot& converged_robot() {
+  static const std::unique_ptr<emma::Robot> r = [] {
+    emma::RobotLoadOptions o;
+    const auto set = [&](const char* instance, const char* key, const char* yaml) {
+      o.overrides.emplace_back(instance,
+                               emma::RawParameter{key, yaml, std::string(instance) + "." + key, {}});
+    };
+    set("solver", "second_order", "always");
+    set("nlopt", "ftol_rel", "1e-12");
+    set("nlopt", "xtol_rel", "1e-12");
+    return emma::Robot::load(EMMA_SOURCE_DIR "/robots/raigor_ur5e/manifest.yaml", o);
+  }();
   return *r;
 }
 
@@ -80,7 +85,8 @@ void all_sizes(benchmark::internal::Benchmark* b) {
   for (int n : {100, 200, 500, 1000, 2000, 5000, 10000}) b->Arg(n);
 }
 
-// lm_sparse's final cost per N, the reference of every rel_diff_vs_lm counter: solved once, untimed.
+// The final cost per N of lm_sparse with its second-order model (the lowest any backend reaches here), the
+// reference of every rel_diff_vs_lm counter: solved once, untimed.
 std::map<int, double>& lm_costs() {
   static std::map<int, double> costs;
   return costs;
@@ -90,7 +96,7 @@ double lm_reference(int n) {
   auto it = lm_costs().find(n);
   if (it != lm_costs().end()) return it->second;
   Instance instance(n);
-  const auto* lm = robot().find<emma::Solver>("solver");
+  const auto* lm = converged_robot().find<emma::Solver>("solver");
   auto ws = lm->make_workspace(instance.problem);
   const emma::SolverReport report = lm->solve(instance.problem, *ws, nullptr);
   return lm_costs()[n] = report.final_cost;
@@ -103,11 +109,11 @@ void set_counters(benchmark::State& state, int iterations, double final_cost) {
   state.counters["rel_diff_vs_lm"] = (final_cost - lm) / lm;
 }
 
-// A Solver plugin of the manifest: lm_sparse ("solver") or NLopt ("nlopt").
-void solve_with(benchmark::State& state, const char* instance_name) {
+// A Solver plugin of `owner`'s manifest: lm_sparse ("solver") or NLopt ("nlopt").
+void solve_with(benchmark::State& state, const emma::Robot& owner, const char* instance_name) {
   const int n = static_cast<int>(state.range(0));
   Instance instance(n);
-  const auto* solver = robot().find<emma::Solver>(instance_name);
+  const auto* solver = owner.find<emma::Solver>(instance_name);
   auto ws = solver->make_workspace(instance.problem);  // reused across solves, as in replanning
   emma::SolverReport report;
   for (auto _ : state) {
@@ -119,179 +125,37 @@ void solve_with(benchmark::State& state, const char* instance_name) {
     // write garbage back into it (google/benchmark#903), which it did here.
     benchmark::ClobberMemory();
   }
-  if (std::string(instance_name) == "solver") lm_costs()[n] = report.final_cost;
   set_counters(state, report.iterations, report.final_cost);
   state.SetLabel(report.stop_reason);
 }
 
 void BM_LmSparse(benchmark::State& state) {
-  solve_with(state, "solver");
+  solve_with(state, robot(), "solver");
 }
 BENCHMARK(BM_LmSparse)->Apply(all_sizes)->Unit(benchmark::kMillisecond);
 
+void BM_LmSparseSecondOrder(benchmark::State& state) {
+  solve_with(state, converged_robot(), "solver");
+}
+BENCHMARK(BM_LmSparseSecondOrder)->Apply(all_sizes)->Unit(benchmark::kMillisecond);
+
 void BM_Nlopt(benchmark::State& state) {
-  solve_with(state, "nlopt");
+  solve_with(state, robot(), "nlopt");
 }
 BENCHMARK(BM_Nlopt)->Apply(all_sizes)->Unit(benchmark::kMillisecond);
 
+// NLopt until its relative changes are below 1e-12: where it ends when it is not stopped early.
+void BM_NloptToCost(benchmark::State& state) {
+  solve_with(state, converged_robot(), "nlopt");
+}
+BENCHMARK(BM_NloptToCost)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+
 #ifdef EMMA_WITH_CERES
-// Ambient layout of a waypoint's parameter block (see the top of the file).
-constexpr int kAmbient = 15;
-constexpr int kRotation = 3;  // first rotation entry in the ambient block
-constexpr int kBase = 12;     // first base entry
-
-void to_ambient(const emma::Waypoint& x, double* a) {
-  Eigen::Map<Eigen::Vector3d> position(a);
-  Eigen::Map<Eigen::Matrix3d> rotation(a + kRotation);
-  position = x.ee.translation();
-  rotation = x.ee.linear();
-  a[kBase] = x.base.x;
-  a[kBase + 1] = x.base.y;
-  a[kBase + 2] = x.base.yaw;
-}
-
-void from_ambient(const double* a, emma::Waypoint& x) {
-  x.ee.translation() = Eigen::Map<const Eigen::Vector3d>(a);
-  x.ee.linear() = Eigen::Map<const Eigen::Matrix3d>(a + kRotation);
-  x.base = emma::Pose2{a[kBase], a[kBase + 1], a[kBase + 2]};
-}
-
-// d vec(R) / d phi for R <- Exp(phi) R at phi = 0: column k is vec([e_k]x R) (column-major vec).
-Eigen::Matrix<double, 9, 3> rotation_plus_jacobian(const double* rotation) {
-  const Eigen::Map<const Eigen::Matrix3d> r(rotation);
-  Eigen::Matrix<double, 9, 3> j;
-  for (int k = 0; k < 3; ++k) {
-    Eigen::Matrix3d d;
-    for (int c = 0; c < 3; ++c) d.col(c) = Eigen::Vector3d::Unit(k).cross(r.col(c));
-    j.col(k) = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(d.data());
-  }
-  return j;
-}
-
-// The full 15 x 9 Plus Jacobian at delta = 0, column-major.
-Eigen::Matrix<double, kAmbient, kWaypointTangentDim> plus_jacobian(const double* x) {
-  Eigen::Matrix<double, kAmbient, kWaypointTangentDim> j = Eigen::Matrix<double, kAmbient, 9>::Zero();
-  j.block<3, 3>(0, 0).setIdentity();
-  j.block<9, 3>(kRotation, 3) = rotation_plus_jacobian(x + kRotation);
-  j.block<3, 3>(kBase, 6).setIdentity();
-  return j;
-}
-
-// A waypoint under emma::retract, its tangent restricted to the free components of the problem's mask.
-class WaypointManifold final : public ceres::Manifold {
- public:
-  explicit WaypointManifold(const std::uint8_t* free) {
-    for (int c = 0; c < kWaypointTangentDim; ++c)
-      if (free[c]) free_.push_back(c);
-  }
-  int AmbientSize() const override { return kAmbient; }
-  int TangentSize() const override { return static_cast<int>(free_.size()); }
-
-  bool Plus(const double* x, const double* delta, double* x_plus_delta) const override {
-    double full[kWaypointTangentDim] = {};
-    for (std::size_t k = 0; k < free_.size(); ++k) full[free_[k]] = delta[k];
-    emma::Waypoint w;
-    from_ambient(x, w);
-    emma::retract(w, full);
-    to_ambient(w, x_plus_delta);
-    return true;
-  }
-
-  bool PlusJacobian(const double* x, double* jacobian) const override {
-    const auto full = plus_jacobian(x);
-    const int t = TangentSize();
-    for (int row = 0; row < kAmbient; ++row)
-      for (int k = 0; k < t; ++k) jacobian[row * t + k] = full(row, free_[k]);
-    return true;
-  }
-
-  bool Minus(const double* y, const double* x, double* y_minus_x) const override {
-    double full[kWaypointTangentDim];
-    for (int c = 0; c < 3; ++c) full[c] = y[c] - x[c];
-    Eigen::Map<Eigen::Vector3d> rotation(full + 3);
-    rotation = emma::so3::log(Eigen::Map<const Eigen::Matrix3d>(y + kRotation) *
-                              Eigen::Map<const Eigen::Matrix3d>(x + kRotation).transpose());
-    for (int c = 0; c < 3; ++c) full[6 + c] = y[kBase + c] - x[kBase + c];
-    for (std::size_t k = 0; k < free_.size(); ++k) y_minus_x[k] = full[free_[k]];
-    return true;
-  }
-
-  // d Minus(y, x) / d y at y = x: the pseudo-inverse of the Plus Jacobian (rotation part: its transpose / 2).
-  bool MinusJacobian(const double* x, double* jacobian) const override {
-    Eigen::Matrix<double, kWaypointTangentDim, kAmbient> full = plus_jacobian(x).transpose();
-    full.block<3, 9>(3, kRotation) *= 0.5;
-    for (std::size_t k = 0; k < free_.size(); ++k)
-      for (int col = 0; col < kAmbient; ++col) jacobian[k * kAmbient + col] = full(free_[k], col);
-    return true;
-  }
-
- private:
-  std::vector<int> free_;
-};
-
-// One residual block of the PathProblem over its span's waypoint blocks.
-class ResidualBlockCost final : public ceres::CostFunction {
- public:
-  ResidualBlockCost(emma::PathProblem& problem, emma::Path& path, int block)
-      : problem_(problem), path_(path), block_(block), shape_(problem.residual_block(block)) {
-    set_num_residuals(shape_.rows);
-    for (int k = 0; k < shape_.block_span; ++k) mutable_parameter_block_sizes()->push_back(kAmbient);
-    tangent_jacobian_.resize(static_cast<std::size_t>(shape_.rows) * shape_.block_span * kWaypointTangentDim);
-  }
-
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    // The state is whatever Ceres passes (the evaluation callback has synced the whole path already, but
-    // Ceres' gradient checker, for one, evaluates perturbed blocks without it).
-    const int span = shape_.block_span;
-    bool any = false;
-    for (int k = 0; k < span; ++k) {
-      from_ambient(parameters[k], path_[shape_.first_block + k]);
-      any = any || (jacobians != nullptr && jacobians[k] != nullptr);
-    }
-    if (problem_.evaluate(block_, residuals, any ? tangent_jacobian_.data() : nullptr, nullptr) !=
-        emma::Status::kOk)
-      return false;
-    if (!any) return true;
-    const int rows = shape_.rows, cols = span * kWaypointTangentDim;
-    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-    const Eigen::Map<const RowMajor> jt(tangent_jacobian_.data(), rows, cols);
-    for (int k = 0; k < span; ++k) {
-      if (jacobians[k] == nullptr) continue;
-      Eigen::Map<RowMajor> ja(jacobians[k], rows, kAmbient);
-      const int c = k * kWaypointTangentDim;
-      ja.leftCols<3>() = jt.middleCols<3>(c);
-      ja.middleCols<9>(kRotation) =
-          0.5 * jt.middleCols<3>(c + 3) * rotation_plus_jacobian(parameters[k] + kRotation).transpose();
-      ja.rightCols<3>() = jt.middleCols<3>(c + 6);
-    }
-    return true;
-  }
-
- private:
-  emma::PathProblem& problem_;
-  emma::Path& path_;
-  int block_;
-  emma::ResidualBlockShape shape_;
-  mutable std::vector<double> tangent_jacobian_;  // single-threaded solve (num_threads = 1)
-};
-
-// Before each evaluation: the path takes the evaluation point (Ceres has copied it into the user's parameter
-// blocks); at states where Ceres linearises (accepted ones), the Eq. (15) multiplier update runs first, as
-// lm_sparse's prepare_iteration() does.
-class PrepareCallback final : public ceres::EvaluationCallback {
- public:
-  PrepareCallback(emma::PathProblem& problem, emma::Path& path, const std::vector<double>& state)
-      : problem_(problem), path_(path), state_(state) {}
-  void PrepareForEvaluation(bool evaluate_jacobians, bool) override {
-    for (std::size_t i = 0; i < path_.size(); ++i) from_ambient(state_.data() + i * kAmbient, path_[i]);
-    if (evaluate_jacobians) problem_.prepare_iteration();
-  }
-
- private:
-  emma::PathProblem& problem_;
-  emma::Path& path_;
-  const std::vector<double>& state_;
-};
+using emma::bench::PrepareCallback;
+using emma::bench::ResidualBlockCost;
+using emma::bench::WaypointManifold;
+using emma::bench::kAmbient;
+using emma::bench::to_ambient;
 
 ceres::Solver::Options ceres_options(int max_iterations) {
   ceres::Solver::Options o;

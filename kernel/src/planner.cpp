@@ -98,6 +98,28 @@ struct Planner::Impl {
     return std::min(path.size(), last_free + 1 + static_cast<std::size_t>(reach));
   }
 
+  // Algorithm 1 over the first `active` waypoints (all of them when active == path.size()).
+  AvoidanceCounts avoid(Path& path, std::size_t active) {
+    if (active >= path.size()) return avoidance->avoid(path);
+    Path head(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(active));
+    const AvoidanceCounts counts = avoidance->avoid(head);
+    for (std::size_t i = 0; i < active; ++i) {
+      path[i].q = head[i].q;
+      path[i].flags = head[i].flags;
+    }
+    return counts;
+  }
+
+  // Where validation ends on the refined path: just after the waypoint `active` of the optimised one (the
+  // first beyond the problem, where the previous plan's path goes on unchanged), Algorithm 2's insertions
+  // before it included.
+  static std::size_t validated_end(const Path& refined, std::size_t active) {
+    std::size_t seen = 0;
+    for (std::size_t i = 0; i < refined.size(); ++i)
+      if (!(refined[i].flags & kWaypointInserted) && seen++ == active) return i + 1;
+    return refined.size();
+  }
+
   SolverReport optimise(Path& whole, const PlanTask& task, double dt, bool first, bool warm,
                         PlanResult& result) {
     const std::size_t extent = problem_extent(whole);
@@ -141,9 +163,12 @@ struct Planner::Impl {
     r.solver_name = task.solver;
     r.dt_nominal = task.step / task.v_max;
     Path& path = r.path;
+    // A replan's held waypoints beyond its problem are the previous plan's, joints included: Algorithm 1
+    // and FCL validation run over the problem's waypoints and the segment that joins them to the rest.
+    const std::size_t active = problem_extent(path);
     for (int round = 0;; ++round) {
       auto t0 = Clock::now();
-      r.avoidance = avoidance->avoid(path);
+      r.avoidance = avoid(path, active);
       r.times.avoidance += seconds_since(t0);
       // Another round only when Algorithm 1 marked new waypoints: with the same marks the problem is the one
       // just solved, and solving it again from its optimum changes nothing.
@@ -164,7 +189,10 @@ struct Planner::Impl {
     r.times.timing = seconds_since(t0);
     t0 = Clock::now();
     if (validate && validator != nullptr) {
-      r.validation = validator->validate(path);
+      const std::size_t end = validated_end(path, active);
+      r.validation = end == path.size()
+                         ? validator->validate(path)
+                         : validator->validate(Path(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(end)));
       r.validated = true;
     }
     r.times.validation = seconds_since(t0);

@@ -4,15 +4,16 @@
 // equations are solved by a banded Cholesky factorisation, O(N) per iteration.
 //
 // Minimises f = sum |r|^2 (emma/solver.hpp). The model's Hessian is Gauss-Newton's J^T J plus, for blocks
-// that give it, their own curvature (LeastSquaresProblem::evaluate): that of large-residual terms such as
-// Eq. (8)'s 1/m_p, which J^T J misses. Damping: Marquardt's diagonal scaling
-// D = diag(H), clamped, with Nielsen's update of mu from the gain ratio rho; a warm start takes the previous
-// solve's mu. Before every iteration the problem's prepare_iteration() runs at the accepted state (the
-// Eq. 15 multiplier update).
+// that give it and where `second_order` asks for it, their own curvature (LeastSquaresProblem::evaluate):
+// that of large-residual terms such as Eq. (8)'s 1/m_p, which J^T J misses. Damping: Marquardt's diagonal
+// scaling D = diag(H), clamped, with Nielsen's update of mu from the gain ratio rho; a warm start takes the
+// previous solve's mu. Before every iteration the problem's prepare_iteration() runs at the accepted state
+// (the Eq. 15 multiplier update).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "emma/param_spec.hpp"
@@ -21,6 +22,8 @@
 
 namespace emma {
 namespace {
+
+const char* const kSecondOrderModes[] = {"never", "warm", "always", nullptr};
 
 const ParamSpec kParams[] = {
     int_param("max_iterations", "100", "", "accepted-or-rejected LM steps").range(1, 100000),
@@ -33,8 +36,10 @@ const ParamSpec kParams[] = {
     real_param("initial_damping", "1e-4", "", "mu at the start, relative to diag(J^T J)").range(1e-16, 1e16),
     real_param("max_damping", "1e16", "", "give up when mu grows beyond this (no descent found)")
         .range(1.0, 1e32),
-    bool_param("second_order", "false",
-               "add the curvature of the terms that give it to J^T J (false: plain Gauss-Newton)"),
+    string_param("second_order", "warm",
+                 "when the curvature of the terms that give it is added to J^T J: never (Gauss-Newton), warm "
+                 "(solves that continue a previous one: replans), always")
+        .choices(kSecondOrderModes),
 };
 
 // Scaling floor/ceiling of D = diag(J^T J), as Ceres clamps its LM diagonal.
@@ -65,7 +70,9 @@ class LmSparse final : public Solver {
     step_tolerance_ = p.get_double("step_tolerance");
     initial_damping_ = p.get_double("initial_damping");
     max_damping_ = p.get_double("max_damping");
-    second_order_ = p.get_bool("second_order");
+    const std::string& mode = p.get_string("second_order");
+    second_order_cold_ = mode == "always";
+    second_order_warm_ = mode != "never";
   }
 
   std::unique_ptr<Workspace> make_workspace(const LeastSquaresProblem& problem) const override {
@@ -117,6 +124,7 @@ class LmSparse final : public Solver {
     double cost = 0.0;
     if (!evaluate_cost(problem, ws, cost)) return finish("evaluation failed", Status::kDiverged);
     report.initial_cost = report.final_cost = cost;
+    const bool second_order = warm_start != nullptr ? second_order_warm_ : second_order_cold_;
     bool linearised = false;
     for (int iteration = 0; iteration < max_iterations_; ++iteration) {
       report.iterations = iteration + 1;
@@ -126,7 +134,7 @@ class LmSparse final : public Solver {
           problem.prepare_iteration();
           if (!evaluate_cost(problem, ws, cost)) return finish("evaluation failed", Status::kDiverged);
         }
-        if (!linearise(problem, ws)) return finish("evaluation failed", Status::kDiverged);
+        if (!linearise(problem, ws, second_order)) return finish("evaluation failed", Status::kDiverged);
         linearised = true;
         double g_max = 0.0;
         for (double g : ws.gradient) g_max = std::max(g_max, std::abs(g));
@@ -199,14 +207,14 @@ class LmSparse final : public Solver {
   }
 
   // H = J^T J (lower band) and g = J^T r, with held components decoupled (H row/column 0, H_ii 1, g_i 0).
-  bool linearise(LeastSquaresProblem& problem, LmWorkspace& ws) const {
+  bool linearise(LeastSquaresProblem& problem, LmWorkspace& ws, bool second_order) const {
     const int b = ws.band, stride = b + 1, dim = problem.block_dim();
     std::fill(ws.hessian.begin(), ws.hessian.end(), 0.0);
     std::fill(ws.gradient.begin(), ws.gradient.end(), 0.0);
     ws.used_band = 0;
     for (int r = 0; r < problem.residual_block_count(); ++r) {
       const ResidualBlockShape s = problem.residual_block(r);
-      const bool curved = second_order_ && s.curvature;
+      const bool curved = second_order && s.curvature;
       if (problem.evaluate(r, ws.residuals.data(), ws.jacobian.data(),
                            curved ? ws.curvature.data() : nullptr) != Status::kOk)
         return false;
@@ -310,7 +318,10 @@ class LmSparse final : public Solver {
   }
 
   int max_iterations_;
-  bool second_order_;
+  // The own-curvature model from a cold start and on a warm one. From the task's path the curvature's
+  // longer steps reach lower minima whose Algorithm 2 insertions leave Eq. (12) or the hull clearance on
+  // two of the four scenarios (docs/planning.md); a warm start is already in its minimum's basin.
+  bool second_order_cold_, second_order_warm_;
   double function_tolerance_, gradient_tolerance_, step_tolerance_, initial_damping_, max_damping_;
 };
 

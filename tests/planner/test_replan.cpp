@@ -37,6 +37,8 @@ TEST(Planner, ReplanHoldsThePathBeyondItsRejoinStretch) {
       ++held;
       EXPECT_TRUE(w.ee.matrix() == same->ee.matrix()) << name << ": EE moved at t = " << same->t;
       EXPECT_EQ(w.base.yaw, same->base.yaw) << name;
+      // Algorithm 1 runs over the stretch only: the joints the robot expects further on stay as well.
+      EXPECT_TRUE(w.q == same->q) << name << ": joints changed at t = " << same->t;
     }
     int beyond = 0;
     for (const Waypoint& p : first.path) beyond += !(p.flags & kWaypointInserted) && p.t > rejoin_end + 0.5;

@@ -159,6 +159,48 @@ TEST(LmSparse, ReachesTheMinimumOfANonlinearChainAndReportsIt) {
   for (int b = 0; b + 1 < 200; ++b) EXPECT_NEAR(p.x_[2 * b], 1.0, 1e-8);
 }
 
+// `second_order: warm` (the default): a solve that continues a previous one (a replan) adds the curvature its
+// blocks give, one from scratch does not, and both reach the same minimum, here of 1/x^2 + (x - 3)^2 per
+// block, whose residual 1/x stays large there as Eq. (8)'s 1/m_p does.
+TEST(LmSparse, AddsTheBlocksOwnCurvatureOnWarmStartsOnly) {
+  struct Curved final : VectorProblem {
+    Curved() : VectorProblem(4, 1, 1) {
+      x_.assign(4, 0.5);
+      saved_ = x_;
+    }
+    ResidualBlockShape residual_block(int r) const override { return {2, r, 1, true}; }
+    Status evaluate(int r, double* res, double* jac, double* curvature) override {
+      const double x = x_[r];
+      res[0] = 1.0 / x;
+      res[1] = x - 3.0;
+      if (jac) {
+        jac[0] = -1.0 / (x * x);
+        jac[1] = 1.0;
+      }
+      if (curvature) {
+        curvature[0] = res[0] * 2.0 / (x * x * x);  // r Hess(r) of 1/x, positive for x > 0
+        ++curvature_requests;
+      }
+      return Status::kOk;
+    }
+    int curvature_requests = 0;
+  };
+  Loaded l;
+  Curved cold, warm;
+  auto ws = l.solver.make_workspace(cold);
+  const SolverReport first = l.solver.solve(cold, *ws, nullptr);
+  EXPECT_EQ(first.status, Status::kOk) << first.stop_reason;
+  EXPECT_EQ(cold.curvature_requests, 0);
+  const SolverReport second = l.solver.solve(warm, *ws, &first);
+  EXPECT_EQ(second.status, Status::kOk) << second.stop_reason;
+  EXPECT_GT(warm.curvature_requests, 0);
+  for (int b = 0; b < 4; ++b) {
+    const double x = warm.x_[b];
+    EXPECT_NEAR(x * x * x * (x - 3.0), 1.0, 1e-8) << "the gradient vanishes: x^3 (x - 3) = 1";
+    EXPECT_NEAR(cold.x_[b], x, 1e-8);
+  }
+}
+
 TEST(LmSparse, ReportsAFailingEvaluation) {
   struct Failing final : VectorProblem {
     Failing() : VectorProblem(3, 1, 1) {}
