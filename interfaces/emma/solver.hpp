@@ -53,7 +53,7 @@ struct SolverReport {
   const char* stop_reason = "";  // static text: "gradient tolerance", "max iterations", ...
   bool hit_cap = false;          // stopped by its iteration cap, not by a tolerance
   double gradient_norm = 0.0;    // max |J^T r| over free components at the last linearisation
-  double damping = 0.0;          // LM: mu at the end (relative to diag(J^T J)); 0 for backends without one
+  double damping = 0.0;          // LM: mu after its last accepted step (x diag(J^T J)); 0: none, or no LM
 };
 
 class EMMA_INTERFACE Solver : public Plugin {

@@ -1,10 +1,12 @@
 #include "emma/kernel/execution.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
 
+#include "emma/kernel/world_budget.hpp"
 #include "execution_channels.hpp"
 #include "execution_faults.hpp"
 #include "execution_replan.hpp"
@@ -32,6 +34,26 @@ std::string stop_reason(const loop::Controllers& controllers, const loop::TickSt
   return fmt::format("controller '{}' returned {} at t = {:.3f} s{}; arm and chassis commanded to rest",
                      loop::is_fatal(status.arm) ? controllers.arm_name() : controllers.base_name(),
                      to_string(reported), t, sensor.empty() ? "" : " (" + sensor + ")");
+}
+
+// The run's length limit (ExecutionSettings::max_overrun), s. A reference that alone, with the settle time,
+// lasts longer than a run may is refused before the run.
+double run_length_limit(const Path& reference, const ExecutionSettings& settings) {
+  const double planned = reference.back().t;
+  if (!(planned + settings.settle <= kMaxRunSeconds))
+    throw Error(
+        fmt::format("run: the reference lasts {:.1f} s, plus settle_s {:g} s, over the {:g} s a run may "
+                    "take",
+                    planned, settings.settle, kMaxRunSeconds));
+  return std::min(kMaxRunSeconds, (1.0 + settings.max_overrun) * planned + settings.settle);
+}
+
+std::string limit_reason(const loop::ReferenceTrack& track, const Path& reference,
+                         const ExecutionSettings& settings, std::size_t replans) {
+  return fmt::format(
+      "at its length limit of {:.1f} s (the planned {:.1f} s, max_overrun {:g} of it for replans, settle_s "
+      "{:g} s); after {} replans its reference ended at {:.1f} s",
+      track.limit, reference.back().t, settings.max_overrun, settings.settle, replans, track.active.back().t);
 }
 
 void log_sample(const RobotModel& model, const PlantState& state, const ReferenceSample& ref,
@@ -92,7 +114,7 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
   loop::Controllers controllers(robot, settings.base_controller, arm_controller);
   const int substeps = plant_steps_per_tick(plant, settings.control_rate);
   const double dt = substeps * plant.time_step();
-  loop::ReferenceTrack track(reference, settings.settle);
+  loop::ReferenceTrack track(reference, settings.settle, run_length_limit(reference, settings));
   loop::Replanner replanner(replanning, settings, model);
   const loop::InjectedFaults faults(settings);
 
@@ -105,7 +127,7 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
   controllers.reset(track.path);
 
   RunResult result;
-  result.samples.reserve(static_cast<std::size_t>(std::floor(track.duration / dt + 1e-9)) + 1);
+  result.samples.reserve(track.samples(dt));
   PlantMeasurement measured;
   ControllerInput input;
   PlantCommand command;
@@ -116,6 +138,12 @@ RunResult run_closed_loop(const Robot& robot, const Path& reference, const Execu
   for (long k = 0;; ++k) {
     const double t = k * dt;
     if (t > track.duration + 1e-9) break;
+    if (t > track.limit + 1e-9) {  // replans kept moving the reference's end
+      result.status = Status::kNotConverged;
+      result.stop_time = t;
+      result.stop_reason = limit_reason(track, reference, settings, result.replans.size());
+      break;
+    }
     plant.measure(*plant_ws, measured);
     faults.on_measurement(t, measured);
     const bool pose_ok = measured.world_T_chassis.matrix().allFinite();

@@ -78,7 +78,7 @@ bool Replanner::maybe_replan(const ControllerInput& input, bool measurement_ok, 
   track.cursor.reset();
   track.cursor.sample(track.path, t, track.sample);
   track.duration = track.active.back().t + track.settle;
-  result.samples.reserve(static_cast<std::size_t>(std::floor(track.duration / dt + 1e-9)) + 1);
+  result.samples.reserve(track.samples(dt));
   if (!controllers.switch_reference(track.path)) {  // they may hold no usable reference any more: stop here
     result.status = Status::kInvalidInput;
     result.stop_time = t;

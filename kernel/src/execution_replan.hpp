@@ -2,6 +2,9 @@
 // loop tracks, and the replan that replaces it when the measured chassis drifts from it.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "emma/kernel/execution.hpp"
 #include "emma/sdk/reference.hpp"
 #include "execution_channels.hpp"
@@ -11,8 +14,12 @@ namespace emma::loop {
 // The reference the controllers track: the given one, then each accepted replan (kept alive here, as
 // Controller::reset() and switch_reference() require), sampled at the tick's time.
 struct ReferenceTrack {
-  ReferenceTrack(const Path& reference, double settle)
-      : active(reference), path(view(active)), duration(active.back().t + settle), settle(settle) {}
+  ReferenceTrack(const Path& reference, double settle, double limit)
+      : active(reference),
+        path(view(active)),
+        duration(active.back().t + settle),
+        settle(settle),
+        limit(limit) {}
   Path active;
   Path retired;  // the reference before the last replan: the controllers view it until they have switched
   PathView path;
@@ -20,6 +27,10 @@ struct ReferenceTrack {
   ReferenceSample sample;  // at the tick's time
   double duration;         // s, the run lasts until the active reference ends, plus the settle time
   double settle;
+  double limit;  // s, but not beyond its length limit (ExecutionSettings::max_overrun)
+  std::size_t samples(double dt) const {  // the run's log at most
+    return static_cast<std::size_t>(std::floor(std::min(duration, limit) / dt + 1e-9)) + 1;
+  }
 };
 
 class Replanner {

@@ -28,6 +28,20 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// The first segment of a replan, from the robot (held) to the next waypoint, made one a tracked chassis can
+// drive: unless held, that waypoint's base moves sideways onto the arc of constant curvature from the robot's
+// pose to its own yaw (zero sideways offset), keeping its EE. Left sideways, it stays there wherever the
+// optimiser finds no descent, and the chassis, unable to follow, drifts and replans from where it stood.
+void drivable_first_segment(Path& path) {
+  if (path.size() < 2 || (path[1].flags & kWaypointHeld)) return;
+  const Pose2& robot = path[0].base;
+  Pose2& next = path[1].base;
+  const double yaw = mean_yaw(robot, next), c = std::cos(yaw), s = std::sin(yaw);
+  const double forward = c * (next.x - robot.x) + s * (next.y - robot.y);
+  next.x = robot.x + forward * c;
+  next.y = robot.y + forward * s;
+}
+
 }  // namespace
 
 struct Planner::Impl {
@@ -190,9 +204,10 @@ struct Planner::Impl {
     t0 = Clock::now();
     if (validate && validator != nullptr) {
       const std::size_t end = validated_end(path, active);
-      r.validation = end == path.size()
-                         ? validator->validate(path)
-                         : validator->validate(Path(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(end)));
+      r.validation =
+          end == path.size()
+              ? validator->validate(path)
+              : validator->validate(Path(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(end)));
       r.validated = true;
     }
     r.times.validation = seconds_since(t0);
@@ -356,6 +371,7 @@ PlanResult Planner::replan(const PlanTask& task, const Path& previous, const Rob
     if (w.t > rejoin_end) w.flags |= kWaypointHeld;
   }
   r.path.back().flags &= static_cast<std::uint8_t>(~kWaypointInserted);
+  if (r.path.size() > 2 || !task.hold_last) drivable_first_segment(r.path);
   r.initial_path = r.path;
   r.times.initial = seconds_since(start);
   impl_->run(r, task, validate, start, state, false, true);

@@ -148,7 +148,8 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
                 "sensor_fault",
                 "chassis_stall",
                 "replan_drift_m",
-                "replan_interval_s"});
+                "replan_interval_s",
+                "max_overrun"});
   auto e = std::make_shared<ExecutionSettings>();
   e->where = f.where();
   if (f.has("plant")) {
@@ -260,6 +261,11 @@ std::shared_ptr<const ExecutionSettings> parse_execution(const yaml::Field& f) {
     if (!(e->replan_drift >= 0.0)) f.child("replan_drift_m").fail("replan_drift_m must be >= 0 (0: never)");
   }
   positive("replan_interval_s", e->replan_interval);
+  if (f.has("max_overrun")) {
+    e->max_overrun = f.child("max_overrun").as_double();
+    if (!(e->max_overrun >= 0.0 && e->max_overrun <= 100.0))
+      f.child("max_overrun").fail("max_overrun must be in [0, 100] (a fraction of the planned duration)");
+  }
   return e;
 }
 

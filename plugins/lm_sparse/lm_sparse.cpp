@@ -110,10 +110,15 @@ class LmSparse final : public Solver {
     // A warm start continues where the previous solve ended: its damping fits the same problem's curvature.
     double mu = warm_start != nullptr && warm_start->damping > 0.0 ? warm_start->damping : initial_damping_;
     double nu = 2.0;
+    // The damping a later warm start may continue from: mu as the last accepted step left it. The rejections
+    // after it (at convergence the cost's round-off rejects every step) say nothing of the next problem, and
+    // a solve whose every step was rejected leaves 0: the next one starts at initial_damping.
+    double fitted = mu;
+    bool accepted = false;
     const auto finish = [&](const char* reason, Status status) {
       report.stop_reason = reason;
       report.status = status;
-      report.damping = mu;
+      report.damping = fitted;
       report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return report;
     };
@@ -145,6 +150,7 @@ class LmSparse final : public Solver {
         }
       }
       if (!solve_damped(ws, mu)) {  // not positive definite at this damping: damp harder
+        if (!accepted) fitted = 0.0;
         mu *= nu;
         nu *= 2.0;
         if (mu > max_damping_) return finish("damping diverged", Status::kNotConverged);
@@ -167,6 +173,8 @@ class LmSparse final : public Solver {
         report.final_cost = cost;
         mu *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
         nu = 2.0;
+        fitted = mu;
+        accepted = true;
         linearised = false;
         const bool converged = reduction <= function_tolerance_ * std::max(cost + reduction, 1e-300) ||
                                step_max <= step_tolerance_;
@@ -176,6 +184,7 @@ class LmSparse final : public Solver {
           return finish(step_max <= step_tolerance_ ? "step tolerance" : "function tolerance", Status::kOk);
       } else {
         problem.restore_state();
+        if (!accepted) fitted = 0.0;
         if (step_max <= step_tolerance_) return finish("step tolerance", Status::kOk);
         mu *= nu;
         nu *= 2.0;

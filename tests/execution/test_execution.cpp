@@ -7,15 +7,14 @@
 #include <cmath>
 #include <map>
 
-#include "ee_polyline.hpp"
-#include "emma/kernel/metrics.hpp"
-#include "emma/kernel/planner.hpp"
-#include "emma/kernel/scenario.hpp"
+#include "planned_run.hpp"
 
 namespace emma {
 namespace {
 
-const std::string kScenarios = std::string(EMMA_SOURCE_DIR) + "/scenarios/";
+using testing_loop::kScenarios;
+using testing_loop::plan_and_run;
+using testing_loop::PlannedRun;
 
 // One variant of a scenario's execution section, run and measured as `emma run` does.
 struct Outcome {
@@ -125,33 +124,6 @@ TEST(Execution, SensorNanStopsTheArmWithinOneTickAndKeepsTheLog) {
   }
 }
 
-// A scenario of scenarios/ planned and run closed loop with its execution section, as `emma run` does, and
-// measured under FCL at the executed poses.
-struct PlannedRun {
-  Scenario scenario;
-  std::unique_ptr<Robot> robot;
-  PlanResult plan;
-  ExecutionSettings settings;
-  RunResult run;
-  RunMetrics metrics;
-};
-
-// Plans and runs a scenario; with `replan`, the run replans as its execution section says.
-PlannedRun plan_and_run(const std::string& file, bool replan = false) {
-  PlannedRun r;
-  r.scenario = load_scenario(kScenarios + file);
-  r.robot = load_robot(r.scenario);
-  Planner planner(*r.robot);
-  r.plan = planner.plan(*r.scenario.task);
-  r.settings = r.scenario.execution ? *r.scenario.execution : ExecutionSettings{};
-  const Replanning replanning{planner, *r.scenario.task};
-  r.run = run_closed_loop(*r.robot, r.plan.path, r.settings, r.settings.arm_controller, r.scenario.seed, {},
-                          replan ? &replanning : nullptr);
-  const CollisionValidator validator(r.robot->model(), *r.robot->world(), r.robot->manifest().clearances);
-  r.metrics = compute_metrics(r.run, r.settings, &validator);
-  return r;
-}
-
 // The payload scenario (paper Sec. IV-D) planned and executed over its rugged terrain: collision-free under
 // FCL at the executed SE(3) poses, the EE within a few cm of its reference throughout, and repeatable.
 TEST(Execution, PayloadTransportRunsCollisionFreeAndRepeats) {
@@ -186,67 +158,6 @@ TEST(Execution, ObstacleAwareGraspingFlipsTheElbowAndHoldsTheGrasp) {
   EXPECT_LT(m.fixed_position_error_max, r.settings.position_tolerance);
   EXPECT_TRUE(m.success);
   for (const std::string& f : m.failures) ADD_FAILURE() << f;
-}
-
-// Largest distance (m) from an EE waypoint of `path` to the EE polyline of `previous`, over the waypoints
-// whose nearest point on `previous` lies later than `after` (s, on the run's clock).
-double ee_moved_beyond(const Path& path, const Path& previous, double after) {
-  double largest = 0.0;
-  for (const Waypoint& w : path) {
-    const bench::NearestOnPath nearest = bench::nearest_on_ee_polyline(w.ee.translation(), previous);
-    if (nearest.t > after) largest = std::max(largest, nearest.distance);
-  }
-  return largest;
-}
-
-// The warm start in the loop : Sec. IV-C with the chassis drive held for 5 s shortly before the
-// second viewpoint. Replanning from the measured state whenever the chassis is 5 cm off its reference holds
-// every viewpoint within the 2 cm tolerance; tracking the old reference, the chassis sprints after it and
-// the run fails at the viewpoint.
-TEST(Execution, ReplanningOnDriftRecoversFromAChassisStall) {
-  const PlannedRun r = plan_and_run("experiments/inspection_stall.yaml", true);
-  ASSERT_TRUE(r.plan.feasible);
-  ASSERT_EQ(r.run.status, Status::kOk) << r.run.stop_reason;
-  ASSERT_FALSE(r.run.replans.empty());
-  std::size_t k = 0;
-  const Path* previous = &r.plan.path;  // the reference each replan replaced
-  for (const ReplanEvent& e : r.run.replans) {
-    EXPECT_TRUE(e.accepted) << "t = " << e.t << ": " << e.reason;
-    // Beyond its re-join stretch (the previous reference's next 2 s, + a step of slack), the new reference
-    // keeps the EE path within 10 mm of the one it replaced.
-    EXPECT_LT(ee_moved_beyond(e.path, *previous, e.t + PlannerOptions{}.replan_rejoin_s + 0.5), 0.010)
-        << "t = " << e.t;
-    if (e.accepted) previous = &e.path;
-    EXPECT_GT(e.drift, r.settings.replan_drift);
-    EXPECT_GE(e.t, r.settings.stall.at) << "no drift before the stall";
-    // The controllers track the new reference from the replan's tick on, and it starts at the robot.
-    while (k < r.run.samples.size() && r.run.samples[k].t < e.t - 1e-9) ++k;
-    ASSERT_LT(k, r.run.samples.size());
-    const RunSample& s = r.run.samples[k];
-    EXPECT_LT((s.ee_reference.translation() - s.ee.translation()).norm(), 0.005) << "t = " << e.t;
-    // The replan's path, as the figures and replans.csv show it, is that reference on the run's clock.
-    ASSERT_FALSE(e.path.empty());
-    EXPECT_NEAR(e.path.front().t, e.t, 1e-9);
-    EXPECT_LT((e.path.front().ee.translation() - s.ee.translation()).norm(), 0.005) << "t = " << e.t;
-  }
-  EXPECT_NEAR(r.run.samples.back().t, r.run.replans.back().path.back().t + r.settings.settle, 2e-3)
-      << "the run lasts until the last reference ends, plus settle_s";
-  const RunMetrics& m = r.metrics;
-  EXPECT_TRUE(m.collision_free) << m.first_collision;
-  EXPECT_GE(m.fixed_position_error_max, 0.0);
-  EXPECT_LT(m.fixed_position_error_max, r.settings.position_tolerance);
-  EXPECT_TRUE(m.success);
-  for (const std::string& f : m.failures) ADD_FAILURE() << f;
-
-  ExecutionSettings no_replans = r.settings;
-  no_replans.replan_drift = 0.0;
-  const RunResult old =
-      run_closed_loop(*r.robot, r.plan.path, no_replans, r.settings.arm_controller, r.scenario.seed);
-  EXPECT_TRUE(old.replans.empty());
-  const CollisionValidator validator(r.robot->model(), *r.robot->world(), r.robot->manifest().clearances);
-  EXPECT_FALSE(compute_metrics(old, no_replans, &validator).success)
-      << "the stall no longer defeats the old reference: lengthen it, so that this test still shows what "
-         "replanning is for";
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // robot's velocity, and moving only its re-join stretch.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "emma/kernel/planner.hpp"
 #include "emma/kernel/scenario.hpp"
 
@@ -126,6 +128,34 @@ TEST(Planner, ReplanTimingStartsAtTheRobotsVelocity) {
       EXPECT_LT(d, 0.75 * (rest.path[1].t - rest.path[0].t));
     }
   }
+}
+
+// A tracked chassis cannot slide sideways, and a replan's first waypoint (the robot) cannot move: a robot
+// standing 3 cm sideways of its path replans with a first segment along the arc from its pose (no sideways
+// offset in the frame of the segment's mean yaw), the next waypoint's EE and yaw kept, whatever the
+// optimiser then makes of it; the optimised one stays drivable too.
+TEST(Planner, ReplanStartsWithASegmentTheChassisCanDrive) {
+  const Scenario scenario = load_scenario(kRepository + "/scenarios/grasping_during_locomotion.yaml");
+  const std::unique_ptr<Robot> robot = load_robot(scenario);
+  Planner planner(*robot);
+  const PlanResult first = planner.plan(*scenario.task, false);
+  const Waypoint& now = first.path[20];
+  RobotState sideways{now.base, now.q};
+  sideways.base.x -= 0.03 * std::sin(now.base.yaw);
+  sideways.base.y += 0.03 * std::cos(now.base.yaw);
+  const PlanResult r = planner.replan(*scenario.task, first.path, sideways, false);
+  ASSERT_GE(r.initial_path.size(), 2u);
+  const Waypoint& next = r.initial_path[1];
+  const Waypoint* continued = nullptr;  // the previous waypoint it stands for (the same EE)
+  for (const Waypoint& p : first.path)
+    if (p.ee.matrix() == next.ee.matrix()) continued = &p;
+  ASSERT_NE(continued, nullptr);
+  EXPECT_EQ(next.base.yaw, continued->base.yaw);
+  EXPECT_GT(std::abs(sideways_offset(sideways.base, continued->base)), 0.02) << "the path is sideways";
+  EXPECT_LT(std::abs(sideways_offset(r.initial_path[0].base, next.base)), 1e-12);
+  ASSERT_GE(r.optimised_path.size(), 2u);
+  EXPECT_LT(std::abs(sideways_offset(r.optimised_path[0].base, r.optimised_path[1].base)), 0.002);
+  EXPECT_TRUE(r.feasible) << (r.violations.empty() ? "" : r.violations.front());
 }
 
 }  // namespace

@@ -201,6 +201,35 @@ TEST(LmSparse, AddsTheBlocksOwnCurvatureOnWarmStartsOnly) {
   }
 }
 
+// r = x - 1 per block, with the Jacobian `slope` (1: exact; -1: wrong in sign, so no step descends).
+struct Line final : VectorProblem {
+  explicit Line(double slope) : VectorProblem(4, 1, 1), slope(slope) {}
+  ResidualBlockShape residual_block(int r) const override { return {1, r, 1}; }
+  Status evaluate(int r, double* res, double* jac, double*) override {
+    res[0] = x_[r] - 1.0;
+    if (jac) jac[0] = slope;
+    return Status::kOk;
+  }
+  double slope;
+};
+
+// A solve whose every step was rejected passes no damping on (its mu ran up to where even the smallest step
+// failed), so the next warm start begins at initial_damping and converges; inheriting that mu, it stopped
+// on the step tolerance where it started.
+TEST(LmSparse, AWarmStartAfterASolveThatFoundNoDescentBeginsAfresh) {
+  Loaded l;
+  Line wrong(-1.0), right(1.0);
+  auto ws = l.solver.make_workspace(wrong);
+  const SolverReport stuck = l.solver.solve(wrong, *ws, nullptr);
+  EXPECT_EQ(stuck.final_cost, stuck.initial_cost) << "no step accepted";
+  EXPECT_EQ(stuck.damping, 0.0);
+  const SolverReport next = l.solver.solve(right, *ws, &stuck);
+  EXPECT_EQ(next.status, Status::kOk) << next.stop_reason;
+  for (double x : right.x_) EXPECT_NEAR(x, 1.0, 1e-8);
+  EXPECT_LT(next.iterations, 5);
+  EXPECT_GT(next.damping, 0.0) << "a solve that accepted steps passes its damping on";
+}
+
 TEST(LmSparse, ReportsAFailingEvaluation) {
   struct Failing final : VectorProblem {
     Failing() : VectorProblem(3, 1, 1) {}

@@ -85,6 +85,9 @@ struct ExecutionSettings {
   // has not ended. 0: never. Runs without a task (the swing) never replan.
   double replan_drift = 0.0;                                 // m
   double replan_interval = 1.0;                              // s
+  // The run's length limit: it may outlast the reference it starts from by at most max_overrun times that
+  // reference's duration (replans move its end), plus settle; there it stops (RunResult says why).
+  double max_overrun = 1.0;
   SourceLocation where, plant_where, base_where, arm_where;  // of the section and of the instance names
 };
 
@@ -154,8 +157,10 @@ EMMA_API Path swing_reference_path(const Robot& robot, const SwingReference& swi
 // Runs plant and controllers closed loop on `reference` (timed, t from 0) with the arm controller
 // `arm_controller`. `progress`, when given, is called about once per simulated second with (t, duration).
 // With `replanning` and settings.replan_drift > 0 the run replans when the chassis drifts (ReplanEvent);
-// the run then lasts until the last reference ends, plus the settle time.
-// Throws Error for missing or wrong-kind instances (naming them and the manifest); never throws mid-run.
+// the run then lasts until the last reference ends, plus the settle time, but at most its length limit
+// (ExecutionSettings::max_overrun), where it stops with status kNotConverged.
+// Throws Error for missing or wrong-kind instances (naming them and the manifest) and for a reference that
+// lasts, with the settle time, longer than a run may (kMaxRunSeconds); never throws mid-run.
 EMMA_API RunResult run_closed_loop(const Robot& robot, const Path& reference,
                                    const ExecutionSettings& settings, const std::string& arm_controller,
                                    std::uint64_t seed,
