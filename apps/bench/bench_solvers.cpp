@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "emma/sdk/math/so3.hpp"
 #include "emma/kernel/path_problem.hpp"
 #include "emma/kernel/robot.hpp"
+#include "emma/sdk/math/so3.hpp"
 #include "path_problems.hpp"
 
 #ifdef EMMA_WITH_CERES
@@ -151,11 +151,11 @@ void BM_NloptToCost(benchmark::State& state) {
 BENCHMARK(BM_NloptToCost)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 #ifdef EMMA_WITH_CERES
+using emma::bench::kAmbient;
 using emma::bench::PrepareCallback;
 using emma::bench::ResidualBlockCost;
-using emma::bench::WaypointManifold;
-using emma::bench::kAmbient;
 using emma::bench::to_ambient;
+using emma::bench::WaypointManifold;
 
 ceres::Solver::Options ceres_options(int max_iterations) {
   ceres::Solver::Options o;

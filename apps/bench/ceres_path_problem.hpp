@@ -20,8 +20,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "emma/sdk/math/so3.hpp"
 #include "emma/kernel/path_problem.hpp"
+#include "emma/sdk/math/so3.hpp"
 
 namespace emma::bench {
 

@@ -16,13 +16,17 @@ namespace {
 using testing_loop::plan_and_run;
 using testing_loop::PlannedRun;
 
-// Largest distance (m) from an EE waypoint of `path` to the EE polyline of `previous`, over the waypoints
-// whose nearest point on `previous` lies later than `after` (s, on the run's clock).
+// Largest distance (m) from the EE waypoints of `path` beyond its re-join stretch to the EE polyline of
+// `previous`: from its first held waypoint on (Algorithm 2's insertions among them), and any whose nearest
+// point on `previous` lies later than `after` (s, on the run's clock; HUGE_VAL: by waypoint alone, where the
+// EE path comes back near itself and the nearest point's time is ambiguous).
 double ee_moved_beyond(const Path& path, const Path& previous, double after) {
   double largest = 0.0;
+  bool held = false;
   for (const Waypoint& w : path) {
+    held = held || (w.flags & kWaypointHeld);
     const bench::NearestOnPath nearest = bench::nearest_on_ee_polyline(w.ee.translation(), previous);
-    if (nearest.t > after) largest = std::max(largest, nearest.distance);
+    if (held || nearest.t > after) largest = std::max(largest, nearest.distance);
   }
   return largest;
 }
@@ -77,21 +81,6 @@ TEST(Execution, ReplanningOnDriftRecoversFromAChassisStall) {
          "replanning is for";
 }
 
-// Largest distance (m) from the EE waypoints of `path` beyond its re-join stretch (from its first held
-// waypoint on, Algorithm 2's insertions among them) to the EE polyline of `previous`. By waypoint, not by the
-// previous path's clock: the grasp's EE path comes back near itself, where the nearest point's time is
-// ambiguous.
-double ee_moved_beyond_stretch(const Path& path, const Path& previous) {
-  double largest = 0.0;
-  bool beyond = false;
-  for (const Waypoint& w : path) {
-    beyond = beyond || (w.flags & kWaypointHeld);
-    if (beyond)
-      largest = std::max(largest, bench::nearest_on_ee_polyline(w.ee.translation(), previous).distance);
-  }
-  return largest;
-}
-
 // The warm start through a grasp: Sec. V-A easy with the chassis drive held for 2 s from t = 5 s. Replans
 // come at the stall and where the chassis lags the window's slow turn; every one is accepted, keeps the EE
 // path beyond its re-join stretch and the grasp pose, and the run ends on its own, within its length limit,
@@ -112,7 +101,7 @@ TEST(Execution, ReplanningThroughAGraspEndsAndHoldsTheGrasp) {
   const Path* previous = &r.plan.path;
   for (const ReplanEvent& e : r.run.replans) {
     ASSERT_TRUE(e.accepted) << "t = " << e.t << ": " << e.reason;
-    EXPECT_LT(ee_moved_beyond_stretch(e.path, *previous), 0.010) << "t = " << e.t;
+    EXPECT_LT(ee_moved_beyond(e.path, *previous, HUGE_VAL), 0.010) << "t = " << e.t;
     for (const Waypoint& w : e.path) {
       if (w.flags & kWaypointFixed) {
         EXPECT_LT((w.ee.translation() - grasp.translation()).norm(), 1e-9) << "t = " << e.t;

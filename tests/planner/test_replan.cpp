@@ -12,29 +12,40 @@ namespace {
 
 const std::string kRepository = EMMA_SOURCE_DIR;
 
+// A scenario's robot, its planner and the plan from its task (not validated).
+struct Planned {
+  explicit Planned(const std::string& name)
+      : scenario(load_scenario(kRepository + "/scenarios/" + name + ".yaml")),
+        robot(load_robot(scenario)),
+        planner(*robot),
+        first(planner.plan(*scenario.task, false)) {}
+  Scenario scenario;
+  std::unique_ptr<Robot> robot;
+  Planner planner;
+  PlanResult first;
+};
+
 // A replan moves only its re-join stretch: every waypoint of the previous path more than
 // PlannerOptions::replan_rejoin_s ahead of the robot comes back exactly where it was (EE and base), the
 // fixed-pose ones included, and the stretch itself takes the robot from its drifted state back onto them.
 TEST(Planner, ReplanHoldsThePathBeyondItsRejoinStretch) {
   for (const char* name : {"grasping_during_locomotion", "inspection_during_locomotion"}) {
-    const Scenario scenario = load_scenario(kRepository + "/scenarios/" + name + ".yaml");
-    const std::unique_ptr<Robot> robot = load_robot(scenario);
-    Planner planner(*robot);
-    const PlanResult first = planner.plan(*scenario.task, false);
+    Planned p(name);
+    const PlanResult& first = p.first;
     const Waypoint& now = first.path[first.path.size() / 4];
     RobotState drifted{now.base, now.q};
     drifted.base.y += 0.05;
-    const PlanResult again = planner.replan(*scenario.task, first.path, drifted, false);
+    const PlanResult again = p.planner.replan(*p.scenario.task, first.path, drifted, false);
     ASSERT_EQ(again.solver.status, Status::kOk) << name;
     const double rejoin_end = now.t + PlannerOptions{}.replan_rejoin_s + 0.5;  // + a step's slack
     int held = 0;
     for (const Waypoint& w : again.path) {
       if (w.flags & kWaypointInserted) continue;
       const Waypoint* same = nullptr;  // the previous waypoint it continues (the same base x, y)
-      for (const Waypoint& p : first.path)
-        if (!(p.flags & kWaypointInserted) && p.t > rejoin_end && p.base.x == w.base.x &&
-            p.base.y == w.base.y)
-          same = &p;
+      for (const Waypoint& v : first.path)
+        if (!(v.flags & kWaypointInserted) && v.t > rejoin_end && v.base.x == w.base.x &&
+            v.base.y == w.base.y)
+          same = &v;
       if (same == nullptr) continue;
       ++held;
       EXPECT_TRUE(w.ee.matrix() == same->ee.matrix()) << name << ": EE moved at t = " << same->t;
@@ -43,7 +54,7 @@ TEST(Planner, ReplanHoldsThePathBeyondItsRejoinStretch) {
       EXPECT_TRUE(w.q == same->q) << name << ": joints changed at t = " << same->t;
     }
     int beyond = 0;
-    for (const Waypoint& p : first.path) beyond += !(p.flags & kWaypointInserted) && p.t > rejoin_end + 0.5;
+    for (const Waypoint& v : first.path) beyond += !(v.flags & kWaypointInserted) && v.t > rejoin_end + 0.5;
     EXPECT_GE(held, beyond) << name << ": every waypoint beyond the stretch is still there, unmoved";
     EXPECT_LT(again.constraints.max_fixed_position_error, 1e-9) << name;
     EXPECT_DOUBLE_EQ(again.path.front().base.y, drifted.base.y) << name;
@@ -51,10 +62,10 @@ TEST(Planner, ReplanHoldsThePathBeyondItsRejoinStretch) {
 }
 
 TEST(Planner, WarmStartContinuesFromTheRobotsStateAndHoldsIt) {
-  const Scenario scenario = load_scenario(kRepository + "/scenarios/grasping_during_locomotion.yaml");
-  const std::unique_ptr<Robot> robot = load_robot(scenario);
-  Planner planner(*robot);
-  const PlanResult first = planner.plan(*scenario.task, false);
+  Planned p("grasping_during_locomotion");
+  const Scenario& scenario = p.scenario;
+  Planner& planner = p.planner;
+  const PlanResult& first = p.first;
   const Waypoint& now = first.path[20];
   RobotState drifted{now.base, now.q};
   drifted.base.y += 0.05;  // the robot drifted 5 cm off the path
@@ -71,10 +82,10 @@ TEST(Planner, WarmStartContinuesFromTheRobotsStateAndHoldsIt) {
 // (Inspection: its chassis drives on through the windows. Where the optimum parks the chassis over a window,
 // as on the grasping circle, which waypoints it has passed is ambiguous by position.)
 TEST(Planner, ReplanInsideAWindowKeepsItsFixedWaypoints) {
-  const Scenario scenario = load_scenario(kRepository + "/scenarios/inspection_during_locomotion.yaml");
-  const std::unique_ptr<Robot> robot = load_robot(scenario);
-  Planner planner(*robot);
-  const PlanResult first = planner.plan(*scenario.task, false);
+  Planned p("inspection_during_locomotion");
+  const Scenario& scenario = p.scenario;
+  Planner& planner = p.planner;
+  const PlanResult& first = p.first;
   std::size_t window = 0;
   while (window < first.path.size() && !(first.path[window].flags & kWaypointFixed)) ++window;
   ASSERT_LT(window + 2, first.path.size());
@@ -101,11 +112,10 @@ TEST(Planner, ReplanInsideAWindowKeepsItsFixedWaypoints) {
 // up from rest. From rest and on the move, the first segment stays within the acceleration limits from the
 // entry.
 TEST(Planner, ReplanTimingStartsAtTheRobotsVelocity) {
-  const Scenario scenario = load_scenario(kRepository + "/scenarios/grasping_during_locomotion.yaml");
-  const std::unique_ptr<Robot> robot = load_robot(scenario);
-  Planner planner(*robot);
-  const PlanTask& task = *scenario.task;
-  const PlanResult first = planner.plan(task, false);
+  Planned p("grasping_during_locomotion");
+  Planner& planner = p.planner;
+  const PlanTask& task = *p.scenario.task;
+  const PlanResult& first = p.first;
   const Waypoint& a = first.path[20];
   const Waypoint& b = first.path[21];
   RobotState resting{a.base, a.q};
@@ -135,20 +145,17 @@ TEST(Planner, ReplanTimingStartsAtTheRobotsVelocity) {
 // offset in the frame of the segment's mean yaw), the next waypoint's EE and yaw kept, whatever the
 // optimiser then makes of it; the optimised one stays drivable too.
 TEST(Planner, ReplanStartsWithASegmentTheChassisCanDrive) {
-  const Scenario scenario = load_scenario(kRepository + "/scenarios/grasping_during_locomotion.yaml");
-  const std::unique_ptr<Robot> robot = load_robot(scenario);
-  Planner planner(*robot);
-  const PlanResult first = planner.plan(*scenario.task, false);
-  const Waypoint& now = first.path[20];
+  Planned p("grasping_during_locomotion");
+  const Waypoint& now = p.first.path[20];
   RobotState sideways{now.base, now.q};
   sideways.base.x -= 0.03 * std::sin(now.base.yaw);
   sideways.base.y += 0.03 * std::cos(now.base.yaw);
-  const PlanResult r = planner.replan(*scenario.task, first.path, sideways, false);
+  const PlanResult r = p.planner.replan(*p.scenario.task, p.first.path, sideways, false);
   ASSERT_GE(r.initial_path.size(), 2u);
   const Waypoint& next = r.initial_path[1];
   const Waypoint* continued = nullptr;  // the previous waypoint it stands for (the same EE)
-  for (const Waypoint& p : first.path)
-    if (p.ee.matrix() == next.ee.matrix()) continued = &p;
+  for (const Waypoint& v : p.first.path)
+    if (v.ee.matrix() == next.ee.matrix()) continued = &v;
   ASSERT_NE(continued, nullptr);
   EXPECT_EQ(next.base.yaw, continued->base.yaw);
   EXPECT_GT(std::abs(sideways_offset(sideways.base, continued->base)), 0.02) << "the path is sideways";

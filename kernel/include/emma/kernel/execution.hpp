@@ -83,8 +83,8 @@ struct ExecutionSettings {
   // Replanning mid-run (Planner::replan, the warm start): when the measured chassis is farther than
   // replan_drift from the reference's base position, at most once per replan_interval, while the reference
   // has not ended. 0: never. Runs without a task (the swing) never replan.
-  double replan_drift = 0.0;                                 // m
-  double replan_interval = 1.0;                              // s
+  double replan_drift = 0.0;     // m
+  double replan_interval = 1.0;  // s
   // The run's length limit: it may outlast the reference it starts from by at most max_overrun times that
   // reference's duration (replans move its end), plus settle; there it stops (RunResult says why).
   double max_overrun = 1.0;
