@@ -27,7 +27,7 @@ struct ReferenceTrack {
   ReferenceSample sample;  // at the tick's time
   double duration;         // s, the run lasts until the active reference ends, plus the settle time
   double settle;
-  double limit;  // s, but not beyond its length limit (ExecutionSettings::max_overrun)
+  double limit;  // s, where the run stops whatever its reference (ExecutionSettings::max_overrun)
   std::size_t samples(double dt) const {  // the run's log at most
     return static_cast<std::size_t>(std::floor(std::min(duration, limit) / dt + 1e-9)) + 1;
   }
