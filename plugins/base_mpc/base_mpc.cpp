@@ -1,50 +1,58 @@
-// Plugin base_mpc (Controller): the chassis follows the optimised base path X*_base with a model predictive
-// controller (paper Sec. III-D: "the mobile base executes the path-tracking task using a model predictive
-// controller to follow the optimized base path").
-//
-// Formulation, one real-time iteration of sequential quadratic programming per solve:
-//  * Prediction model: the unicycle x' = v cos(yaw), y' = v sin(yaw), yaw' = omega behind the first-order
-//    velocity lag of a heavy tracked hull (the ICR skid-steer model), v_actual' = (v_command - v_actual) /
-//    tau_v and likewise omega with tau_omega; state s = [x, y, yaw, v_actual, omega_actual], input u = [v,
-//    omega] commands. Discretised with the command held over each step: the lag exactly, the pose with the
-//    step's mean velocity at the heading of the step's middle. tau = 0 makes the command the velocity.
-//  * Time grid: the first step lasts until the next solve replaces its command (1 / rate_hz, at most dt), the
-//    other N - 1 are dt long; between solves the controller plays the solved sequence on that grid.
-//  * Linearisation about the nominal inputs (the previous solution moved to the new grid): the nonlinear
-//    roll-out gives the nominal states and its sensitivities dS/dU condense the states out, so the QP has the
-//    2N commands as its only variables.
-//  * Cost, at the end of each step k = 1..N: the position error split into along-track and cross-track parts
-//    in the reference's frame, the wrapped heading error (a terminal factor at k = N); the command's distance
-//    to the reference command (the reference velocity led by the lag, so tracking the path exactly costs
-//    nothing); the command's change from one step to the next beyond the reference command's change, starting
-//    from the command being executed (smoothness for the heavy hull).
-//  * Constraints: |v| <= v_max, |omega| <= omega_max (hardware limits) and the command's change within the
-//    acceleration limits. ChainQp solves the box-and-rate QP by a warm-started primal active set, so even an
-//    iterate cut off by the iteration budget is within the limits.
-// The lag states start from the model's response to the commands already sent (lag_state: command) rather
-// than from the measured twist, which a runner differentiates from noisy, delayed motion capture; `twist`
-// uses input.chassis_twist instead. A skid-steered hull moves slower and turns less than commanded (track
-// slip, the ICR model of Martinez et al. 2005): the model's ground gains k_v, k_omega (hull motion over
-// lagged command) are estimated online from the measured motion (slip_adaptation_time; slip_estimator.hpp), which gives
-// offset-free tracking on steady slip. After the reference's end the reference stands at its last pose
-// (ReferenceCursor), so the MPC brings the chassis to rest there.
+// Plugin base_mpc (Controller, chassis): the chassis follows the optimised base path X*_base with a model
+// predictive controller (paper Sec. III-D), one real-time iteration of SQP per solve on the unicycle behind
+// the hull's first-order velocity lags, condensed to a QP over the 2N commands and solved by ChainQp, with an
+// online slip estimate (slip_estimator.hpp). README.md beside this file gives the model, the cost, the
+// constraints and the parameters.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
-#include "base_mpc_workspace.hpp"
+#include "base_mpc_params.hpp"
+#include "chain_qp.hpp"
 #include "emma/controller.hpp"
 #include "emma/plugin_common/solve_schedule.hpp"
 #include "emma/plugin_export.hpp"
+#include "emma/sdk/reference.hpp"
 #include "emma/sdk/robot_model.hpp"
 #include "prediction_model.hpp"
+#include "slip_estimator.hpp"
 
 namespace emma {
 namespace {
 
+using base_mpc::kMaxHorizon;
 using base_mpc::kMaxInputs;
-using base_mpc::MpcWorkspace;
-using Qp = base_mpc::Qp;
+
+using Qp = base_mpc::ChainQp<kMaxInputs>;
+
+using Sensitivity = Eigen::Matrix<double, 5, Eigen::Dynamic, Eigen::ColMajor, 5, kMaxInputs>;
+using Rows3 = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxInputs>;
+
+struct MpcWorkspace final : Workspace {
+  PathView reference;
+  bool has_reference = false;
+  ReferenceCursor cursor_now;  // at the tick's time: the horizon's cursor starts from it
+  ReferenceCursor cursor;
+  ReferenceSample sample;
+
+  bool has_solution = false;
+  double solve_time = 0.0;    // s, input.t of the last solve
+  double u[kMaxInputs] = {};  // the last solution [v0, omega0, v1, omega1, ...]
+  std::int8_t bound_side[kMaxInputs] = {}, rate_side[kMaxInputs] = {};  // its active set
+  bool has_command = false;     // false until the first command after reset
+  double last_command[2] = {};  // v, omega
+  double lag_state[2] = {};     // the model's v_actual, omega_actual at lag_time, driven by the commands sent
+  double lag_time = 0.0;
+  base_mpc::SlipEstimator slip;  // the hull's actual over commanded speed and yaw rate
+
+  Pose2 reference_pose[kMaxHorizon + 1];          // at the start of step k = 0..N (k = N: the horizon's end)
+  Pose2 grid_pose[kMaxHorizon + 5];               // index j + 2: at t + j dt, j = -2..N+2
+  double grid_velocity[kMaxHorizon + 4][2] = {};  // index j + 2: over [t + j dt, t + (j + 1) dt]
+  double reference_command[kMaxHorizon + 1][2] = {};  // index k + 1: for step k = -1..N-1
+  Sensitivity s, s_next;
+  Rows3 rows;
+  Qp qp;
+};
 
 class BaseMpc final : public Controller {
  public:
@@ -105,8 +113,8 @@ class BaseMpc final : public Controller {
     auto& ws = static_cast<MpcWorkspace&>(workspace);
     output.channels = kChannelBase;
     output.solve_seconds = 0.0;
-    // The sensor guard of every controller (emma/controller.hpp), the encoders included: the chassis MPC
-    // reads none of them, but a NaN joint reading means the robot's state is unknown.
+    // The sensor guard of every controller (emma/controller.hpp), the encoders included: the MPC reads none
+    // of them, but a NaN joint reading means the robot's state is unknown.
     const int dof = dof_ >= 0 ? dof_ : static_cast<int>(input.q.size());
     if (!ws.has_reference || !input_is_finite(input, dof)) {
       // Stop, and plan afresh from the measured state once the input is sane again.

@@ -1,15 +1,17 @@
-// base_mpc's parameter schema (the controller: base_mpc.cpp).
+// base_mpc's parameters and the horizon's capacity they are checked against; README.md beside this file
+// explains each choice.
 #pragma once
 
 #include "emma/param_spec.hpp"
 
 namespace emma::base_mpc {
 
-constexpr int kMaxHorizon = 50;
+inline constexpr int kMaxHorizon = 50;
+inline constexpr int kMaxInputs = 2 * kMaxHorizon;
 
-const char* const kLagStateChoices[] = {"command", "twist", nullptr};
+inline const char* const kLagStateChoices[] = {"command", "twist", nullptr};
 
-const ParamSpec kParams[] = {
+inline const ParamSpec kParams[] = {
     int_param("horizon", "20", "steps", "prediction horizon N").range(1, kMaxHorizon),
     real_param("dt", "0.1", "s", "prediction step; the horizon spans N dt").range(1e-3, 1.0),
     real_param("rate_hz", "50", "Hz", "re-solve rate; ticks in between step through the last solution")

@@ -2,7 +2,7 @@
 // Fig. 4). m points spaced evenly by arc length along the polyline through the centre-line links (base -
 // shoulder - elbow - wrist - EE), each with the radius of its segment; the tool as EE points from the EE link
 // to the URDF's tool tip link (one point at the EE link without one); points around the chassis footprint;
-// and the elbow midline n_k.
+// and the elbow midline n_k. README.md beside this file: the parameters.
 #include <cmath>
 #include <stdexcept>
 
