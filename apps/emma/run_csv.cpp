@@ -12,7 +12,9 @@ namespace emma::cli {
 namespace {
 
 // trajectory.csv's text columns (the loop's mode and the fault in force): kept as NaN, not parsed.
-bool is_text_column(const std::string& name) { return name == "loop" || name == "fault"; }
+bool is_text_column(const std::string& name) {
+  return name == "loop" || name == "fault";
+}
 
 }  // namespace
 

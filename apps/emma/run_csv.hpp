@@ -1,5 +1,6 @@
 // Reading back the CSV files a run folder holds (trajectory.csv, path.csv, replans.csv; docs/cli.md): a
-// header of column names, then rows of numbers (trajectory.csv's text columns `loop` and `fault` read as NaN).
+// header of column names, then rows of numbers (trajectory.csv's text columns `loop` and `fault` read as
+// NaN).
 #pragma once
 
 #include <string>

@@ -22,6 +22,19 @@ ServoWatch::ServoWatch(const ExecutionSettings& settings, const RobotModel& mode
     if (!(speed_limit_[j] > 0.0)) speed_limit_[j] = HUGE_VAL;
 }
 
+// Newest reading first: a joint that moves leaves the band within a few readings, so the scan is short.
+bool ServoWatch::stands(int j) const {
+  const int size = window_ + 1;
+  double low = HUGE_VAL, high = -HUGE_VAL;
+  for (int i = 1; i <= size; ++i) {
+    const double reading = q_[(next_ + size - i) % size][j];
+    low = std::min(low, reading);
+    high = std::max(high, reading);
+    if (high - low >= still_threshold_) return false;
+  }
+  return true;
+}
+
 int ServoWatch::update(double t, const JointVector& q, const JointVector& last_command, bool fresh,
                        double& commanded) {
   if (!fresh || !q.allFinite() || !last_command.allFinite()) {
@@ -53,12 +66,7 @@ int ServoWatch::update(double t, const JointVector& q, const JointVector& last_c
   if (count_ < size) return -1;
   int failed = -1;
   for (int j = 0; j < dof; ++j) {
-    double low = q[j], high = q[j];
-    for (const JointVector& reading : q_) {
-      low = std::min(low, reading[j]);
-      high = std::max(high, reading[j]);
-    }
-    const bool standing = std::abs(commanded_sum_[j]) > command_threshold_ && high - low < still_threshold_;
+    const bool standing = std::abs(commanded_sum_[j]) > command_threshold_ && stands(j);
     still_[j] = standing ? still_[j] + 1 : 0;
     if (still_[j] * dt_ > longest_.seconds) longest_ = {still_[j] * dt_, j, t};
     if (still_[j] >= patience_ && failed < 0) {

@@ -27,6 +27,8 @@ class ServoWatch {
   const ServoStill& longest() const { return longest_; }
 
  private:
+  // Whether joint j's readings over the window spread less than servo_still.
+  bool stands(int j) const;
   double dt_, command_threshold_, still_threshold_;
   int window_, patience_;
   JointVector lower_, upper_, speed_limit_;

@@ -73,7 +73,7 @@ TEST(FaultParsing, EmmaRunWritesWhatTheLoopDidAboutEachFault) {
 // in place of the section's, and `emma run --variant` on the stuck shoulder stops the robot within the
 // servo watch's window and patience of the joint sticking, with the injected joint in metrics.json.
 TEST(FaultParsing, AVariantsFaultsStandInPlaceOfTheSections) {
-  const Scenario s = load_scenario(kSource + "/scenarios/experiments/faults_during_grasping.yaml");
+  const Scenario s = load_scenario(kSource + "/scenarios/faults/faults_during_grasping.yaml");
   ASSERT_TRUE(s.execution);
   EXPECT_TRUE(s.execution->faults.empty());
   const std::vector<ExecutionVariant>& v = s.execution->variants;
@@ -92,7 +92,7 @@ TEST(FaultParsing, AStuckShoulderDuringTheGraspApproachStopsTheRobotWithinTheWat
   std::filesystem::remove_all(dir);
   const std::string command =
       std::string(EMMA_BINARY) + " run " + kSource + "/robots/raigor_ur5e/manifest.yaml " + kSource +
-      "/scenarios/experiments/faults_during_grasping.yaml --variant servo_stuck_shoulder -o " + dir +
+      "/scenarios/faults/faults_during_grasping.yaml --variant servo_stuck_shoulder -o " + dir +
       " > /dev/null";
   EXPECT_NE(std::system(command.c_str()), 0) << "the run stops at the servo fault";
   std::ifstream json(dir + "/servo_stuck_shoulder/metrics.json");

@@ -1,8 +1,9 @@
-# Faults in the closed loop on the paper's Sec. IV-B scenario (grasping_during_locomotion.yaml, the same
-# world and task): each variant injects one fault at t = 28.5 s, while the chassis drives at 0.3 m/s towards
-# the grasp window (from 31.9 s), and the files say what the loop saw and did (docs/closed_loop.md,
-# "Faults"). `emma run robots/raigor_ur5e/manifest.yaml scenarios/experiments/faults_during_grasping.yaml
-# -o out/faults`, or `--variant NAME` for one.
+# Faults in the closed loop on the paper's Sec. IV-B scenario (scenarios/grasping_during_locomotion.yaml,
+# the same world and task): each variant injects one fault at t = 28.5 s, while the chassis drives at 0.3 m/s
+# towards the grasp window (from 31.9 s), and the files say what the loop saw and did (docs/closed_loop.md,
+# "Faults"). `emma run robots/raigor_ur5e/manifest.yaml scenarios/faults/faults_during_grasping.yaml
+# -o out/faults`, or `--variant NAME` for one. Most variants stop by design: scenarios/faults/ holds such
+# runs, apart from the scenarios every shipped robot must succeed at.
 name: faults during grasping
 description: Sec. IV-B with one fault per variant at t = 28.5 s
 robot: ../../robots/raigor_ur5e/manifest.yaml
