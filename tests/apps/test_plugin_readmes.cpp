@@ -15,14 +15,15 @@ namespace {
 
 using namespace cli_test;  // run, read_file, kSource
 
-// The plugin's source folder from its library's file name (gp_controller.so lives in plugins/gp).
+// The plugin's source folder: the one whose CMakeLists.txt builds the library (emma_add_plugin(STEM ...)).
 std::string plugin_folder(const std::string& library) {
-  std::string stem = std::filesystem::path(library).stem().string();
-  if (std::filesystem::is_directory(kSource + "/plugins/" + stem)) return kSource + "/plugins/" + stem;
-  const std::string suffix = "_controller";
-  if (stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
-    stem.resize(stem.size() - suffix.size());
-  return kSource + "/plugins/" + stem;
+  const std::string declaration = "emma_add_plugin(" + std::filesystem::path(library).stem().string() + " ";
+  for (const auto& entry : std::filesystem::directory_iterator(kSource + "/plugins")) {
+    const std::filesystem::path cmake = entry.path() / "CMakeLists.txt";
+    if (std::filesystem::exists(cmake) && read_file(cmake.string()).find(declaration) != std::string::npos)
+      return entry.path().string();
+  }
+  return "";
 }
 
 // The default column of every table row whose first cell is `name` (a README of several plugins may list
@@ -48,7 +49,8 @@ TEST(PluginReadmes, EveryParameterIsInItsPluginsTableWithItsDefault) {
     for (const auto& plugin : listing.at("plugins")) {
       if (!plugin.contains("parameters")) continue;  // a disabled instance is not loaded
       const std::string folder = plugin_folder(plugin.at("library").get<std::string>());
-      ASSERT_TRUE(std::filesystem::exists(folder + "/README.md")) << folder;
+      ASSERT_TRUE(!folder.empty() && std::filesystem::exists(folder + "/README.md"))
+          << "no plugins/ folder with a README builds " << plugin.at("library");
       const std::string readme = read_file(folder + "/README.md");
       for (const auto& parameter : plugin.at("parameters")) {
         const std::string name = parameter.at("name");
