@@ -27,6 +27,7 @@ add_dependencies(bench_planner ur_ik dls_ik tube_envelope esdf emma_costs lm_spa
 # reference the backend is timed against: without it the binary has the lm_sparse and NLopt cases only.
 find_package(Ceres CONFIG QUIET)
 emma_add_benchmark(bench_solvers bench_solvers.cpp)
+target_sources(bench_solvers PRIVATE bench_solvers_equal_cost.cpp)  # the same binary, one run
 add_dependencies(bench_solvers ur_ik dls_ik tube_envelope esdf emma_costs lm_sparse nlopt_solver
                  nullspace_interpolator)
 if(Ceres_FOUND)

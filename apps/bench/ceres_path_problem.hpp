@@ -22,6 +22,7 @@
 
 #include "emma/kernel/path_problem.hpp"
 #include "emma/sdk/math/so3.hpp"
+#include "solver_instance.hpp"
 
 namespace emma::bench {
 
@@ -49,7 +50,7 @@ inline void from_ambient(const double* a, emma::Waypoint& x) {
 }
 
 // d vec(R) / d phi for R <- Exp(phi) R at phi = 0: column k is vec([e_k]x R) (column-major vec).
-Eigen::Matrix<double, 9, 3> rotation_plus_jacobian(const double* rotation) {
+inline Eigen::Matrix<double, 9, 3> rotation_plus_jacobian(const double* rotation) {
   const Eigen::Map<const Eigen::Matrix3d> r(rotation);
   Eigen::Matrix<double, 9, 3> j;
   for (int k = 0; k < 3; ++k) {
@@ -61,7 +62,7 @@ Eigen::Matrix<double, 9, 3> rotation_plus_jacobian(const double* rotation) {
 }
 
 // The full 15 x 9 Plus Jacobian at delta = 0, column-major.
-Eigen::Matrix<double, kAmbient, kWaypointTangentDim> plus_jacobian(const double* x) {
+inline Eigen::Matrix<double, kAmbient, kWaypointTangentDim> plus_jacobian(const double* x) {
   Eigen::Matrix<double, kAmbient, kWaypointTangentDim> j = Eigen::Matrix<double, kAmbient, 9>::Zero();
   j.block<3, 3>(0, 0).setIdentity();
   j.block<9, 3>(kRotation, 3) = rotation_plus_jacobian(x + kRotation);
@@ -183,6 +184,87 @@ class PrepareCallback final : public ceres::EvaluationCallback {
   emma::PathProblem& problem_;
   emma::Path& path_;
   const std::vector<double>& state_;
+};
+
+inline ceres::Solver::Options ceres_options(int max_iterations) {
+  ceres::Solver::Options o;
+  o.minimizer_type = ceres::TRUST_REGION;
+  o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  o.sparse_linear_algebra_library_type = ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)
+                                             ? ceres::SUITE_SPARSE
+                                             : ceres::EIGEN_SPARSE;
+  o.num_threads = 1;
+  // As lm_sparse's defaults (plugins/lm_sparse/lm_sparse.cpp) where they match: at most `max_iterations`
+  // steps, relative cost decrease 1e-8 (lm_sparse: 1e-6), max |J^T r| 1e-10 (the same number under either
+  // cost convention: Ceres' 1/2 cancels the 2 of ours), steps 1e-10 (Ceres' test is relative to |x| + tol),
+  // initial damping 1e-4 = 1 / radius, damping up to 1e16. The LM diagonal is clamped to [1e-6, 1e32] in both
+  // (Ceres' defaults).
+  o.max_num_iterations = max_iterations;
+  o.function_tolerance = 1e-8;
+  o.gradient_tolerance = 1e-10;
+  o.parameter_tolerance = 1e-10;
+  o.initial_trust_region_radius = 1e4;
+  o.min_trust_region_radius = 1e-16;
+  o.minimizer_progress_to_stdout = false;
+  o.logging_type = ceres::SILENT;
+  return o;
+}
+
+// A SolverInstance as a Ceres problem: one parameter block per waypoint (fully held ones constant), one
+// residual block per problem block. reset() puts the initial path back (untimed in the benchmarks).
+class CeresPath {
+ public:
+  explicit CeresPath(SolverInstance& instance)
+      : instance_(instance),
+        parameters_(instance.path.size() * kAmbient),
+        callback_(instance.problem, instance.path, parameters_),
+        problem_(problem_options(callback_)) {
+    const int n = static_cast<int>(instance.path.size());
+    const std::uint8_t* free = instance.problem.free_mask();
+    for (int i = 0; i < n; ++i) {
+      double* block = parameters_.data() + static_cast<std::size_t>(i) * kAmbient;
+      problem_.AddParameterBlock(block, kAmbient);
+      const std::uint8_t* f = free + static_cast<std::ptrdiff_t>(i) * kWaypointTangentDim;
+      int free_count = 0;
+      for (int c = 0; c < kWaypointTangentDim; ++c) free_count += f[c] ? 1 : 0;
+      if (free_count == 0) {
+        problem_.SetParameterBlockConstant(block);
+      } else {
+        problem_.SetManifold(block, new WaypointManifold(f));
+      }
+    }
+    std::vector<double*> blocks;
+    for (int r = 0; r < instance.problem.residual_block_count(); ++r) {
+      const ResidualBlockShape s = instance.problem.residual_block(r);
+      blocks.clear();
+      for (int k = 0; k < s.block_span; ++k)
+        blocks.push_back(parameters_.data() + static_cast<std::size_t>(s.first_block + k) * kAmbient);
+      problem_.AddResidualBlock(new ResidualBlockCost(instance.problem, instance.path, r), nullptr, blocks);
+    }
+  }
+
+  void reset() {
+    instance_.reset();
+    for (std::size_t i = 0; i < instance_.path.size(); ++i)
+      to_ambient(instance_.initial[i], parameters_.data() + i * kAmbient);
+  }
+
+  void solve(const ceres::Solver::Options& options, ceres::Solver::Summary& summary) {
+    ceres::Solve(options, &problem_, &summary);
+  }
+
+ private:
+  static ceres::Problem::Options problem_options(PrepareCallback& callback) {
+    ceres::Problem::Options o;
+    o.evaluation_callback = &callback;
+    return o;
+  }
+
+  SolverInstance& instance_;
+  std::vector<double> parameters_;
+  PrepareCallback callback_;
+  ceres::Problem problem_;  // owns the cost functions and manifolds
 };
 
 }  // namespace emma::bench
