@@ -40,6 +40,10 @@ const ParamSpec kParams[] = {
                  "when the curvature of the terms that give it is added to J^T J: never (Gauss-Newton), warm "
                  "(solves that continue a previous one: replans), always")
         .choices(kSecondOrderModes),
+    int_param("gauss_newton_steps", "0", "",
+              "with second_order: always, the first this many steps of a solve from the task's path use "
+              "Gauss-Newton's model (its short early steps stay near the initial path)")
+        .range(0, 100000),
 };
 
 // Scaling floor/ceiling of D = diag(J^T J), as Ceres clamps its LM diagonal.
@@ -73,6 +77,7 @@ class LmSparse final : public Solver {
     const std::string& mode = p.get_string("second_order");
     second_order_cold_ = mode == "always";
     second_order_warm_ = mode != "never";
+    gauss_newton_steps_ = static_cast<int>(p.get_int("gauss_newton_steps"));
   }
 
   std::unique_ptr<Workspace> make_workspace(const LeastSquaresProblem& problem) const override {
@@ -139,7 +144,8 @@ class LmSparse final : public Solver {
           problem.prepare_iteration();
           if (!evaluate_cost(problem, ws, cost)) return finish("evaluation failed", Status::kDiverged);
         }
-        if (!linearise(problem, ws, second_order)) return finish("evaluation failed", Status::kDiverged);
+        const bool curved = second_order && (warm_start != nullptr || iteration >= gauss_newton_steps_);
+        if (!linearise(problem, ws, curved)) return finish("evaluation failed", Status::kDiverged);
         linearised = true;
         double g_max = 0.0;
         for (double g : ws.gradient) g_max = std::max(g_max, std::abs(g));
@@ -331,6 +337,7 @@ class LmSparse final : public Solver {
   // longer steps reach lower minima whose Algorithm 2 insertions leave Eq. (12) or the hull clearance on
   // two of the four scenarios (docs/planning.md); a warm start is already in its minimum's basin.
   bool second_order_cold_, second_order_warm_;
+  int gauss_newton_steps_;
   double function_tolerance_, gradient_tolerance_, step_tolerance_, initial_damping_, max_damping_;
 };
 

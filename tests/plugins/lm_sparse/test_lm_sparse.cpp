@@ -159,10 +159,53 @@ TEST(LmSparse, ReachesTheMinimumOfANonlinearChainAndReportsIt) {
   for (int b = 0; b + 1 < 200; ++b) EXPECT_NEAR(p.x_[2 * b], 1.0, 1e-8);
 }
 
+// 1/x^2 + (x - 3)^2 per block: its residual 1/x stays large at the minimum, as Eq. (8)'s 1/m_p does, and the
+// block gives its own curvature, counting the requests.
+struct Curved final : VectorProblem {
+  Curved() : VectorProblem(4, 1, 1) {
+    x_.assign(4, 0.5);
+    saved_ = x_;
+  }
+  ResidualBlockShape residual_block(int r) const override { return {2, r, 1, true}; }
+  Status evaluate(int r, double* res, double* jac, double* curvature) override {
+    const double x = x_[r];
+    res[0] = 1.0 / x;
+    res[1] = x - 3.0;
+    if (jac) {
+      jac[0] = -1.0 / (x * x);
+      jac[1] = 1.0;
+    }
+    if (curvature) {
+      curvature[0] = res[0] * 2.0 / (x * x * x);  // r Hess(r) of 1/x, positive for x > 0
+      ++curvature_requests;
+    }
+    return Status::kOk;
+  }
+  int curvature_requests = 0;
+};
+
 // `second_order: warm` (the default): a solve that continues a previous one (a replan) adds the curvature its
-// blocks give, one from scratch does not, and both reach the same minimum, here of 1/x^2 + (x - 3)^2 per
-// block, whose residual 1/x stays large there as Eq. (8)'s 1/m_p does.
+// blocks give, one from scratch does not, and both reach the same minimum.
 TEST(LmSparse, AddsTheBlocksOwnCurvatureOnWarmStartsOnly) {
+  Loaded l;
+  Curved cold, warm;
+  auto ws = l.solver.make_workspace(cold);
+  const SolverReport first = l.solver.solve(cold, *ws, nullptr);
+  EXPECT_EQ(first.status, Status::kOk) << first.stop_reason;
+  EXPECT_EQ(cold.curvature_requests, 0);
+  const SolverReport second = l.solver.solve(warm, *ws, &first);
+  EXPECT_EQ(second.status, Status::kOk) << second.stop_reason;
+  EXPECT_GT(warm.curvature_requests, 0);
+  for (int b = 0; b < 4; ++b) {
+    const double x = warm.x_[b];
+    EXPECT_NEAR(x * x * x * (x - 3.0), 1.0, 1e-8) << "the gradient vanishes: x^3 (x - 3) = 1";
+    EXPECT_NEAR(cold.x_[b], x, 1e-8);
+  }
+}
+
+// `second_order: always` with `gauss_newton_steps: k`: a solve from scratch linearises with Gauss-Newton's
+// model for its first k steps and adds the blocks' curvature after them, reaching the same minimum.
+TEST(LmSparse, TakesItsFirstGaussNewtonStepsBeforeTheSecondOrderModel) {
   struct Curved final : VectorProblem {
     Curved() : VectorProblem(4, 1, 1) {
       x_.assign(4, 0.5);
@@ -178,27 +221,36 @@ TEST(LmSparse, AddsTheBlocksOwnCurvatureOnWarmStartsOnly) {
         jac[1] = 1.0;
       }
       if (curvature) {
-        curvature[0] = res[0] * 2.0 / (x * x * x);  // r Hess(r) of 1/x, positive for x > 0
+        curvature[0] = res[0] * 2.0 / (x * x * x);
         ++curvature_requests;
       }
       return Status::kOk;
     }
     int curvature_requests = 0;
   };
-  Loaded l;
-  Curved cold, warm;
-  auto ws = l.solver.make_workspace(cold);
-  const SolverReport first = l.solver.solve(cold, *ws, nullptr);
-  EXPECT_EQ(first.status, Status::kOk) << first.stop_reason;
-  EXPECT_EQ(cold.curvature_requests, 0);
-  const SolverReport second = l.solver.solve(warm, *ws, &first);
-  EXPECT_EQ(second.status, Status::kOk) << second.stop_reason;
-  EXPECT_GT(warm.curvature_requests, 0);
-  for (int b = 0; b < 4; ++b) {
-    const double x = warm.x_[b];
-    EXPECT_NEAR(x * x * x * (x - 3.0), 1.0, 1e-8) << "the gradient vanishes: x^3 (x - 3) = 1";
-    EXPECT_NEAR(cold.x_[b], x, 1e-8);
-  }
+  const auto solve = [](int gauss_newton_steps, int max_iterations, Curved& problem) {
+    RobotLoadOptions o;
+    const auto set = [&](const char* key, const std::string& yaml) {
+      o.overrides.emplace_back("lm", RawParameter{key, yaml, std::string("lm.") + key, {}});
+    };
+    set("second_order", "always");
+    set("gauss_newton_steps", std::to_string(gauss_newton_steps));
+    set("max_iterations", std::to_string(max_iterations));
+    const std::unique_ptr<Robot> robot = Robot::load(kManifest, o);
+    const Solver& solver = *robot->find<Solver>("lm");
+    auto ws = solver.make_workspace(problem);
+    return solver.solve(problem, *ws, nullptr);
+  };
+  Curved from_the_start, three_first, three_only;
+  solve(0, 100, from_the_start);
+  EXPECT_GT(from_the_start.curvature_requests, 0);
+  const SolverReport capped = solve(3, 3, three_only);
+  EXPECT_EQ(capped.iterations, 3);
+  EXPECT_EQ(three_only.curvature_requests, 0) << "Gauss-Newton's model for the first three steps";
+  const SolverReport report = solve(3, 100, three_first);
+  EXPECT_EQ(report.status, Status::kOk) << report.stop_reason;
+  EXPECT_GT(three_first.curvature_requests, 0) << "the second-order model after them";
+  for (int b = 0; b < 4; ++b) EXPECT_NEAR(three_first.x_[b], from_the_start.x_[b], 1e-8);
 }
 
 // r = x - 1 per block, with the Jacobian `slope` (1: exact; -1: wrong in sign, so no step descends).
