@@ -109,6 +109,29 @@ TEST(Execution, ReplanningThroughAGraspEndsAndHoldsTheGrasp) {
     }
     previous = &e.path;
   }
+  // The grasp happens once: from when the EE first comes within the tolerance of the grasp pose it stays
+  // there for the window's planned duration at least, and once it has left (10 cm) it does not come back.
+  // (A replan whose chassis stood sideways of its path went back to the previous replan's start: the EE
+  // lifted out of the grasp after 1.5 s and came down to it again 5 s later.)
+  double window = 0.0, first_at = HUGE_VAL, stayed_until = HUGE_VAL, left_at = HUGE_VAL;
+  for (std::size_t i = 0; i < r.plan.path.size(); ++i)
+    if ((r.plan.path[i].flags & kWaypointFixed) && i + 1 < r.plan.path.size() &&
+        (r.plan.path[i + 1].flags & kWaypointFixed))
+      window += r.plan.path[i + 1].t - r.plan.path[i].t;
+  for (const RunSample& s : r.run.samples) {
+    const double off = (s.ee.translation() - grasp.translation()).norm();
+    if (off < r.settings.position_tolerance) {
+      first_at = std::min(first_at, s.t);
+      EXPECT_FALSE(left_at < s.t) << "the EE came back to the grasp at t = " << s.t << " after leaving at "
+                                  << left_at;
+    } else if (first_at < s.t && stayed_until == HUGE_VAL) {
+      stayed_until = s.t;
+    }
+    if (first_at < s.t && off > 0.1 && left_at == HUGE_VAL) left_at = s.t;
+    if (left_at < s.t && off < r.settings.position_tolerance) break;
+  }
+  ASSERT_GT(window, 1.0);
+  EXPECT_GE(stayed_until - first_at, window) << "the grasp held " << stayed_until - first_at << " s";
   const double end = r.run.replans.back().path.back().t + r.settings.settle;
   EXPECT_NEAR(r.run.samples.back().t, end, 2e-3) << "the run lasts until the last reference ends";
   EXPECT_LT(end, (1.0 + r.settings.max_overrun) * r.plan.path.back().t + r.settings.settle);
