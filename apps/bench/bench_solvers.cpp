@@ -71,18 +71,8 @@ void set_counters(benchmark::State& state, int iterations, double final_cost) {
 void solve_with(benchmark::State& state, const emma::Robot& owner, const char* instance_name) {
   const int n = static_cast<int>(state.range(0));
   SolverInstance instance(n);
-  const auto* solver = owner.find<emma::Solver>(instance_name);
-  auto ws = solver->make_workspace(instance.problem);  // reused across solves, as in replanning
-  emma::SolverReport report;
-  for (auto _ : state) {
-    state.PauseTiming();
-    instance.reset();
-    state.ResumeTiming();
-    report = solver->solve(instance.problem, *ws, nullptr);
-    // Not DoNotOptimize(report.final_cost): with GCC, benchmark 1.7's DoNotOptimize on a double lvalue can
-    // write garbage back into it (google/benchmark#903), which it did here.
-    benchmark::ClobberMemory();
-  }
+  const emma::SolverReport report =
+      emma::bench::time_solves(state, *owner.find<emma::Solver>(instance_name), instance);
   set_counters(state, report.iterations, report.final_cost);
   state.SetLabel(report.stop_reason);
 }
@@ -114,14 +104,7 @@ void solve_with_ceres(benchmark::State& state, int max_iterations) {
   SolverInstance instance(static_cast<int>(state.range(0)));
   emma::bench::CeresPath ceres_path(instance);
   const ceres::Solver::Options options = emma::bench::ceres_options(max_iterations);
-  ceres::Solver::Summary summary;
-  for (auto _ : state) {
-    state.PauseTiming();
-    ceres_path.reset();
-    state.ResumeTiming();
-    ceres_path.solve(options, summary);
-    benchmark::ClobberMemory();
-  }
+  const ceres::Solver::Summary summary = ceres_path.time_solves(state, options);
   // Ceres minimises 1/2 sum |r|^2; its iteration list starts with the initial point, not a step.
   set_counters(state, static_cast<int>(summary.iterations.size()) - 1, 2.0 * summary.final_cost);
   state.counters["minimizer_ms"] = 1e3 * summary.minimizer_time_in_seconds;

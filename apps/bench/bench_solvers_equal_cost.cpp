@@ -89,16 +89,8 @@ void solve_to_best(benchmark::State& state, const char* instance, int ceiling) {
       [&](int b) { return solve_once(*budget_robot(instance, b), instance, problem).final_cost; }, ceiling,
       best * (1.0 + kEqualCost));
   const std::unique_ptr<emma::Robot> owner = budget_robot(instance, budget);
-  const auto* solver = owner->find<emma::Solver>(instance);
-  auto ws = solver->make_workspace(problem.problem);
-  emma::SolverReport report;
-  for (auto _ : state) {
-    state.PauseTiming();
-    problem.reset();
-    state.ResumeTiming();
-    report = solver->solve(problem.problem, *ws, nullptr);
-    benchmark::ClobberMemory();
-  }
+  const emma::SolverReport report =
+      emma::bench::time_solves(state, *owner->find<emma::Solver>(instance), problem);
   set_counters(state, budget, report.final_cost, best);
   state.SetLabel(report.stop_reason);
 }
@@ -137,14 +129,7 @@ void BM_CeresEqualCost(benchmark::State& state) {
   options.gradient_tolerance = 0.0;
   options.parameter_tolerance = 0.0;
   options.callbacks.push_back(&stop);
-  ceres::Solver::Summary summary;
-  for (auto _ : state) {
-    state.PauseTiming();
-    ceres_path.reset();
-    state.ResumeTiming();
-    ceres_path.solve(options, summary);
-    benchmark::ClobberMemory();
-  }
+  const ceres::Solver::Summary summary = ceres_path.time_solves(state, options);
   set_counters(state, static_cast<int>(summary.iterations.size()) - 1, 2.0 * summary.final_cost, best);
   state.SetLabel(summary.message.substr(0, summary.message.find('.')));
 }

@@ -254,6 +254,19 @@ class CeresPath {
     ceres::Solve(options, &problem_, &summary);
   }
 
+  // The benchmark's timed loop, as time_solves (solver_instance.hpp): each solve from the initial path.
+  ceres::Solver::Summary time_solves(benchmark::State& state, const ceres::Solver::Options& options) {
+    ceres::Solver::Summary summary;
+    for (auto _ : state) {
+      state.PauseTiming();
+      reset();
+      state.ResumeTiming();
+      solve(options, summary);
+      benchmark::ClobberMemory();
+    }
+    return summary;
+  }
+
  private:
   static ceres::Problem::Options problem_options(PrepareCallback& callback) {
     ceres::Problem::Options o;

@@ -2,6 +2,8 @@
 // problem instance per path size, the wavy path of path_problems.hpp under the manifest's smooth terms.
 #pragma once
 
+#include <benchmark/benchmark.h>
+
 #include <memory>
 #include <string>
 #include <utility>
@@ -9,6 +11,7 @@
 
 #include "emma/kernel/path_problem.hpp"
 #include "emma/kernel/robot.hpp"
+#include "emma/solver.hpp"
 #include "path_problems.hpp"
 
 namespace emma::bench {
@@ -56,5 +59,22 @@ struct SolverInstance {
   Path path;
   PathProblem problem;
 };
+
+// The benchmark's timed loop: `solver` solves `instance` from its initial path (the reset untimed), with one
+// workspace reused across solves as in replanning. Returns the last solve's report.
+inline SolverReport time_solves(benchmark::State& state, const Solver& solver, SolverInstance& instance) {
+  auto ws = solver.make_workspace(instance.problem);
+  SolverReport report;
+  for (auto _ : state) {
+    state.PauseTiming();
+    instance.reset();
+    state.ResumeTiming();
+    report = solver.solve(instance.problem, *ws, nullptr);
+    // Not DoNotOptimize(report.final_cost): with GCC, benchmark 1.7's DoNotOptimize on a double lvalue can
+    // write garbage back into it (google/benchmark#903), which it did here.
+    benchmark::ClobberMemory();
+  }
+  return report;
+}
 
 }  // namespace emma::bench

@@ -206,28 +206,6 @@ TEST(LmSparse, AddsTheBlocksOwnCurvatureOnWarmStartsOnly) {
 // `second_order: always` with `gauss_newton_steps: k`: a solve from scratch linearises with Gauss-Newton's
 // model for its first k steps and adds the blocks' curvature after them, reaching the same minimum.
 TEST(LmSparse, TakesItsFirstGaussNewtonStepsBeforeTheSecondOrderModel) {
-  struct Curved final : VectorProblem {
-    Curved() : VectorProblem(4, 1, 1) {
-      x_.assign(4, 0.5);
-      saved_ = x_;
-    }
-    ResidualBlockShape residual_block(int r) const override { return {2, r, 1, true}; }
-    Status evaluate(int r, double* res, double* jac, double* curvature) override {
-      const double x = x_[r];
-      res[0] = 1.0 / x;
-      res[1] = x - 3.0;
-      if (jac) {
-        jac[0] = -1.0 / (x * x);
-        jac[1] = 1.0;
-      }
-      if (curvature) {
-        curvature[0] = res[0] * 2.0 / (x * x * x);
-        ++curvature_requests;
-      }
-      return Status::kOk;
-    }
-    int curvature_requests = 0;
-  };
   const auto solve = [](int gauss_newton_steps, int max_iterations, Curved& problem) {
     RobotLoadOptions o;
     const auto set = [&](const char* key, const std::string& yaml) {
