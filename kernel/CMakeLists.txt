@@ -13,6 +13,7 @@ add_library(emma_kernel SHARED
   src/execution_faults.cpp
   src/execution_references.cpp
   src/execution_replan.cpp
+  src/remaining_path.cpp
   src/manifest.cpp
   src/metrics.cpp
   src/paper_values.cpp

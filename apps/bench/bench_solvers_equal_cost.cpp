@@ -1,9 +1,11 @@
-// The backends timed to the same final cost: each gets the least budget with which it ends within 1e-6
-// (relative) of the lowest cost any of them reaches, f_best. lm_sparse (second-order model) and NLopt's
-// L-BFGS run with their tolerances off (1e-12) and the budget found by bisection over their iteration /
-// evaluation caps (a capped run is the longer run cut short, so its cost falls with the cap); Ceres stops
-// at the first iteration whose cost meets the target (an IterationCallback). The search is untimed; the
-// timed run is the solve with that budget, from the initial path, as in bench_solvers.cpp.
+// The backends timed to the same final cost: each gets the budget with which it ends within 1e-6 (relative)
+// of f_best, the lower of the costs lm_sparse (second-order model, 1000 steps) and NLopt's L-BFGS (20,000
+// evaluations) reach with their relative tolerances at 1e-12. For those two the budget is found by
+// bisection over their step / evaluation caps: a capped run is the longer run cut short, so the budget b
+// found ends at or below the target and b - 1 above it (where Eq. (15)'s multipliers switch, the cost can
+// rise between caps, and an earlier crossing may exist). Ceres stops at the first iteration whose cost meets
+// the target (an IterationCallback). The search is untimed and done once per backend and N; the timed run
+// is the solve with that budget, from the initial path, as in bench_solvers.cpp.
 //
 // Counters: budget (lm: LM steps; nlopt: evaluations; Ceres: iterations), best_cost (f_best), final_cost,
 // rel_diff_vs_best = (final_cost - f_best) / f_best, reached (1 when rel_diff_vs_best <= 1e-6; 0 when the
@@ -14,6 +16,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "emma/kernel/robot.hpp"
 #include "solver_instance.hpp"
@@ -85,9 +88,13 @@ void solve_to_best(benchmark::State& state, const char* instance, int ceiling) {
   const int n = static_cast<int>(state.range(0));
   const double best = best_cost(n);
   SolverInstance problem(n);
-  const int budget = least_budget(
-      [&](int b) { return solve_once(*budget_robot(instance, b), instance, problem).final_cost; }, ceiling,
-      best * (1.0 + kEqualCost));
+  static std::map<std::pair<std::string, int>, int> budgets;  // the benchmark calls this more than once
+  const auto key = std::make_pair(std::string(instance), n);
+  if (budgets.count(key) == 0)
+    budgets[key] = least_budget(
+        [&](int b) { return solve_once(*budget_robot(instance, b), instance, problem).final_cost; }, ceiling,
+        best * (1.0 + kEqualCost));
+  const int budget = budgets[key];
   const std::unique_ptr<emma::Robot> owner = budget_robot(instance, budget);
   const emma::SolverReport report =
       emma::bench::time_solves(state, *owner->find<emma::Solver>(instance), problem);

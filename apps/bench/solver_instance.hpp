@@ -71,7 +71,7 @@ inline SolverReport time_solves(benchmark::State& state, const Solver& solver, S
     state.ResumeTiming();
     report = solver.solve(instance.problem, *ws, nullptr);
     // Not DoNotOptimize(report.final_cost): with GCC, benchmark 1.7's DoNotOptimize on a double lvalue can
-    // write garbage back into it (google/benchmark#903), which it did here.
+    // write garbage back into it (google/benchmark#903).
     benchmark::ClobberMemory();
   }
   return report;

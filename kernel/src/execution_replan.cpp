@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "emma/kernel/planner.hpp"
+#include "remaining_path.hpp"
 
 namespace emma::loop {
 namespace {
@@ -23,21 +24,6 @@ RobotState measured_state(const RobotModel& model, const ControllerInput& in) {
   state.ee_velocity = in.chassis_twist.head<3>() + in.chassis_twist.tail<3>().cross(lever) +
                       model.jacobian_world(chassis, in.q).topRows<3>() * in.qdot;
   return state;
-}
-
-// The part of `path` a replan continues: from the waypoint nearest the measured chassis, walking back from
-// the reference's segment end (the chassis lags its reference, or leads it a little), to the end.
-// Planner::replan then finds along it the first waypoint the chassis has not passed. The walk stops at the
-// path's second waypoint: the first is where the robot stood when the path was planned, never a place to
-// go back to. A chassis pushed sideways off its path is nearest to that start, and going back there put
-// the EE through a detour out of the grasp window and back, which the closed loop then repeated.
-Path remaining_path(const Path& path, int segment, const Pose2& base) {
-  const auto distance = [&](std::size_t i) {
-    return std::hypot(path[i].base.x - base.x, path[i].base.y - base.y);
-  };
-  std::size_t first = std::min(path.size() - 1, static_cast<std::size_t>(segment) + 1);
-  while (first > 1 && distance(first - 1) <= distance(first)) --first;
-  return Path(path.begin() + static_cast<std::ptrdiff_t>(first), path.end());
 }
 
 }  // namespace

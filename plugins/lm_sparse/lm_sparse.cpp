@@ -41,8 +41,8 @@ const ParamSpec kParams[] = {
                  "(solves that continue a previous one: replans), always")
         .choices(kSecondOrderModes),
     int_param("gauss_newton_steps", "0", "",
-              "with second_order: always, the first this many steps of a solve from the task's path use "
-              "Gauss-Newton's model (its short early steps stay near the initial path)")
+              "with second_order: always, the first this many iterations (steps tried) of a solve that "
+              "continues no previous one (each Algorithm 1 round of a plan) use Gauss-Newton's model")
         .range(0, 100000),
 };
 

@@ -15,10 +15,11 @@ foreach(test test_execution test_replan_loop)
   gtest_discover_tests(${test} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endforeach()
 # test_execution also holds the every-tick collision verdict, the faults (through `emma run` too) and the
-# servo watch (its source compiled in: the kernel exports only its API).
+# servo watch and where a replan continues (their sources compiled in: the kernel exports only its API).
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 target_sources(test_execution PRIVATE test_run_collisions.cpp test_faults.cpp test_fault_parsing.cpp
-                                      test_servo_watch.cpp ${PROJECT_SOURCE_DIR}/kernel/src/execution_servo_watch.cpp)
+                                      test_servo_watch.cpp ${PROJECT_SOURCE_DIR}/kernel/src/execution_servo_watch.cpp
+                                      test_remaining_path.cpp ${PROJECT_SOURCE_DIR}/kernel/src/remaining_path.cpp)
 target_link_libraries(test_execution PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_execution PRIVATE EMMA_TEST_PLUGIN_DIR="${EMMA_TEST_PLUGIN_DIR}"
                                                   EMMA_BINARY="$<TARGET_FILE:emma>")

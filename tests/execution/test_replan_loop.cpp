@@ -92,7 +92,7 @@ TEST(Execution, ReplanningThroughAGraspEndsAndHoldsTheGrasp) {
   ASSERT_TRUE(r.plan.feasible);
   ASSERT_EQ(r.run.status, Status::kOk) << r.run.stop_reason;
   ASSERT_FALSE(r.run.replans.empty());
-  EXPECT_LE(r.run.replans.size(), 24u) << "16 when written; the creep is back";
+  EXPECT_LE(r.run.replans.size(), 20u) << "14 when written; the creep is back";
   const InjectedFault& stall = r.settings.faults.at(0);
   EXPECT_TRUE(std::any_of(r.run.replans.begin(), r.run.replans.end(), [&](const ReplanEvent& e) {
     return e.t >= stall.at && e.t <= stall.at + stall.duration;
@@ -131,6 +131,7 @@ TEST(Execution, ReplanningThroughAGraspEndsAndHoldsTheGrasp) {
     if (left_at < s.t && off < r.settings.position_tolerance) break;
   }
   ASSERT_GT(window, 1.0);
+  ASSERT_LT(first_at, HUGE_VAL) << "the EE never came within the tolerance of the grasp";
   EXPECT_GE(stayed_until - first_at, window) << "the grasp held " << stayed_until - first_at << " s";
   const double end = r.run.replans.back().path.back().t + r.settings.settle;
   EXPECT_NEAR(r.run.samples.back().t, end, 2e-3) << "the run lasts until the last reference ends";

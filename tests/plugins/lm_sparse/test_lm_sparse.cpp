@@ -219,12 +219,14 @@ TEST(LmSparse, TakesItsFirstGaussNewtonStepsBeforeTheSecondOrderModel) {
     auto ws = solver.make_workspace(problem);
     return solver.solve(problem, *ws, nullptr);
   };
-  Curved from_the_start, three_first, three_only;
+  Curved from_the_start, three_first, three_only, four_only;
   solve(0, 100, from_the_start);
   EXPECT_GT(from_the_start.curvature_requests, 0);
   const SolverReport capped = solve(3, 3, three_only);
   EXPECT_EQ(capped.iterations, 3);
   EXPECT_EQ(three_only.curvature_requests, 0) << "Gauss-Newton's model for the first three steps";
+  EXPECT_EQ(solve(3, 4, four_only).iterations, 4);
+  EXPECT_GT(four_only.curvature_requests, 0) << "the second-order model from the fourth on";
   const SolverReport report = solve(3, 100, three_first);
   EXPECT_EQ(report.status, Status::kOk) << report.stop_reason;
   EXPECT_GT(three_first.curvature_requests, 0) << "the second-order model after them";
