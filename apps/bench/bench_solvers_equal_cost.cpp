@@ -53,20 +53,30 @@ emma::SolverReport solve_once(const emma::Robot& owner, const char* instance, So
   return solver->solve(problem.problem, *ws, nullptr);
 }
 
-// The lowest cost the two budgeted backends reach at their ceilings, per N (solved once, untimed).
-double best_cost(int n) {
-  static std::map<int, double> costs;
-  auto it = costs.find(n);
-  if (it != costs.end()) return it->second;
-  SolverInstance problem(n);
-  const double lm = solve_once(*budget_robot("solver", kLmCeiling), "solver", problem).final_cost;
-  const double nlopt = solve_once(*budget_robot("nlopt", kNloptCeiling), "nlopt", problem).final_cost;
-  return costs[n] = std::min(lm, nlopt);
+int ceiling_of(const std::string& instance) {
+  return instance == "solver" ? kLmCeiling : kNloptCeiling;
 }
 
-// The least budget in [1, ceiling] whose run ends at or below `target`, or the ceiling.
-int least_budget(const std::function<double(int)>& cost_with, int ceiling, double target) {
-  if (cost_with(ceiling) > target) return ceiling;
+// The cost a budgeted backend reaches at its ceiling, per N (solved once, untimed): f_best's candidates and
+// the bisection's upper end.
+double ceiling_cost(const char* instance, int n) {
+  static std::map<std::pair<std::string, int>, double> costs;
+  const auto key = std::make_pair(std::string(instance), n);
+  auto it = costs.find(key);
+  if (it != costs.end()) return it->second;
+  SolverInstance problem(n);
+  return costs[key] = solve_once(*budget_robot(instance, ceiling_of(instance)), instance, problem).final_cost;
+}
+
+double best_cost(int n) {
+  return std::min(ceiling_cost("solver", n), ceiling_cost("nlopt", n));
+}
+
+// The least budget in [1, ceiling] whose run ends at or below `target`, or the ceiling (whose cost is
+// given: the run is not repeated).
+int least_budget(const std::function<double(int)>& cost_with, int ceiling, double cost_at_ceiling,
+                 double target) {
+  if (cost_at_ceiling > target) return ceiling;
   int low = 0, high = ceiling;  // cost_with(low) > target (or low == 0), cost_with(high) <= target
   while (high - low > 1) {
     const int mid = low + (high - low) / 2;
@@ -84,7 +94,7 @@ void set_counters(benchmark::State& state, int budget, double final_cost, double
   state.counters["reached"] = rel <= kEqualCost ? 1 : 0;
 }
 
-void solve_to_best(benchmark::State& state, const char* instance, int ceiling) {
+void solve_to_best(benchmark::State& state, const char* instance) {
   const int n = static_cast<int>(state.range(0));
   const double best = best_cost(n);
   SolverInstance problem(n);
@@ -92,8 +102,8 @@ void solve_to_best(benchmark::State& state, const char* instance, int ceiling) {
   const auto key = std::make_pair(std::string(instance), n);
   if (budgets.count(key) == 0)
     budgets[key] = least_budget(
-        [&](int b) { return solve_once(*budget_robot(instance, b), instance, problem).final_cost; }, ceiling,
-        best * (1.0 + kEqualCost));
+        [&](int b) { return solve_once(*budget_robot(instance, b), instance, problem).final_cost; },
+        ceiling_of(instance), ceiling_cost(instance, n), best * (1.0 + kEqualCost));
   const int budget = budgets[key];
   const std::unique_ptr<emma::Robot> owner = budget_robot(instance, budget);
   const emma::SolverReport report =
@@ -103,12 +113,12 @@ void solve_to_best(benchmark::State& state, const char* instance, int ceiling) {
 }
 
 void BM_LmSparseEqualCost(benchmark::State& state) {
-  solve_to_best(state, "solver", kLmCeiling);
+  solve_to_best(state, "solver");
 }
 BENCHMARK(BM_LmSparseEqualCost)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 void BM_NloptEqualCost(benchmark::State& state) {
-  solve_to_best(state, "nlopt", kNloptCeiling);
+  solve_to_best(state, "nlopt");
 }
 BENCHMARK(BM_NloptEqualCost)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 
